@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(jetridge VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(JETRIDGE_BUILD_TESTS "Build the test suite" ON)
+option(JETRIDGE_BUILD_BENCH "Build the benchmarks (needs CGAL headers)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(OpenMesh REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PNG REQUIRED)
+
+# Release flags: -O3 and the machine's vector width is not assumed (CI may be another CPU).
+set(JETRIDGE_OPT_FLAGS -O3 -fno-math-errno)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter "$<$<CONFIG:Release>:${JETRIDGE_OPT_FLAGS}>")
+
+# One static library, built layer by layer; each layer is a folder of src/.
+# Layers (see docs/architecture.md): mesh -> jets -> surfaces/io -> study.
+file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/mesh/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/jets/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/surfaces/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/study/*.cpp)
+add_library(jetridge STATIC ${JETRIDGE_SOURCES})
+target_include_directories(jetridge PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(jetridge
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG)
+
+file(GLOB JETRIDGE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
+add_executable(jetridge_cli ${JETRIDGE_APP_SOURCES})
+set_target_properties(jetridge_cli PROPERTIES OUTPUT_NAME jetridge RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_include_directories(jetridge_cli PRIVATE ${CMAKE_SOURCE_DIR}/apps)
+target_link_libraries(jetridge_cli PRIVATE jetridge CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(JETRIDGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(JETRIDGE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

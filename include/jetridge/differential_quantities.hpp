@@ -1,0 +1,51 @@
+// jetridge/differential_quantities.hpp — jets at every vertex of a mesh or point cloud.
+//
+// The batch driver of chapter 4: for each requested vertex, collect its
+// neighbourhood (neighborhood.hpp), fit a jet and read the Monge form
+// (jet_fitting.hpp), in parallel, with no allocation per vertex. A vertex subset
+// can be processed alone as long as its halo (the vertices its rings reach) is
+// part of the mesh given.
+#pragma once
+
+#include <jetridge/jet_fitting.hpp>
+#include <jetridge/mesh.hpp>
+#include <jetridge/neighborhood.hpp>
+
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace jetridge {
+
+// Called now and then from the estimating threads' master with (done, total).
+using ProgressFn = std::function<void(std::size_t, std::size_t)>;
+
+struct EstimateOptions {
+  JetOptions jet;
+  // Neighbourhood; count == 0 and rings == 0 means the default for the jet:
+  // approximation: whole rings until more than N_n points; interpolation: exactly N_n.
+  NeighborhoodRule neighborhood;
+  int threads = 0;  // 0: all cores
+  ProgressFn progress;
+};
+
+// The neighbourhood rule actually used for these options.
+NeighborhoodRule resolved_neighborhood(const EstimateOptions& options);
+// Default K for point clouds: approximation 2 N_n, interpolation N_n.
+int default_point_cloud_k(const JetOptions& jet);
+
+// Monge forms at `vertices` of the mesh (all vertices when empty): out[i] is
+// for vertices[i] (for vertex i when empty). Normals are oriented by the
+// area-weighted vertex normals of the faces, flipped when a closed mesh has
+// negative volume, so that they point outward.
+void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const index_t> vertices,
+                   const EstimateOptions& options, std::span<MongeForm> out);
+std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions& options);
+
+// Monge forms at every point of a cloud from its K nearest neighbours
+// (options.neighborhood.count, default default_point_cloud_k). Normals are
+// oriented by the cloud's normals when it has them, otherwise by propagating
+// a consistent orientation over the k-nearest-neighbour graph.
+std::vector<MongeForm> estimate_point_cloud(const PointCloud& cloud, const EstimateOptions& options);
+
+}  // namespace jetridge

@@ -1,0 +1,56 @@
+// jetridge/io.hpp — reading meshes and point clouds, writing per-vertex results.
+//
+// Parsing goes through OpenMesh's readers (OFF, OBJ, PLY ascii/binary, STL) into
+// a polygon soup that jetridge validates itself; XYZ point clouds are read here.
+// Every failure is an InputError whose what() is one line naming the file and
+// the problem. Writers go to a temporary file renamed on success, so a failed
+// run never leaves a half-written output.
+#pragma once
+
+#include <jetridge/mesh.hpp>
+#include <jetridge/monge_form.hpp>
+
+#include <span>
+#include <stdexcept>
+#include <string>
+
+namespace jetridge {
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ReadOptions {
+  // Accept isolated vertices and non-manifold edges (they are reported, and
+  // isolated vertices get monge_flag::isolated) instead of refusing the file.
+  bool lenient = false;
+};
+
+// What a file held: a mesh (faces present) or a point cloud (no faces).
+struct SurfaceSample {
+  bool is_mesh = false;
+  TriMesh mesh;        // when is_mesh
+  PointCloud cloud;    // when !is_mesh
+  std::size_t polygons_triangulated = 0;  // faces with more than 3 corners, fan-triangulated
+  MeshDiagnostics diagnostics;            // when is_mesh
+};
+
+// Reads by extension (.off .obj .ply .stl .xyz .pts .txt, case-insensitive).
+SurfaceSample read_surface(const std::string& path, const ReadOptions& options = {});
+// Convenience: the file must hold a mesh.
+TriMesh read_mesh(const std::string& path, const ReadOptions& options = {});
+
+// Writers (throw std::runtime_error on I/O failure, leaving no file behind).
+void write_off(const std::string& path, const MeshView& mesh);
+// CSV header: x,y,z,nx,ny,nz,k1,k2,d1x,d1y,d1z,d2x,d2y,d2z,b0,b1,b2,b3,c0,c1,c2,c3,c4,P1,P2,cond,flags
+void write_quantities_csv(const std::string& path, std::span<const double> positions,
+                          std::span<const MongeForm> quantities);
+// Binary little-endian PLY: vertex x y z and the same properties as the CSV
+// (float64, flags uint32), plus the faces when `triangles` is not empty.
+void write_quantities_ply(const std::string& path, std::span<const double> positions,
+                          std::span<const index_t> triangles, std::span<const MongeForm> quantities);
+
+// The CSV/PLY column names, in order.
+std::span<const char* const> quantity_columns();
+
+}  // namespace jetridge

@@ -1,0 +1,78 @@
+// jetridge/mesh.hpp — the mesh layer: flat arrays and CSR vertex adjacency.
+//
+// Every quantity lives in a flat array indexed by vertex or face, so that a
+// caller (a NumPy array from the later Python module, a halo of a distributed
+// mesh) can hand its own storage in through a view, without copies.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace jetridge {
+
+using index_t = std::int32_t;
+
+// Owning triangle mesh: positions is x0 y0 z0 x1 y1 z1 ..., triangles is
+// i0 j0 k0 i1 j1 k1 ... (counter-clockwise seen from outside).
+struct TriMesh {
+  std::vector<double> positions;
+  std::vector<index_t> triangles;
+  std::size_t num_vertices() const { return positions.size() / 3; }
+  std::size_t num_faces() const { return triangles.size() / 3; }
+};
+
+// Owning point cloud; normals is empty or 3 values per point.
+struct PointCloud {
+  std::vector<double> positions;
+  std::vector<double> normals;
+  std::size_t num_points() const { return positions.size() / 3; }
+  bool has_normals() const { return !normals.empty() && normals.size() == positions.size(); }
+};
+
+// Non-owning views: what every algorithm takes.
+struct MeshView {
+  std::span<const double> positions;   // 3 per vertex
+  std::span<const index_t> triangles;  // 3 per face
+  std::size_t num_vertices() const { return positions.size() / 3; }
+  std::size_t num_faces() const { return triangles.size() / 3; }
+};
+inline MeshView view(const TriMesh& m) { return {m.positions, m.triangles}; }
+
+// Compressed sparse rows: the neighbours of vertex v are
+// indices[offsets[v] .. offsets[v+1]).
+struct Csr {
+  std::vector<index_t> offsets;  // num_vertices + 1
+  std::vector<index_t> indices;
+  std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  std::span<const index_t> row(index_t v) const {
+    return {indices.data() + offsets[v], static_cast<std::size_t>(offsets[v + 1] - offsets[v])};
+  }
+};
+
+// Vertex-vertex adjacency of a triangle soup in O(V + F): each undirected
+// edge once per endpoint, duplicates removed, rows sorted.
+Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices);
+
+// Area-weighted vertex normals (unnormalized sums of face cross products),
+// 3 per vertex. Used to orient jet normals consistently with the mesh.
+std::vector<double> vertex_normals(const MeshView& mesh);
+
+// Signed volume of the mesh (positive when a closed mesh is oriented outward).
+double signed_volume(const MeshView& mesh);
+
+// Length of the bounding-box diagonal, the "model size".
+double bounding_box_diagonal(std::span<const double> positions);
+
+// Facts a caller checks before trusting a mesh; computed in O(V + F log F).
+struct MeshDiagnostics {
+  std::size_t isolated_vertices = 0;     // referenced by no face
+  std::size_t non_manifold_edges = 0;    // shared by more than two faces
+  std::size_t boundary_edges = 0;        // shared by exactly one face
+  std::size_t degenerate_faces = 0;      // repeated vertex index
+  bool closed() const { return boundary_edges == 0; }
+};
+MeshDiagnostics diagnose(const MeshView& mesh);
+
+}  // namespace jetridge

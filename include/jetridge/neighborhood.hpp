@@ -1,0 +1,70 @@
+// jetridge/neighborhood.hpp — collecting the N points a jet is fitted to (thesis §4.6.1).
+//
+// Mesh: rings of the CSR adjacency by breadth-first search. All points of the
+// first k-1 rings are used and the complement is taken from the k-th ring
+// (the points of the k-th ring nearest to the centre, so the patch stays round).
+// Point cloud: the K nearest neighbours from a k-d tree.
+#pragma once
+
+#include <jetridge/mesh.hpp>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace jetridge {
+
+// How many points to collect around a vertex.
+struct NeighborhoodRule {
+  enum class Kind {
+    at_least,  // whole rings until strictly more than `count` points (thesis's experiments)
+    exactly,   // exactly `count` points: k-1 whole rings + nearest of the k-th ring (§4.6.1)
+    rings,     // exactly `rings` whole rings
+  };
+  Kind kind = Kind::at_least;
+  int count = 0;
+  int rings = 0;
+};
+
+// Per-thread scratch for ring collection: a visit stamp per vertex, so that
+// no array is cleared or allocated per vertex.
+class RingCollector {
+ public:
+  explicit RingCollector(std::size_t num_vertices);
+  // Appends the neighbourhood of v (v first) to `out` (cleared first).
+  // Returns the number of whole rings visited. `max_rings` bounds the search.
+  int collect(const Csr& adjacency, std::span<const double> positions, index_t v,
+              const NeighborhoodRule& rule, std::vector<index_t>& out, int max_rings = 64);
+
+ private:
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t current_ = 0;
+  std::vector<index_t> ring_;        // current ring being expanded
+  std::vector<index_t> next_ring_;
+  std::vector<std::pair<double, index_t>> by_distance_;
+};
+
+// The k nearest neighbours (the point itself first) of every query point of a cloud.
+class PointCloudIndex {
+ public:
+  explicit PointCloudIndex(std::span<const double> positions);
+  ~PointCloudIndex();
+  PointCloudIndex(const PointCloudIndex&) = delete;
+  PointCloudIndex& operator=(const PointCloudIndex&) = delete;
+  // Fills out with the k nearest points to point i (i itself first); thread-safe.
+  void knn(index_t i, int k, std::vector<index_t>& out, std::vector<double>& dist2) const;
+  std::size_t size() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The thesis's rough normal for point clouds (§4.6.1): with q the nearest
+// neighbour of p, the sample r minimizing the circum-radius of pqr; the normal
+// of pqr (unit, unoriented). `neighbors` are indices, nearest first, excluding p.
+// Returns false when no non-degenerate triangle exists.
+bool rough_normal(std::span<const double> positions, index_t p, std::span<const index_t> neighbors,
+                  double normal[3]);
+
+}  // namespace jetridge

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs every Debian package jetridge needs to build, test and benchmark.
+# Idempotent: only what is missing is installed.
+set -euo pipefail
+PKGS=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libtbb-dev libopenmesh-dev libnanoflann-dev libcli11-dev
+  nlohmann-json3-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libgmp-dev libmpfr-dev libflint-dev libflint-arb-dev
+  libcgal-dev libcgal-demo
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "setup: installing ${missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -39,6 +39,7 @@ struct JetOptions {
 struct Jet {
   int degree = 0;
   double coefficients[jet_size(max_jet_degree)] = {};  // A_{i,j} in the order above
+  double origin[3] = {};  // world position of the frame origin (the point p)
   double frame[9] = {};   // fitting frame: rows are the world vectors e1, e2, e3 (z = e3)
   double h = 0;           // pre-conditioning scale: mean ||(x_i, y_i)||
   double condition = 0;   // kappa_2(M') = sigma_max / sigma_min

@@ -1,0 +1,17 @@
+// The CLI's subcommands; each file apps/cmd_*.cpp registers one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+void register_curvature_command(CLI::App& app);
+void register_generate_command(CLI::App& app);
+void register_demo_command(CLI::App& app);
+void register_study_command(CLI::App& app);
+
+#include <jetridge/mesh.hpp>
+
+#include <cstdint>
+#include <string>
+
+// A grid mesh of one of the built-in height fields (cmd_generate.cpp); n = 0 for its default resolution.
+jetridge::TriMesh generate_height_field(const std::string& name, int n, double perturbation, std::uint64_t seed);

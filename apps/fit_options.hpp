@@ -1,0 +1,66 @@
+// Command-line options shared by the commands that fit jets.
+#pragma once
+
+#include <jetridge/differential_quantities.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+struct FitCliOptions {
+  int degree = 4;
+  int monge_degree = -1;  // -1: min(degree, 4)
+  std::string fit = "approx";
+  std::string frame = "pca";
+  int rings = 0;
+  int neighbors = 0;
+  int threads = 0;
+
+  void add_to(CLI::App& cmd) {
+    cmd.add_option("--degree,-d", degree, "Degree n of the fitted jet, 1..9 (thesis §4.2)")
+        ->check(CLI::Range(1, 9))
+        ->capture_default_str();
+    cmd.add_option("--monge-degree,-m", monge_degree,
+                   "Order M of the Monge coefficients, 1..4, at most the degree "
+                   "(2: normal and curvatures; 3: b0..b3; 4: c0..c4, P1, P2). Default: min(degree, 4)")
+        ->check(CLI::Range(1, 4));
+    cmd.add_option("--fit", fit,
+                   "approx: least squares on N > N_n points; interp: interpolation on exactly N_n = (n+1)(n+2)/2 "
+                   "points (§4.2.2)")
+        ->check(CLI::IsMember({"approx", "interp"}))
+        ->capture_default_str();
+    cmd.add_option("--frame", frame,
+                   "Fitting frame: pca (z = PCA normal of the neighbourhood) or axis (z = the world axis nearest "
+                   "to it, the thesis's choice, §4.6.2)")
+        ->check(CLI::IsMember({"pca", "axis"}))
+        ->capture_default_str();
+    auto* r = cmd.add_option("--rings,-r", rings,
+                             "Use exactly R whole rings of neighbours (mesh). Default: whole rings until more than "
+                             "N_n points (approx) or exactly N_n points (interp)")
+                  ->check(CLI::Range(1, 64));
+    auto* k = cmd.add_option("--neighbors,-k", neighbors,
+                             "Use exactly K points: whole rings, then the nearest of the next ring (mesh, §4.6.1); "
+                             "the K nearest neighbours (point cloud; default 2 N_n approx, N_n interp)")
+                  ->check(CLI::Range(3, 100000));
+    r->excludes(k);
+    k->excludes(r);
+    cmd.add_option("--threads,-t", threads, "Threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  }
+
+  jetridge::EstimateOptions resolve() const {
+    jetridge::EstimateOptions o;
+    o.jet.degree = degree;
+    if (monge_degree > degree)
+      throw std::invalid_argument("--monge-degree " + std::to_string(monge_degree) + " exceeds --degree " +
+                                  std::to_string(degree) + ": a degree-n jet gives Monge coefficients up to order n");
+    o.jet.monge_degree = monge_degree < 0 ? std::min(degree, 4) : monge_degree;
+    o.jet.scheme = fit == "interp" ? jetridge::FitScheme::interpolation : jetridge::FitScheme::approximation;
+    o.jet.frame = frame == "axis" ? jetridge::FitFrame::axis : jetridge::FitFrame::pca;
+    if (rings > 0) o.neighborhood = {jetridge::NeighborhoodRule::Kind::rings, 0, rings};
+    if (neighbors > 0) o.neighborhood = {jetridge::NeighborhoodRule::Kind::exactly, neighbors, 0};
+    o.threads = threads;
+    return o;
+  }
+};

@@ -1,0 +1,34 @@
+// jetridge — differential geometry of surfaces: jets, ridges and umbilics.
+#include "commands.hpp"
+
+#include <jetridge/io.hpp>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "jetridge: local differential quantities of surfaces by polynomial fitting of osculating jets\n"
+      "(normal, principal curvatures and directions, Monge coefficients up to order 4),\n"
+      "after M. Pouget's thesis (2005). Run 'jetridge SUBCOMMAND --help' for each subcommand."};
+  app.name("jetridge");
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "jetridge 0.1.0");
+  register_curvature_command(app);
+  register_generate_command(app);
+  register_demo_command(app);
+  register_study_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const jetridge::InputError& e) {
+    std::fprintf(stderr, "jetridge: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jetridge: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,113 @@
+// Jets at the vertices of a mesh: rings, fit, Monge form, in parallel (§4.6).
+#include <jetridge/differential_quantities.hpp>
+
+#include <omp.h>
+
+#include <atomic>
+#include <cmath>
+
+namespace jetridge {
+
+NeighborhoodRule resolved_neighborhood(const EstimateOptions& options) {
+  NeighborhoodRule rule = options.neighborhood;
+  const int m = jet_size(std::clamp(options.jet.degree, 1, max_jet_degree));
+  if (rule.kind == NeighborhoodRule::Kind::rings && rule.rings > 0) return rule;
+  if (rule.kind != NeighborhoodRule::Kind::rings && rule.count > 0) return rule;
+  if (options.jet.scheme == FitScheme::interpolation) return {NeighborhoodRule::Kind::exactly, m, 0};
+  return {NeighborhoodRule::Kind::at_least, m, 0};
+}
+
+int default_point_cloud_k(const JetOptions& jet) {
+  const int m = jet_size(std::clamp(jet.degree, 1, max_jet_degree));
+  return jet.scheme == FitScheme::interpolation ? m : 2 * m;
+}
+
+namespace {
+
+// Outward reference normals: area-weighted vertex normals, all flipped when
+// the mesh is closed and its volume negative. Also marks boundary vertices:
+// a vertex of a closed manifold fan has as many faces as neighbours.
+void orientation_references(const MeshView& mesh, const Csr& adjacency, std::vector<double>& normals,
+                            std::vector<unsigned char>& boundary) {
+  normals = vertex_normals(mesh);
+  const std::size_t nv = mesh.num_vertices();
+  std::vector<index_t> faces_at(nv, 0);
+  for (index_t t : mesh.triangles) ++faces_at[t];
+  boundary.assign(nv, 0);
+  bool closed = true;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const index_t deg = adjacency.offsets[v + 1] - adjacency.offsets[v];
+    if (deg > 0 && faces_at[v] < deg) boundary[v] = 1, closed = false;
+  }
+  if (closed && signed_volume(mesh) < 0)
+    for (double& x : normals) x = -x;
+}
+
+}  // namespace
+
+void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const index_t> vertices,
+                   const EstimateOptions& options, std::span<MongeForm> out) {
+  const std::size_t nv = mesh.num_vertices();
+  const std::size_t count = vertices.empty() ? nv : vertices.size();
+  std::vector<double> normals;
+  std::vector<unsigned char> boundary;
+  orientation_references(mesh, adjacency, normals, boundary);
+
+  const NeighborhoodRule rule = resolved_neighborhood(options);
+  const int m = jet_size(std::clamp(options.jet.degree, 1, max_jet_degree));
+  // When the rule gives fewer points than the degree needs, points are added (§4.6.2).
+  const NeighborhoodRule enough = options.jet.scheme == FitScheme::interpolation
+                                      ? NeighborhoodRule{NeighborhoodRule::Kind::exactly, m, 0}
+                                      : NeighborhoodRule{NeighborhoodRule::Kind::at_least, m, 0};
+  std::atomic<std::size_t> done{0};
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const std::size_t chunk = 256;
+
+#pragma omp parallel num_threads(threads)
+  {
+    RingCollector rings(nv);
+    JetFitter fitter(options.jet);
+    std::vector<index_t> nb;
+    std::vector<double> pts;
+    nb.reserve(256);
+    pts.reserve(768);
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < count; ++i) {
+      const index_t v = vertices.empty() ? static_cast<index_t>(i) : vertices[i];
+      MongeForm& f = out[i];
+      if (adjacency.offsets[v + 1] == adjacency.offsets[v]) {
+        set_nan(f);
+        f.flags = monge_flag::isolated | monge_flag::failed;
+        continue;
+      }
+      std::uint32_t extra = boundary[v] ? monge_flag::boundary : 0;
+      rings.collect(adjacency, mesh.positions, v, rule, nb);
+      if (nb.size() < static_cast<std::size_t>(m)) {
+        const std::size_t before = nb.size();
+        rings.collect(adjacency, mesh.positions, v, enough, nb);
+        if (nb.size() > before) extra |= monge_flag::points_added;
+      }
+      pts.resize(3 * nb.size());
+      for (std::size_t j = 0; j < nb.size(); ++j)
+        for (int k = 0; k < 3; ++k) pts[3 * j + k] = mesh.positions[3 * nb[j] + k];
+      const double* ref = &normals[3 * v];
+      const bool has_ref = ref[0] != 0 || ref[1] != 0 || ref[2] != 0;
+      fitter.fit(pts, has_ref ? ref : nullptr, f);
+      f.flags |= extra;
+      if (options.progress && (i % chunk) == chunk - 1) {
+        const std::size_t d = done.fetch_add(chunk) + chunk;
+        if (omp_get_thread_num() == 0) options.progress(std::min(d, count), count);
+      }
+    }
+  }
+  if (options.progress) options.progress(count, count);
+}
+
+std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions& options) {
+  const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices());
+  std::vector<MongeForm> out(mesh.num_vertices());
+  estimate_mesh(view(mesh), adjacency, {}, options, out);
+  return out;
+}
+
+}  // namespace jetridge

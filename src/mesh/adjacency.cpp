@@ -1,0 +1,119 @@
+// CSR vertex adjacency and per-vertex normals of a triangle soup.
+#include <jetridge/mesh.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace jetridge {
+
+Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices) {
+  // Counting pass, then fill: two slots per edge per face, duplicates removed
+  // per row afterwards (rows are short, so sort + unique is cheap).
+  Csr csr;
+  csr.offsets.assign(num_vertices + 1, 0);
+  const std::size_t nf = triangles.size() / 3;
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c) csr.offsets[triangles[3 * f + c] + 1] += 2;
+  for (std::size_t v = 0; v < num_vertices; ++v) csr.offsets[v + 1] += csr.offsets[v];
+  std::vector<index_t> fill(csr.offsets.begin(), csr.offsets.end() - 1);
+  csr.indices.resize(csr.offsets.back());
+  for (std::size_t f = 0; f < nf; ++f) {
+    const index_t* t = &triangles[3 * f];
+    for (int c = 0; c < 3; ++c) {
+      const index_t a = t[c];
+      csr.indices[fill[a]++] = t[(c + 1) % 3];
+      csr.indices[fill[a]++] = t[(c + 2) % 3];
+    }
+  }
+  // Compact each row in place.
+  index_t write = 0;
+  for (std::size_t v = 0; v < num_vertices; ++v) {
+    const index_t begin = csr.offsets[v], end = csr.offsets[v + 1];
+    std::sort(csr.indices.begin() + begin, csr.indices.begin() + end);
+    csr.offsets[v] = write;
+    index_t last = -1;
+    for (index_t i = begin; i < end; ++i) {
+      const index_t u = csr.indices[i];
+      if (u != last && u != static_cast<index_t>(v)) csr.indices[write++] = u;
+      last = u;
+    }
+  }
+  csr.offsets[num_vertices] = write;
+  csr.indices.resize(write);
+  csr.indices.shrink_to_fit();
+  return csr;
+}
+
+std::vector<double> vertex_normals(const MeshView& mesh) {
+  std::vector<double> normals(3 * mesh.num_vertices(), 0.0);
+  const double* p = mesh.positions.data();
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const index_t* t = &mesh.triangles[3 * f];
+    const double* a = p + 3 * t[0];
+    const double* b = p + 3 * t[1];
+    const double* c = p + 3 * t[2];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    for (int c2 = 0; c2 < 3; ++c2)
+      for (int k = 0; k < 3; ++k) normals[3 * t[c2] + k] += n[k];
+  }
+  return normals;
+}
+
+double signed_volume(const MeshView& mesh) {
+  const double* p = mesh.positions.data();
+  double vol = 0;
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const index_t* t = &mesh.triangles[3 * f];
+    const double* a = p + 3 * t[0];
+    const double* b = p + 3 * t[1];
+    const double* c = p + 3 * t[2];
+    vol += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return vol / 6.0;
+}
+
+double bounding_box_diagonal(std::span<const double> positions) {
+  if (positions.size() < 3) return 0.0;
+  double lo[3] = {positions[0], positions[1], positions[2]}, hi[3] = {lo[0], lo[1], lo[2]};
+  for (std::size_t i = 0; i + 2 < positions.size(); i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], positions[i + k]);
+      hi[k] = std::max(hi[k], positions[i + k]);
+    }
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+MeshDiagnostics diagnose(const MeshView& mesh) {
+  MeshDiagnostics d;
+  const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
+  std::vector<unsigned char> used(nv, 0);
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const index_t* t = &mesh.triangles[3 * f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) ++d.degenerate_faces;
+    for (int c = 0; c < 3; ++c) {
+      used[t[c]] = 1;
+      std::uint64_t a = static_cast<std::uint32_t>(t[c]), b = static_cast<std::uint32_t>(t[(c + 1) % 3]);
+      if (a == b) continue;
+      if (a > b) std::swap(a, b);
+      edges.push_back((a << 32) | b);
+    }
+  }
+  for (unsigned char u : used) d.isolated_vertices += (u == 0);
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    const std::size_t faces = j - i;
+    if (faces == 1) ++d.boundary_edges;
+    else if (faces > 2) ++d.non_manifold_edges;
+    i = j;
+  }
+  return d;
+}
+
+}  // namespace jetridge

@@ -1,0 +1,117 @@
+// Structure check of OFF files. OpenMesh's OFF reader reads uninitialised
+// memory on a short or malformed body, cannot skip comments or blank lines,
+// and reads faces token by token (so a face colour shifts every later face).
+// Every line is checked here, and OpenMesh is handed a cleaned copy holding
+// only what jetridge uses: positions, normals and polygon indices.
+#include "io_detail.hpp"
+#include "text_scan.hpp"
+
+namespace jetridge::io_detail {
+
+namespace {
+
+struct OffHeader {
+  bool texcoords = false, colors = false, normals = false;
+};
+
+OffHeader parse_magic(std::string_view word) {
+  OffHeader h;
+  std::string_view w = word;
+  if (w.starts_with("ST")) { h.texcoords = true; w.remove_prefix(2); }
+  if (w.starts_with("C")) { h.colors = true; w.remove_prefix(1); }
+  if (w.starts_with("N")) { h.normals = true; w.remove_prefix(1); }
+  if (w == "OFF") return h;
+  if (w.ends_with("OFF"))
+    throw Problem("unsupported OFF variant '" + excerpt(word) + "' (only [ST][C][N]OFF)");
+  throw Problem("malformed OFF header: the file must start with OFF, not '" + excerpt(word) + "'");
+}
+
+// A colour is 1 (colour map index), 3 or 4 values.
+bool colour_size(std::size_t n) { return n == 0 || n == 1 || n == 3 || n == 4; }
+
+void append_line(std::string& out, const std::vector<std::string_view>& toks, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) out += ' ';
+    out += toks[i];
+  }
+  out += '\n';
+}
+
+std::string at(std::size_t line) { return "line " + std::to_string(line) + ": "; }
+
+}  // namespace
+
+ExpectedCounts check_off(std::string_view bytes) {
+  LineScanner lines(bytes);
+  std::string_view line;
+  if (!lines.next_nonblank(line)) throw Problem("empty file (no OFF header)");
+  auto toks = tokens(line);
+  const OffHeader header = parse_magic(toks[0]);
+  if (toks.size() > 1 && toks[1] == "BINARY") throw Problem("binary OFF is not supported (convert it to PLY)");
+
+  // The counts may follow the magic word on its line; OpenMesh wants them on the next.
+  std::vector<std::string_view> counts(toks.begin() + 1, toks.end());
+  if (counts.empty()) {
+    if (!lines.next_nonblank(line)) throw Problem("malformed OFF header: no element counts");
+    counts = tokens(line);
+  }
+  long long nv = -1, nf = -1, ne = 0;
+  const bool counts_ok = counts.size() == 3 && to_integer(counts[0], nv) && to_integer(counts[1], nf) &&
+                         to_integer(counts[2], ne) && nv >= 0 && nf >= 0 && ne >= 0;
+  if (!counts_ok)
+    throw Problem("malformed OFF header: line " + std::to_string(lines.line_number()) +
+                  " should hold 'vertices faces edges' counts, not '" + excerpt(line) + "'");
+
+  std::string cleaned;
+  cleaned.reserve(bytes.size());
+  cleaned += header.normals ? "NOFF\n" : "OFF\n";
+  append_line(cleaned, counts, 3);
+
+  // A vertex line: x y z [nx ny nz] [colour] [u v].
+  const std::size_t used = header.normals ? 6 : 3;
+  const std::size_t required = used + (header.texcoords ? 2 : 0);
+  for (long long v = 0; v < nv; ++v) {
+    if (!lines.next_nonblank(line))
+      throw Problem("file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
+                    " vertices the header promises");
+    const std::size_t n = lines.line_number();
+    toks = tokens(line);
+    if (toks.size() < required)
+      throw Problem(at(n) + "vertex " + std::to_string(v) + " has " + std::to_string(toks.size()) +
+                    " values, expected at least " + std::to_string(required));
+    if (header.colors && !colour_size(toks.size() - required))
+      throw Problem(at(n) + "vertex " + std::to_string(v) + " has a colour of " +
+                    std::to_string(toks.size() - required) + " values (1, 3 or 4 expected)");
+    for (auto t : toks) require_float_token(t, n);
+    append_line(cleaned, toks, used);
+  }
+
+  // A face line: k i1 .. ik [colour].
+  for (long long f = 0; f < nf; ++f) {
+    if (!lines.next_nonblank(line))
+      throw Problem("file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
+                    " faces the header promises");
+    const std::size_t n = lines.line_number();
+    toks = tokens(line);
+    const long long corners = require_integer_token(toks[0], n, "corner count");
+    const long long extra = static_cast<long long>(toks.size()) - 1 - corners;
+    if (corners < 1 || extra < 0 || !colour_size(static_cast<std::size_t>(extra)))
+      throw Problem(at(n) + "face " + std::to_string(f) + " announces " + excerpt(toks[0]) +
+                    " corners but the line holds " + std::to_string(toks.size() - 1) + " values");
+    for (long long c = 1; c <= corners; ++c) {
+      const long long index = require_integer_token(toks[c], n, "vertex index");
+      if (index < 0 || index >= nv)
+        throw Problem(at(n) + "face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
+                      ", out of range (the file has " + std::to_string(nv) + " vertices)");
+    }
+    for (std::size_t c = corners + 1; c < toks.size(); ++c) require_float_token(toks[c], n);
+    append_line(cleaned, toks, static_cast<std::size_t>(corners + 1));
+  }
+
+  ExpectedCounts expected{static_cast<std::size_t>(nv), static_cast<std::size_t>(nf), std::nullopt};
+  // Whatever follows the faces is ignored, as OpenMesh does.
+  if (bytes.substr(0, lines.offset()) != cleaned) expected.cleaned_text = std::move(cleaned);
+  return expected;
+}
+
+}  // namespace jetridge::io_detail

@@ -1,0 +1,92 @@
+// read_surface: file checks, dispatch by extension, and the InputError wrapper.
+#include <jetridge/io.hpp>
+
+#include "io_detail.hpp"
+#include "text_scan.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace jetridge {
+
+namespace {
+
+using io_detail::Problem;
+namespace fs = std::filesystem;
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool is_mesh_format(const std::string& ext) { return ext == "off" || ext == "obj" || ext == "ply" || ext == "stl"; }
+bool is_cloud_format(const std::string& ext) { return ext == "xyz" || ext == "pts" || ext == "txt"; }
+
+std::string load_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw Problem("no such file");
+  if (fs::is_directory(st)) throw Problem("is a directory, not a file");
+  // A FIFO or device could block forever or never end.
+  if (!fs::is_regular_file(st)) throw Problem("not a regular file");
+  const std::string ext = lower_extension(path);
+  if (!is_mesh_format(ext) && !is_cloud_format(ext))
+    throw Problem((ext.empty() ? std::string("no file extension") : "unknown file extension '." + io_detail::excerpt(ext) + "'") +
+                  " (expected .off .obj .ply .stl .xyz .pts .txt)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Problem(std::string("cannot open: ") + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Problem(std::string("read error: ") + std::strerror(errno));
+  if (bytes.empty()) throw Problem("empty file");
+  return bytes;
+}
+
+io_detail::ExpectedCounts check_structure(const std::string& ext, std::string_view bytes) {
+  if (ext == "off") return io_detail::check_off(bytes);
+  if (ext == "ply") return io_detail::check_ply(bytes);
+  if (ext == "obj") return io_detail::check_obj(bytes);
+  return io_detail::check_stl(bytes);
+}
+
+SurfaceSample read_checked(const std::string& path, const ReadOptions& options) {
+  const std::string bytes = load_file(path);
+  const std::string ext = lower_extension(path);
+  if (is_cloud_format(ext)) {
+    SurfaceSample sample;
+    sample.cloud = io_detail::parse_xyz(bytes);
+    return sample;
+  }
+  io_detail::ExpectedCounts expected = check_structure(ext, bytes);
+  io_detail::PolygonSoup soup = io_detail::read_with_openmesh(path, ext, expected.cleaned_text);
+  expected.cleaned_text.reset();
+  return io_detail::build_sample(std::move(soup), expected, options);
+}
+
+}  // namespace
+
+SurfaceSample read_surface(const std::string& path, const ReadOptions& options) {
+  try {
+    return read_checked(path, options);
+  } catch (const Problem& p) {
+    throw InputError(path + ": " + p.what());
+  } catch (const std::bad_alloc&) {
+    throw InputError(path + ": out of memory while reading (element counts too large?)");
+  } catch (const std::exception& e) {
+    // Anything else thrown underneath (OpenMesh, the standard library), kept to one line.
+    throw InputError(path + ": cannot read: " + io_detail::excerpt(e.what(), 200));
+  }
+}
+
+TriMesh read_mesh(const std::string& path, const ReadOptions& options) {
+  SurfaceSample sample = read_surface(path, options);
+  if (!sample.is_mesh) throw InputError(path + ": holds a point cloud (no faces), a mesh is needed");
+  return std::move(sample.mesh);
+}
+
+}  // namespace jetridge

@@ -31,7 +31,7 @@ struct ConvergenceSpec {
   // (see convergence.cpp) of as many independently perturbed grids as needed,
   // so that every (h, degree) averages over the same number of fits. 0: the
   // central vertices of a single grid (few, or one, for coarse h).
-  int samples = 400;
+  int samples = 1000;
   double perturbation = 0.9;
   std::uint64_t seed = 1;
   int threads = 0;  // 0: all cores

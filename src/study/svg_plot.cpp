@@ -49,7 +49,7 @@ struct Scale {
 
 struct Tick {
   double value;
-  std::string label;  // "" for a minor tick; "10^k" renders with a superscript
+  std::string label;  // "" for a minor tick
 };
 
 std::vector<Tick> auto_ticks(const Scale& s) {
@@ -112,9 +112,10 @@ void text(std::ostringstream& o, double x, double y, const std::string& s, const
           const char* extra = "") {
   o << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" text-anchor=\"" << anchor << "\" font-size=\"" << size
     << "\"" << extra << ">";
-  const auto caret = s.find("10^");
-  if (caret == 0)  // a power of ten: superscript exponent
-    o << "10<tspan dy=\"-5\" font-size=\"" << size - 3 << "\">" << escape(s.substr(3)) << "</tspan>";
+  const auto caret = s.find('^');
+  if (caret != std::string::npos && caret > 0 && s.find(' ') == std::string::npos)  // a power: superscript exponent
+    o << escape(s.substr(0, caret)) << "<tspan dy=\"-5\" font-size=\"" << size - 3 << "\">"
+      << escape(s.substr(caret + 1)) << "</tspan>";
   else
     o << escape(s);
   o << "</text>\n";
@@ -204,11 +205,13 @@ std::string render(const Plot& plot) {
     const char* color = kPalette[(s.color >= 0 ? s.color : static_cast<int>(k)) % kPaletteSize];
     const std::string dash = s.dashed ? " stroke-dasharray=\"6,4\"" : "";
     std::string points;
-    auto flush = [&] {
-      if (!points.empty())
+    int in_line = 0;
+    auto flush = [&] {  // a lone point gets its marker only
+      if (in_line >= 2)
         o << "<polyline points=\"" << points << "\" fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.8\""
           << dash << "/>\n";
       points.clear();
+      in_line = 0;
     };
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (!usable(s.x[i], xs.log) || !usable(s.y[i], ys.log)) {
@@ -216,6 +219,7 @@ std::string render(const Plot& plot) {
         continue;
       }
       points += num(xs(s.x[i])) + "," + num(ys(s.y[i])) + " ";
+      ++in_line;
     }
     flush();
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
@@ -227,6 +231,9 @@ std::string render(const Plot& plot) {
   double ly = ys.p1 + 8;
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const Series& s = plot.series[k];
+    bool drawn = false;  // a series with nothing to draw stays out of the legend
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) drawn |= usable(s.x[i], xs.log) && usable(s.y[i], ys.log);
+    if (!drawn) continue;
     const char* color = kPalette[(s.color >= 0 ? s.color : static_cast<int>(k)) % kPaletteSize];
     const double lx = xs.p1 + 14;
     o << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 26) << "\" y2=\"" << num(ly)

@@ -21,6 +21,7 @@ struct Axis {
   std::string label;
   bool log = false;
   // Explicit ticks (value, label); empty: decades on a log axis, 1-2-5 steps on a linear one.
+  // A label "B^E" (no spaces) is drawn as B with E as superscript.
   std::vector<double> ticks;
   std::vector<std::string> tick_labels;
 };

@@ -36,6 +36,10 @@ int rings_needed(const NeighborhoodRule& rule) {
 // The fixed central square keeps the averaging region the same for every h
 // (errors are compared across h), and away from the boundary every fit sees a
 // whole, two-sided neighbourhood, as in the thesis's "selected points".
+// A coarse grid has few of them (at h = 2^-2: 9 for one ring, 1 for two), so
+// a run draws its spec.samples sample vertices from as many independently
+// perturbed grids as needed: with a single grid, the coarse end of each error
+// line is one random configuration and the measured orders swing by +-0.5.
 // Returns the grid indices j*(cells+1)+i; empty when the grid is too coarse.
 std::vector<index_t> central_vertices(int cells, int rings) {
   std::vector<index_t> out;

@@ -36,11 +36,21 @@ struct SurfaceSample {
 };
 
 // Reads by extension (.off .obj .ply .stl .xyz .pts .txt, case-insensitive).
+// A file with vertices and no faces (OFF, PLY, OBJ) is a point cloud, with its
+// vertex normals when every vertex has one. Polygons are fan-triangulated.
+// Precision: OpenMesh's readers store coordinates as 32-bit floats, so mesh
+// formats are exact to float precision only; .xyz keeps full double precision.
+// Refused (InputError): missing, empty or unreadable files, unknown extensions,
+// malformed headers, fewer elements than the header promises, non-numeric or
+// non-finite values, face indices out of range, faces with < 3 corners, zero
+// vertices, and (unless lenient) non-manifold edges and isolated vertices.
 SurfaceSample read_surface(const std::string& path, const ReadOptions& options = {});
 // Convenience: the file must hold a mesh.
 TriMesh read_mesh(const std::string& path, const ReadOptions& options = {});
 
-// Writers (throw std::runtime_error on I/O failure, leaving no file behind).
+// Writers (throw std::runtime_error on I/O failure, leaving no file behind;
+// std::invalid_argument on inconsistent sizes or indices). Numbers are written
+// with 17 significant digits (exact round trip), NaN as "nan".
 void write_off(const std::string& path, const MeshView& mesh);
 // CSV header: x,y,z,nx,ny,nz,k1,k2,d1x,d1y,d1z,d2x,d2y,d2z,b0,b1,b2,b3,c0,c1,c2,c3,c4,P1,P2,cond,flags
 void write_quantities_csv(const std::string& path, std::span<const double> positions,

@@ -94,9 +94,9 @@ ExpectedCounts check_stl(std::string_view bytes) {
     throw Problem("truncated binary STL: " + std::to_string(bytes.size()) +
                   " bytes, shorter than the 84-byte header");
   const std::size_t facets = le32(bytes.data() + 80);
-  throw Problem("truncated or padded binary STL: the header promises " + std::to_string(facets) +
-                " facets (" + std::to_string(stl_header + stl_facet * facets) + " bytes), the file has " +
-                std::to_string(bytes.size()) + " bytes");
+  throw Problem("not an ASCII STL, and truncated or padded as a binary one: its header promises " +
+                std::to_string(facets) + " facets (" + std::to_string(stl_header + stl_facet * facets) +
+                " bytes), the file has " + std::to_string(bytes.size()) + " bytes");
 }
 
 }  // namespace jetridge::io_detail

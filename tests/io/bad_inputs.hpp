@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ struct BadInput {
   std::string bytes;     // content when kind == file
   std::string word;      // the message must contain it ("" = any message)
 };
+
+// GoogleTest prints a parameter with this instead of its raw bytes.
+inline void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
 
 template <class T>
 std::string le_bytes(T v) {

@@ -209,8 +209,8 @@ ConvergenceRow run_one(const GridStack& g, FitScheme scheme, int degree, const C
 std::vector<ConvergenceRow> run_convergence_study(const ConvergenceSpec& spec) {
   if (spec.degree_min < 1 || spec.degree_max > max_jet_degree || spec.degree_min > spec.degree_max)
     throw std::invalid_argument("degrees must satisfy 1 <= min <= max <= 9");
-  if (spec.h_exponent_min < 1 || spec.h_exponent_max > 12 || spec.h_exponent_min > spec.h_exponent_max)
-    throw std::invalid_argument("h exponents must satisfy 1 <= min <= max <= 12");
+  if (spec.h_exponent_min < 1 || spec.h_exponent_max > 10 || spec.h_exponent_min > spec.h_exponent_max)
+    throw std::invalid_argument("h exponents must satisfy 1 <= min <= max <= 10 (h >= 2^-10)");
 
   // The h values of each surface: the sweep, plus its fixed-h run.
   std::vector<std::pair<std::string, int>> grids;

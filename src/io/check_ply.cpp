@@ -124,6 +124,10 @@ bool has_scalar(const Element& e, std::string_view name) {
 }
 
 void check_semantics(const Header& h) {
+  // OpenMesh would spin through the count of an element that holds nothing.
+  for (const auto& e : h.elements)
+    if (e.properties.empty() && e.count > 0)
+      throw Problem("malformed PLY header: element '" + excerpt(e.name) + "' has no properties");
   const Element* vertex = find_element(h, "vertex");
   if (!vertex) throw Problem("PLY file has no 'vertex' element");
   if (!has_scalar(*vertex, "x") || !has_scalar(*vertex, "y") || !has_scalar(*vertex, "z"))

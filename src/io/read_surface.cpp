@@ -68,24 +68,32 @@ SurfaceSample read_checked(const std::string& path, const ReadOptions& options) 
   return io_detail::build_sample(std::move(soup), expected, options);
 }
 
+// The path as it goes into a one-line message: control characters become '?'.
+std::string one_line(const std::string& path) {
+  std::string out = path;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return out;
+}
+
 }  // namespace
 
 SurfaceSample read_surface(const std::string& path, const ReadOptions& options) {
   try {
     return read_checked(path, options);
   } catch (const Problem& p) {
-    throw InputError(path + ": " + p.what());
+    throw InputError(one_line(path) + ": " + p.what());
   } catch (const std::bad_alloc&) {
-    throw InputError(path + ": out of memory while reading (element counts too large?)");
+    throw InputError(one_line(path) + ": out of memory while reading (element counts too large?)");
   } catch (const std::exception& e) {
     // Anything else thrown underneath (OpenMesh, the standard library), kept to one line.
-    throw InputError(path + ": cannot read: " + io_detail::excerpt(e.what(), 200));
+    throw InputError(one_line(path) + ": cannot read: " + io_detail::excerpt(e.what(), 200));
   }
 }
 
 TriMesh read_mesh(const std::string& path, const ReadOptions& options) {
   SurfaceSample sample = read_surface(path, options);
-  if (!sample.is_mesh) throw InputError(path + ": holds a point cloud (no faces), a mesh is needed");
+  if (!sample.is_mesh) throw InputError(one_line(path) + ": holds a point cloud (no faces), a mesh is needed");
   return std::move(sample.mesh);
 }
 

@@ -93,6 +93,8 @@ inline std::vector<BadInput> bad_inputs() {
       {"PlyNoEndHeader", "noend.ply", BadInput::file,
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n", "header"},
       {"PlyCommentBeforeFormat", "cfmt.ply", BadInput::file, "ply\ncomment c\nformat ascii 1.0\nend_header\n", "header"},
+      {"PlyEmptyHugeElement", "huge.ply", BadInput::file,
+       "ply\nformat ascii 1.0\nelement junk 1000000000000000000\n" + ply_ascii_header(3, -1).substr(20) + tri, "header"},
       {"PlyNotPly", "notply.ply", BadInput::file, "plx\nformat ascii 1.0\n", "header"},
       {"PlyUnknownType", "type.ply", BadInput::file,
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n" + tri, "header"},

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include <sys/stat.h>
+
 #include "io/bad_inputs.hpp"
 #include "io/temp_dir.hpp"
 
@@ -91,6 +93,28 @@ TEST(io_bad_input, MessageGivesTheLine) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("line 5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(io_bad_input, FifoIsRefusedWithoutBlocking) {
+  testing::TempDir dir;
+  ASSERT_EQ(::mkfifo(dir.path("pipe.off").c_str(), 0600), 0);
+  try {
+    read_surface(dir.path("pipe.off"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(io_bad_input, ControlCharactersInPathStayOnOneLine) {
+  testing::TempDir dir;
+  try {
+    read_surface(dir.path("two\nlines.off"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("two?lines.off: no such file"), std::string::npos) << e.what();
   }
 }
 

@@ -16,9 +16,10 @@ void fitting_frame(std::span<const double> points, FitFrame kind, double frame[9
     const Eigen::Vector3d d = Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]) - mean;
     cov.selfadjointView<Eigen::Lower>().rankUpdate(d);
   }
-  // The closed-form 3x3 solver loses accuracy on nearly equal eigenvalues; the
-  // iterative one does not, and this is not the hot part of a fit.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov.selfadjointView<Eigen::Lower>());
+  // Closed form: only the direction of least variance matters and the fit is
+  // exact in any frame whose z axis is not tangent, so its accuracy is ample.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov.selfadjointView<Eigen::Lower>().toDenseMatrix());
   Eigen::Vector3d e3 = eig.eigenvectors().col(0);  // smallest variance: the rough normal
   Eigen::Vector3d e1 = eig.eigenvectors().col(2);
   if (kind == FitFrame::axis) {

@@ -3,8 +3,8 @@
 // degree-lowering fallback on degenerate configurations.
 #include <jetridge/jet_fitting.hpp>
 
-#include "conditioning.hpp"
 #include "fitting_frame.hpp"
+#include "least_squares.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,15 +15,10 @@ namespace jetridge {
 
 struct JetFitter::Impl {
   JetOptions options;
-  std::vector<double> M;    // N x m, column-major, overwritten by the QR factors
-  std::vector<double> rhs;  // N, overwritten by Q^T z
-  std::vector<double> xy;   // 2N local abscissae
+  std::vector<double> M;  // [M' | z], n x padded_width(m) row-major, overwritten by [R | Q^T z]
   explicit Impl(const JetOptions& o) : options(o) {}
-
-  void reserve(std::size_t n, int m) {
-    if (M.size() < n * m) M.resize(n * m);
-    if (rhs.size() < n) rhs.resize(n);
-    if (xy.size() < 2 * n) xy.resize(2 * n);
+  void reserve(std::size_t n, int ld) {
+    if (M.size() < n * ld) M.resize(n * ld);  // grows only: no allocation once warm
   }
 };
 
@@ -33,44 +28,6 @@ JetFitter::JetFitter(JetFitter&&) noexcept = default;
 JetFitter& JetFitter::operator=(JetFitter&&) noexcept = default;
 const JetOptions& JetFitter::options() const { return impl_->options; }
 
-namespace {
-
-// In-place Householder QR of the n x m column-major matrix A, applied to b too;
-// then back substitution R y = (Q^T b)[0..m). Returns false on an exactly zero pivot.
-bool householder_solve(double* A, std::size_t n, int m, double* b, double* y) {
-  for (int j = 0; j < m; ++j) {
-    double* col = A + j * n;
-    double norm2 = 0;
-    for (std::size_t i = j; i < n; ++i) norm2 += col[i] * col[i];
-    if (norm2 == 0) return false;
-    const double norm = std::sqrt(norm2);
-    const double alpha = col[j] > 0 ? -norm : norm;
-    const double v0 = col[j] - alpha;
-    // v = (v0, col[j+1..n)); beta = 2 / v.v, with v.v = norm2 - col[j]^2 + v0^2.
-    const double beta = 2.0 / (norm2 - col[j] * col[j] + v0 * v0);
-    col[j] = v0;
-    for (int k = j + 1; k < m; ++k) {
-      double* ck = A + k * n;
-      double s = 0;
-      for (std::size_t i = j; i < n; ++i) s += col[i] * ck[i];
-      s *= beta;
-      for (std::size_t i = j; i < n; ++i) ck[i] -= s * col[i];
-    }
-    double s = 0;
-    for (std::size_t i = j; i < n; ++i) s += col[i] * b[i];
-    s *= beta;
-    for (std::size_t i = j; i < n; ++i) b[i] -= s * col[i];
-    col[j] = alpha;  // R(j, j); the rest of v is not needed again
-  }
-  for (int j = m - 1; j >= 0; --j) {
-    double s = b[j];
-    for (int k = j + 1; k < m; ++k) s -= A[k * n + j] * y[k];
-    y[j] = s / A[j * n + j];
-  }
-  return true;
-}
-
-}  // namespace
 
 bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
   Impl& w = *impl_;
@@ -84,43 +41,46 @@ bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
   if (degree < 1 || degree > max_jet_degree || n < static_cast<std::size_t>(m)) return false;
 
   detail::fitting_frame(points, w.options.frame, jet.frame);
-  w.reserve(n, m);
+  const int ld = detail::padded_width(m);
+  w.reserve(n, ld);
+  double* M = w.M.data();
 
-  // Local coordinates and the pre-conditioning scale h = mean ||(x_i, y_i)||.
+  // Local coordinates (x, y, z) in rows 0, 1 and m of the system, and the
+  // pre-conditioning scale h = mean ||(x_i, y_i)||.
   const double* E = jet.frame;
   const double* p = points.data();
   double h = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double d[3] = {p[3 * i] - p[0], p[3 * i + 1] - p[1], p[3 * i + 2] - p[2]};
-    const double x = E[0] * d[0] + E[1] * d[1] + E[2] * d[2];
-    const double y = E[3] * d[0] + E[4] * d[1] + E[5] * d[2];
-    w.xy[2 * i] = x;
-    w.xy[2 * i + 1] = y;
-    w.rhs[i] = E[6] * d[0] + E[7] * d[1] + E[8] * d[2];
-    h += std::sqrt(x * x + y * y);
+    double* row = M + i * ld;
+    row[1] = E[0] * d[0] + E[1] * d[1] + E[2] * d[2];
+    row[2] = E[3] * d[0] + E[4] * d[1] + E[5] * d[2];
+    row[m] = E[6] * d[0] + E[7] * d[1] + E[8] * d[2];
+    h += std::sqrt(row[1] * row[1] + row[2] * row[2]);
   }
   h /= static_cast<double>(n);
   jet.h = h;
   if (!(h > 0) || !std::isfinite(h)) return false;
 
-  // M'(i, (a,b)) = (x_i/h)^a (y_i/h)^b, monomials by degree then decreasing power of x.
-  double* M = w.M.data();
+  // M'(i, (a,b)) = (x_i/h)^a (y_i/h)^b, monomials by degree then decreasing power of x (eq. 4.8).
+  const double inv_h = 1.0 / h;
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = w.xy[2 * i] / h, y = w.xy[2 * i + 1] / h;
-    M[i] = 1.0;
+    double* row = M + i * ld;
+    const double x = row[1] * inv_h, y = row[2] * inv_h;
+    row[0] = 1.0;
+    for (int k = m + 1; k < ld; ++k) row[k] = 0;  // padding stays zero through the QR
     int col = 1;
     for (int d = 1; d <= degree; ++d) {
-      // Row of degree d from the row of degree d-1: multiply by x, and the last by y.
+      // Degree d from degree d-1: each monomial times x, and the last also times y.
       const int prev = col - d;
-      for (int j = 0; j < d; ++j) M[(col + j) * n + i] = M[(prev + j) * n + i] * x;
-      M[(col + d) * n + i] = M[(prev + d - 1) * n + i] * y;
+      for (int j = 0; j < d; ++j) row[col + j] = row[prev + j] * x;
+      row[col + d] = row[prev + d - 1] * y;
       col += d + 1;
     }
   }
   double y[jet_size(max_jet_degree)];
-  if (!householder_solve(M, n, m, w.rhs.data(), y)) return false;
-
-  detail::singular_range(M, n, m, jet.condition, jet.sigma_min);
+  if (!detail::householder_least_squares(M, n, m, ld, y)) return false;
+  detail::singular_range(M, m, ld, jet.condition, jet.sigma_min);
   // A = D Y, D = diag(h^(a+b)).
   double scale = 1.0;
   int col = 0;

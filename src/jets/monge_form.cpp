@@ -1,12 +1,18 @@
 // The Monge form read off a fitted jet (thesis §3.2, §4.6.3).
 //
-// The jet z = J(x, y) lives in the fitting frame. With N its unit normal at
-// the origin point O = (0, 0, A00) and (T1, T2, N) a direct orthonormal frame,
-// the surface near O is Z = g(X, Y), the solution of
-//   F(X, Y, Z) = J(x, y) - z = 0,  (x, y, z) = O + X T1 + Y T2 + Z N.
-// g is found degree by degree with the fixed-slope iteration g <- g - F / F_Z(0),
-// each step exact to one more order; then g is rotated onto the principal
-// directions and the Monge coefficients read off (eq. 3.1–3.2).
+// The jet z = J(x, y) = A00 + A10 x + A01 y + J2 + J3 + J4 + ... lives in the
+// fitting frame. With N its unit normal at O = (0, 0, A00), and (D1, D2, N) a
+// direct orthonormal frame, the surface near O is Z = g(X, Y) = g2 + g3 + g4,
+// the root of F = J(x, y) - z with (x, y, z) = O + X D1 + Y D2 + Z N.
+// Writing l = (x, y) restricted to Z = 0 (linear in X, Y) and Taylor-expanding
+// in Z — Z is of order 2, so Z^2 only meets constants and Z^3 nothing below
+// order 6 — the orders of F = 0 separate:
+//   order 2:  s g2 + J2(l) = 0
+//   order 3:  s g3 + J3(l) + g2 G1 = 0
+//   order 4:  s g4 + J4(l) + g3 G1 + g2 G2 + 1/2 c g2^2 = 0
+// with s = F_Z(0) = A10 Nx + A01 Ny - Nz, G1 = (N . grad J2)(l), G2 = (N . grad J3)(l),
+// c = N^T Hess(J2) N. The principal directions come from g2 in any tangent
+// frame, so the frame (D1, D2) is fixed first and the orders computed in it.
 #include <jetridge/jet_fitting.hpp>
 
 #include "truncated_poly.hpp"
@@ -17,9 +23,8 @@
 
 namespace jetridge {
 
-using detail::mono;
-using detail::mul;
-using detail::Poly4;
+using detail::Form;
+using detail::LinearPowers;
 
 void set_nan(MongeForm& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -33,80 +38,33 @@ void set_nan(MongeForm& m) {
 
 namespace {
 
-// g(X, Y) with Z = g solving F = 0, truncated at degree deg (2..4).
-void solve_height(const double* A, int jet_degree, const double T1[3], const double T2[3], const double N[3],
-                  int deg, Poly4& g) {
-  const double slope = A[1] * N[0] + A[2] * N[1] - N[2];  // F_Z at the origin
-  for (double& x : g.c) x = 0;
-  Poly4 xp, yp, xpow[5], ypow[5], term;
-  const int top = std::min(jet_degree, deg);
-  for (int iter = 0; iter < deg - 1; ++iter) {
-    for (int k = 0; k < detail::poly_size; ++k) {
-      xp.c[k] = N[0] * g.c[k];
-      yp.c[k] = N[1] * g.c[k];
-    }
-    xp.c[1] += T1[0], xp.c[2] += T2[0];
-    yp.c[1] += T1[1], yp.c[2] += T2[1];
-    xpow[1] = xp;
-    ypow[1] = yp;
-    for (int i = 2; i <= top; ++i) {
-      mul(xpow[i - 1], i - 1, xp, 1, deg, xpow[i]);
-      mul(ypow[i - 1], i - 1, yp, 1, deg, ypow[i]);
-    }
-    // F = J(x, y) - z, without the constant A00 - O_z = 0.
-    Poly4 F;
-    for (int k = 0; k < detail::poly_size; ++k) F.c[k] = A[1] * xp.c[k] + A[2] * yp.c[k] - N[2] * g.c[k];
-    F.c[1] -= T1[2], F.c[2] -= T2[2];
-    for (int d = 2; d <= top; ++d)
-      for (int j = 0; j <= d; ++j) {
-        const double a = A[mono(d - j, j)];
-        if (a == 0) continue;
-        const int i = d - j;
-        const Poly4* prod;
-        if (j == 0) prod = &xpow[i];
-        else if (i == 0) prod = &ypow[j];
-        else {
-          mul(xpow[i], i, ypow[j], j, deg, term);
-          prod = &term;
-        }
-        for (int k = mono(d, 0); k < detail::poly_size; ++k) F.c[k] += a * prod->c[k];
-      }
-    // Orders 0 and 1 of g vanish by construction of the frame.
-    for (int k = 3; k < detail::poly_size; ++k) g.c[k] -= F.c[k] / slope;
-  }
-}
-
-// h(X', Y') = g(c X' - s Y', s X' + c Y'), degrees 2..deg.
-void rotate(const Poly4& g, double c, double s, int deg, Poly4& h) {
-  Poly4 X, Y, xpow[5], ypow[5], term;
-  X.c[1] = c, X.c[2] = -s;
-  Y.c[1] = s, Y.c[2] = c;
-  xpow[0].c[0] = ypow[0].c[0] = 1;
-  for (int i = 1; i <= deg; ++i) {
-    mul(xpow[i - 1], i - 1, X, 1, deg, xpow[i]);
-    mul(ypow[i - 1], i - 1, Y, 1, deg, ypow[i]);
-  }
-  for (double& x : h.c) x = 0;
-  for (int d = 2; d <= deg; ++d)
-    for (int j = 0; j <= d; ++j) {
-      const double a = g.c[mono(d - j, j)];
-      if (a == 0) continue;
-      mul(xpow[d - j], d - j, ypow[j], j, deg, term);
-      for (int k = mono(d, 0); k < mono(d + 1, 0); ++k) h.c[k] += a * term.c[k];
-    }
-}
-
 void to_world(const double E[9], const double v[3], double out[3]) {
   // E's rows are the frame vectors in world coordinates: world = E^T v.
   for (int k = 0; k < 3; ++k) out[k] = E[k] * v[0] + E[3 + k] * v[1] + E[6 + k] * v[2];
+}
+void cross(const double a[3], const double b[3], double r[3]) {
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// The degree-2 part g2 of the height over the tangent basis (T1, T2).
+Form quadratic_height(const double* A, const double T1[3], const double T2[3], double s) {
+  Form lx, ly;
+  lx.c[0] = T1[0], lx.c[1] = T2[0];
+  ly.c[0] = T1[1], ly.c[1] = T2[1];
+  const LinearPowers pw(lx, ly, 2);
+  Form g2 = detail::compose(A + 3, 2, pw);
+  for (double& x : g2.c) x /= -s;
+  return g2;
 }
 
 }  // namespace
 
 void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_normal, MongeForm& out) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double* A = jet.coefficients;
-  const int deg = std::clamp(std::min(monge_degree, jet.degree), 1, detail::poly_max_degree);
+  const double* A = jet.coefficients;  // by degree: A[0]; A[1..2]; A[3..5]; A[6..9]; A[10..14]
+  const int deg = std::clamp(std::min(monge_degree, jet.degree), 1, 4);
 
   // Unit normal (-A10, -A01, 1)/|.| in the fitting frame, oriented by the reference.
   double N[3] = {-A[1], -A[2], 1.0};
@@ -114,9 +72,8 @@ void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_no
   for (double& x : N) x /= len;
   double nw[3];
   to_world(jet.frame, N, nw);
-  if (reference_normal && nw[0] * reference_normal[0] + nw[1] * reference_normal[1] + nw[2] * reference_normal[2] < 0) {
+  if (reference_normal && nw[0] * reference_normal[0] + nw[1] * reference_normal[1] + nw[2] * reference_normal[2] < 0)
     for (int k = 0; k < 3; ++k) N[k] = -N[k], nw[k] = -nw[k];
-  }
   for (int k = 0; k < 3; ++k) {
     out.n[k] = nw[k];
     out.origin[k] = jet.origin[k] + jet.frame[6 + k] * A[0];
@@ -127,54 +84,77 @@ void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_no
   for (int k = 0; k < 3; ++k) out.d1[k] = out.d2[k] = nan;
   if (deg < 2) return;
 
-  // A tangent frame (T1, T2, N), direct.
-  double T1[3] = {1, 0, 0};
+  const double s = A[1] * N[0] + A[2] * N[1] - N[2];  // F_Z at O, = -1/len * orientation
+
+  // Any direct tangent frame (T1, T2, N) gives g2, whose eigenvectors are the principal directions.
+  double T1[3] = {1, 0, 0}, T2[3];
   if (std::abs(N[0]) > 0.9) T1[0] = 0, T1[1] = 1;
   const double dp = T1[0] * N[0] + T1[1] * N[1];
   for (int k = 0; k < 3; ++k) T1[k] -= dp * N[k];
   const double l1 = std::sqrt(T1[0] * T1[0] + T1[1] * T1[1] + T1[2] * T1[2]);
   for (double& x : T1) x /= l1;
-  const double T2[3] = {N[1] * T1[2] - N[2] * T1[1], N[2] * T1[0] - N[0] * T1[2], N[0] * T1[1] - N[1] * T1[0]};
-
-  Poly4 g;
-  solve_height(A, jet.degree, T1, T2, N, deg, g);
-
-  // Principal frame: the quadratic part is 1/2 (a X^2 + 2 b XY + c Y^2).
-  const double a = 2 * g.c[mono(2, 0)], b = g.c[mono(1, 1)], c = 2 * g.c[mono(0, 2)];
-  const double theta = 0.5 * std::atan2(2 * b, a - c);
+  cross(N, T1, T2);
+  const Form q = quadratic_height(A, T1, T2, s);  // g2 = q0 X^2 + q1 XY + q2 Y^2
+  const double theta = 0.5 * std::atan2(q.c[1], q.c[0] - q.c[2]);
   double cs = std::cos(theta), sn = std::sin(theta);
-  double D1[3], d1w[3];
+  double D1[3], D2[3], d1w[3];
   for (int k = 0; k < 3; ++k) D1[k] = cs * T1[k] + sn * T2[k];
   to_world(jet.frame, D1, d1w);
-  // Sign convention: the largest component of d1 is positive (rotating by pi flips b0..b3).
+  // Sign convention: the largest component of d1 is positive (the other choice flips b0..b3).
   int big = 0;
   for (int k = 1; k < 3; ++k)
     if (std::abs(d1w[k]) > std::abs(d1w[big])) big = k;
-  if (d1w[big] < 0) cs = -cs, sn = -sn;
-  Poly4 h;
-  rotate(g, cs, sn, deg, h);
-  for (int k = 0; k < 3; ++k) D1[k] = cs * T1[k] + sn * T2[k];
-  const double D2[3] = {N[1] * D1[2] - N[2] * D1[1], N[2] * D1[0] - N[0] * D1[2], N[0] * D1[1] - N[1] * D1[0]};
+  if (d1w[big] < 0)
+    for (double& x : D1) x = -x;
+  cross(N, D1, D2);
   to_world(jet.frame, D1, out.d1);
   to_world(jet.frame, D2, out.d2);
 
-  out.k1 = 2 * h.c[mono(2, 0)];
-  out.k2 = 2 * h.c[mono(0, 2)];
-  if (deg >= 3) {
-    out.b[0] = 6 * h.c[mono(3, 0)];
-    out.b[1] = 2 * h.c[mono(2, 1)];
-    out.b[2] = 2 * h.c[mono(1, 2)];
-    out.b[3] = 6 * h.c[mono(0, 3)];
-  }
-  if (deg >= 4) {
-    out.c[0] = 24 * h.c[mono(4, 0)];
-    out.c[1] = 6 * h.c[mono(3, 1)];
-    out.c[2] = 4 * h.c[mono(2, 2)];
-    out.c[3] = 6 * h.c[mono(1, 3)];
-    out.c[4] = 24 * h.c[mono(0, 4)];
-    out.P1 = monge_P1(out);
-    out.P2 = monge_P2(out);
-  }
+  // The orders of g in the principal frame.
+  Form lx, ly;
+  lx.c[0] = D1[0], lx.c[1] = D2[0];
+  ly.c[0] = D1[1], ly.c[1] = D2[1];
+  const LinearPowers pw(lx, ly, deg);
+  const double inv_s = -1.0 / s;
+  Form g2 = detail::compose(A + 3, 2, pw);
+  for (double& x : g2.c) x *= inv_s;
+  out.k1 = 2 * g2.c[0];
+  out.k2 = 2 * g2.c[2];
+  if (out.k1 < out.k2) std::swap(out.k1, out.k2);  // rounding when k1 ~ k2
+  if (deg < 3) return;
+
+  // G1 = (N . grad J2)(l): grad J2 = (2A20 x + A11 y, A11 x + 2A02 y).
+  const double G1x = N[0] * 2 * A[3] + N[1] * A[4], G1y = N[0] * A[4] + N[1] * 2 * A[5];
+  Form G1;
+  G1.c[0] = G1x * lx.c[0] + G1y * ly.c[0];
+  G1.c[1] = G1x * lx.c[1] + G1y * ly.c[1];
+  Form g3 = detail::compose(A + 6, 3, pw);
+  detail::axpy(1.0, detail::mul(g2, 2, G1, 1), 3, g3);
+  for (double& x : g3.c) x *= inv_s;
+  out.b[0] = 6 * g3.c[0];
+  out.b[1] = 2 * g3.c[1];
+  out.b[2] = 2 * g3.c[2];
+  out.b[3] = 6 * g3.c[3];
+  if (deg < 4) return;
+
+  // G2 = (N . grad J3)(l) as a quadratic form in (x, y), then composed with l.
+  const double* a3 = A + 6;  // A30, A21, A12, A03
+  const double G2xy[3] = {3 * a3[0] * N[0] + a3[1] * N[1], 2 * a3[1] * N[0] + 2 * a3[2] * N[1],
+                          a3[2] * N[0] + 3 * a3[3] * N[1]};
+  const Form G2 = detail::compose(G2xy, 2, pw);
+  const double c = 2 * (A[3] * N[0] * N[0] + A[4] * N[0] * N[1] + A[5] * N[1] * N[1]);
+  Form g4 = detail::compose(A + 10, 4, pw);
+  detail::axpy(1.0, detail::mul(g3, 3, G1, 1), 4, g4);
+  detail::axpy(1.0, detail::mul(g2, 2, G2, 2), 4, g4);
+  detail::axpy(0.5 * c, detail::mul(g2, 2, g2, 2), 4, g4);
+  for (double& x : g4.c) x *= inv_s;
+  out.c[0] = 24 * g4.c[0];
+  out.c[1] = 6 * g4.c[1];
+  out.c[2] = 4 * g4.c[2];
+  out.c[3] = 6 * g4.c[3];
+  out.c[4] = 24 * g4.c[4];
+  out.P1 = monge_P1(out);
+  out.P2 = monge_P2(out);
 }
 
 }  // namespace jetridge

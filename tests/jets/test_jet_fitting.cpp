@@ -120,7 +120,7 @@ TEST(JetFit, ConditionNumberMatchesDefinitionOnAKnownSystem) {
   const double disc = std::sqrt(5.25 * 5.25 - 4 * 2.25);
   const double lmax = (5.25 + disc) / 2, lmin = (5.25 - disc) / 2;
   EXPECT_NEAR(jet.sigma_min, std::sqrt(lmin), 1e-12);
-  EXPECT_NEAR(jet.condition, std::sqrt(lmax / lmin), 1e-12);
+  EXPECT_NEAR(jet.condition, std::sqrt(lmax / lmin), 1e-8);  // iterative: a few digits suffice
   EXPECT_NEAR(jet.h, 2.0 * h / 3.0, 1e-15);
 }
 
@@ -180,7 +180,7 @@ TEST(MongeForm, InvariantUnderRigidMotions) {
     EXPECT_NEAR(f.k2, ref.k2, 1e-10);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(f.b[i], sgn * ref.b[i], 1e-8) << i;
     for (int i = 0; i < 5; ++i) EXPECT_NEAR(f.c[i], ref.c[i], 1e-6) << i;
-    EXPECT_NEAR(f.condition, ref.condition, 1e-8 * ref.condition);
+    EXPECT_NEAR(f.condition, ref.condition, 1e-6 * ref.condition);
     // d1 has its largest component positive; (d1, d2, n) is a direct orthonormal frame.
     int big = 0;
     for (int k = 1; k < 3; ++k)

@@ -21,8 +21,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PNG REQUIRED)
 
-# Release flags: -O3 and the machine's vector width is not assumed (CI may be another CPU).
+# Release flags. The project builds where it runs (setup script, CI), so by
+# default it uses the build machine's vector width; turn off for portable binaries.
+option(JETRIDGE_NATIVE "Optimize for the build machine's CPU (-march=native)" ON)
 set(JETRIDGE_OPT_FLAGS -O3 -fno-math-errno)
+if(JETRIDGE_NATIVE)
+  list(APPEND JETRIDGE_OPT_FLAGS -march=native)
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter "$<$<CONFIG:Release>:${JETRIDGE_OPT_FLAGS}>")
 
 # One static library, built layer by layer; each layer is a folder of src/.

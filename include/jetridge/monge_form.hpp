@@ -25,7 +25,6 @@ enum : std::uint32_t {
   failed = 1u << 3,            // no fit possible (fewer than 3 usable points): all NaN
   isolated = 1u << 4,          // vertex referenced by no face (lenient mode)
   unoriented = 1u << 5,        // no reference to orient the normal (orientation arbitrary)
-  umbilic_like = 1u << 6,      // k1 - k2 tiny relative to |k|: principal directions unstable
   boundary = 1u << 7,          // vertex on the mesh boundary (one-sided neighbourhood)
 };
 }

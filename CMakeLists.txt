@@ -28,7 +28,8 @@ set(JETRIDGE_OPT_FLAGS -O3 -fno-math-errno)
 if(JETRIDGE_NATIVE)
   list(APPEND JETRIDGE_OPT_FLAGS -march=native)
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter "$<$<CONFIG:Release>:${JETRIDGE_OPT_FLAGS}>")
+# GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics (via Eigen).
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized "$<$<CONFIG:Release>:${JETRIDGE_OPT_FLAGS}>")
 
 # One static library, built layer by layer; each layer is a folder of src/.
 # Layers (see docs/architecture.md): mesh -> jets -> surfaces/io -> study.

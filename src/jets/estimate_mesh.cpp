@@ -80,7 +80,7 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
         f.flags = monge_flag::isolated | monge_flag::failed;
         continue;
       }
-      std::uint32_t extra = boundary[v] ? monge_flag::boundary : 0;
+      std::uint32_t extra = boundary[v] ? std::uint32_t{monge_flag::boundary} : 0u;
       rings.collect(adjacency, mesh.positions, v, rule, nb);
       if (nb.size() < static_cast<std::size_t>(m)) {
         const std::size_t before = nb.size();

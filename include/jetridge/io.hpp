@@ -56,7 +56,8 @@ void write_off(const std::string& path, const MeshView& mesh);
 void write_quantities_csv(const std::string& path, std::span<const double> positions,
                           std::span<const MongeForm> quantities);
 // Binary little-endian PLY: vertex x y z and the same properties as the CSV
-// (float64, flags uint32), plus the faces when `triangles` is not empty.
+// (float64, flags uint32), then sigma_min (float64) and degree (uint8) of the fit,
+// plus the faces when `triangles` is not empty.
 void write_quantities_ply(const std::string& path, std::span<const double> positions,
                           std::span<const index_t> triangles, std::span<const MongeForm> quantities);
 

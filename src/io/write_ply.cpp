@@ -27,6 +27,8 @@ std::string ply_header(std::size_t vertices, std::size_t faces) {
   const auto columns = quantity_columns();
   for (std::size_t i = 0; i + 1 < columns.size(); ++i) h += std::string("property double ") + columns[i] + "\n";
   h += std::string("property uint ") + columns.back() + "\n";
+  // Beyond the CSV's columns: the least singular value of M' and the degree of the fit used.
+  h += "property double sigma_min\nproperty uchar degree\n";
   if (faces > 0) h += "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\n";
   h += "end_header\n";
   return h;
@@ -48,6 +50,8 @@ void write_quantities_ply(const std::string& path, std::span<const double> posit
   for (std::size_t v = 0; v < quantities.size(); ++v) {
     for (double x : io_detail::quantity_row(&positions[3 * v], quantities[v])) append_le(b, x);
     append_le(b, static_cast<std::uint32_t>(quantities[v].flags));
+    append_le(b, quantities[v].sigma_min);
+    append_le(b, static_cast<std::uint8_t>(quantities[v].degree));
     if (b.size() >= chunk) {
       file.write(b);
       b.clear();

@@ -37,6 +37,7 @@ MongeForm sample_form(double seed) {
   m.P1 = std::numeric_limits<double>::infinity();
   m.P2 = 2.5;
   m.condition = 1e17 / 3;
+  m.sigma_min = seed * 0.125;
   m.degree = 4;
   m.flags = 16u | 4u;
   return m;
@@ -130,10 +131,10 @@ TEST(io_write, PlyHasTheDocumentedLayoutAndExactValues) {
   EXPECT_NE(ply.header.find("element vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
                             "property double nx\n"),
             std::string::npos);
-  EXPECT_NE(ply.header.find("property double cond\nproperty uint flags\nelement face 2\n"
+  EXPECT_NE(ply.header.find("property double cond\nproperty uint flags\nproperty double sigma_min\nproperty uchar degree\nelement face 2\n"
                             "property list uchar int vertex_indices\nend_header\n"),
             std::string::npos);
-  constexpr std::size_t stride = 26 * 8 + 4;
+  constexpr std::size_t stride = 26 * 8 + 4 + 8 + 1;  // doubles, flags, sigma_min, degree
   ASSERT_EQ(ply.body.size(), 4 * stride + 2 * 13);
   for (std::size_t v = 0; v < 4; ++v) {
     const auto expected = expected_row(&positions[3 * v], q[v]);
@@ -145,6 +146,10 @@ TEST(io_write, PlyHasTheDocumentedLayoutAndExactValues) {
     std::uint32_t flags;
     std::memcpy(&flags, ply.body.data() + v * stride + 26 * 8, 4);
     EXPECT_EQ(flags, q[v].flags);
+    double sigma;
+    std::memcpy(&sigma, ply.body.data() + v * stride + 26 * 8 + 4, 8);
+    expect_same(q[v].sigma_min, sigma, "sigma_min");
+    EXPECT_EQ(static_cast<int>(static_cast<unsigned char>(ply.body[v * stride + 26 * 8 + 12])), q[v].degree);
   }
   const char* face = ply.body.data() + 4 * stride + 13;
   std::int32_t idx[3];
@@ -251,7 +256,7 @@ TEST(io_write, LargeOutputIsComplete) {
   ASSERT_EQ(lines.size(), n + 1);
   EXPECT_EQ(std::strtod(split(lines.back(), ',')[2].c_str(), nullptr), positions.back());
   write_quantities_ply(dir.path("q.ply"), positions, {}, q);
-  EXPECT_EQ(split_ply(testing::read_file(dir.path("q.ply"))).body.size(), n * (26 * 8 + 4));
+  EXPECT_EQ(split_ply(testing::read_file(dir.path("q.ply"))).body.size(), n * (26 * 8 + 4 + 8 + 1));
 }
 
 }  // namespace

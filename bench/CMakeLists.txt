@@ -1,0 +1,51 @@
+# jet_bench: jetridge against CGAL's Monge_via_jet_fitting, side by side.
+# CGAL (Debian's libcgal-dev, header-only) is used here only, never by the library.
+# Not part of the test suite: no add_test; build and run it by hand:
+#   cmake --build build --target jet_bench && build/bench/jet_bench
+find_package(CGAL QUIET)
+if(NOT CGAL_FOUND)
+  message(STATUS "jet_bench: CGAL not found, the benchmark is skipped")
+  return()
+endif()
+
+# CGAL's sample meshes, from the Debian tarball, extracted into the build dir
+# when the benchmark is built (never copied into the repository).
+set(JET_BENCH_TARBALL "" CACHE FILEPATH "CGAL's data.tar.gz (Debian: libcgal-dev or libcgal-demo)")
+if(NOT JET_BENCH_TARBALL)
+  foreach(candidate /usr/share/doc/libcgal-dev/data.tar.gz /usr/share/doc/libcgal-demo/data.tar.gz)
+    if(EXISTS ${candidate})
+      set(JET_BENCH_TARBALL ${candidate})
+      break()
+    endif()
+  endforeach()
+endif()
+set(JET_BENCH_MESHES ChineseDragon-10kv armadillo bunny00 refined_elephant)
+set(JET_BENCH_DATA ${CMAKE_CURRENT_BINARY_DIR}/data/meshes)
+set(mesh_files "")
+set(mesh_members "")
+foreach(name ${JET_BENCH_MESHES})
+  list(APPEND mesh_files ${JET_BENCH_DATA}/${name}.off)
+  list(APPEND mesh_members data/meshes/${name}.off)
+endforeach()
+if(JET_BENCH_TARBALL AND EXISTS ${JET_BENCH_TARBALL})
+  add_custom_command(OUTPUT ${mesh_files}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}
+    COMMAND tar -xzf ${JET_BENCH_TARBALL} -C ${CMAKE_CURRENT_BINARY_DIR} ${mesh_members}
+    COMMAND ${CMAKE_COMMAND} -E touch ${mesh_files}
+    DEPENDS ${JET_BENCH_TARBALL}
+    COMMENT "jet_bench: extracting CGAL sample meshes from ${JET_BENCH_TARBALL}"
+    VERBATIM)
+  add_custom_target(jet_bench_data DEPENDS ${mesh_files})
+else()
+  message(STATUS "jet_bench: CGAL's data.tar.gz not found (libcgal-demo); only the Bezier mesh will be measured")
+  add_custom_target(jet_bench_data)
+endif()
+
+add_executable(jet_bench jet_bench.cpp)
+# Eigen's AVX-512 reductions trip a false -Wmaybe-uninitialized in GCC 12.
+target_compile_options(jet_bench PRIVATE -Wno-maybe-uninitialized)
+add_dependencies(jet_bench jet_bench_data)
+target_link_libraries(jet_bench PRIVATE jetridge CGAL::CGAL nlohmann_json::nlohmann_json)
+list(JOIN JET_BENCH_MESHES "," mesh_list)
+target_compile_definitions(jet_bench PRIVATE CGAL_EIGEN3_ENABLED
+  JET_BENCH_DATA_DIR="${JET_BENCH_DATA}" JET_BENCH_MESHES="${mesh_list}")

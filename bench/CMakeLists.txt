@@ -47,5 +47,8 @@ target_compile_options(jet_bench PRIVATE -Wno-maybe-uninitialized)
 add_dependencies(jet_bench jet_bench_data)
 target_link_libraries(jet_bench PRIVATE jetridge CGAL::CGAL nlohmann_json::nlohmann_json)
 list(JOIN JET_BENCH_MESHES "," mesh_list)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+list(JOIN JETRIDGE_OPT_FLAGS " " opt_flags)
 target_compile_definitions(jet_bench PRIVATE CGAL_EIGEN3_ENABLED
-  JET_BENCH_DATA_DIR="${JET_BENCH_DATA}" JET_BENCH_MESHES="${mesh_list}")
+  JET_BENCH_DATA_DIR="${JET_BENCH_DATA}" JET_BENCH_MESHES="${mesh_list}"
+  JET_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${opt_flags}")

@@ -475,10 +475,24 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::printf("jet_bench: CGAL %s, Eigen %d.%d.%d, %d OpenMP threads available, %d repetitions\n",
-              CGAL_VERSION_STR, EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION,
-              omp_get_max_threads(), reps);
+  std::string cpu = "unknown";
+  {
+    std::ifstream in("/proc/cpuinfo");
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("model name", 0) == 0) {
+        cpu = line.substr(line.find(':') + 2);
+        break;
+      }
+  }
+  std::printf("jet_bench: CGAL %s, Eigen %d.%d.%d, GCC %s, %d OpenMP threads available, %d repetitions\n"
+              "CPU: %s; flags: %s (+ CGAL's -frounding-math on this file)\n",
+              CGAL_VERSION_STR, EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, __VERSION__,
+              omp_get_max_threads(), reps, cpu.c_str(), JET_BENCH_FLAGS);
   J["cgal_version"] = CGAL_VERSION_STR;
+  J["compiler"] = std::string("GCC ") + __VERSION__;
+  J["flags"] = JET_BENCH_FLAGS;
+  J["cpu"] = cpu;
+  J["threads_available"] = omp_get_max_threads();
   J["repetitions"] = reps;
 
   if (do_speed) {
@@ -504,7 +518,8 @@ int main(int argc, char** argv) {
       for (const NeighborhoodRule& rule : rules) rows.push_back(speed(name, mesh, rule, reps));
     }
 
-    std::printf("\nSpeed, degree 4 (Monge degree 4), medians of %d interleaved repetitions; us/vertex (vertices/s)\n", reps);
+    std::printf("\nSpeed, degree 4 (Monge degree 4), medians of %d interleaved repetitions; us/vertex (vertices/s);\n"
+                "load = 1-minute load average before a repetition (median); best = min(c1) / min(c2)\n", reps);
     std::printf("  (a) CGAL Monge_via_jet_fitting on stored neighbourhoods, 1 thread\n"
                 "  (b) jetridge JetFitter::fit on the same neighbourhoods, 1 thread\n"
                 "  (c1),(c2) jetridge estimate_mesh from the TriMesh (adjacency, normals, rings, fit, Monge), 1 and 2 threads\n"
@@ -518,18 +533,20 @@ int main(int argc, char** argv) {
     auto table = [&](bool cpu) {
       std::printf("%s\n", cpu ? "Process CPU time (robust to other jobs on a one-thread run; for c2 the sum over both threads)"
                                : "Wall-clock time");
-      std::printf("%-20s %-11s %6s %5s %5s | %16s %16s %6s | %16s %16s %16s | %6s %6s\n", "mesh", "rule", "V", "N",
+      std::printf("%-20s %-11s %6s %5s %5s | %16s %16s %6s | %16s %16s %16s | %6s %6s %5s\n", "mesh", "rule", "V", "N",
                   "load", "(a) CGAL fit", "(b) jet fit", "a/b", "(d) CGAL pipe", "(c1) est 1 thr", "(c2) est 2 thr",
-                  "d/c1", cpu ? "c2/c1" : "c1/c2");
+                  "d/c1", cpu ? "c2/c1" : "c1/c2", cpu ? "" : "best");
       for (const SpeedRow& r : rows) {
         const double V = static_cast<double>(r.vertices), F = static_cast<double>(r.fitted);
         const double a = median(cpu ? r.c_cgal : r.t_cgal), b = median(cpu ? r.c_jet : r.t_jet),
                      c1 = median(cpu ? r.c_est1 : r.t_est1), c2 = median(cpu ? r.c_est2 : r.t_est2),
                      d = median(cpu ? r.c_cgal_pipe : r.t_cgal_pipe);
-        std::printf("%-20s %-11s %6zu %5.1f %5.2f | %16s %16s %6.1f | %16s %16s %16s | %6.1f %6.2f\n",
+        const double best = *std::min_element(r.t_est1.begin(), r.t_est1.end()) /
+                            *std::min_element(r.t_est2.begin(), r.t_est2.end());
+        std::printf("%-20s %-11s %6zu %5.1f %5.2f | %16s %16s %6.1f | %16s %16s %16s | %6.1f %6.2f %5s\n",
                     r.mesh.c_str(), r.rule.c_str(), r.vertices, r.mean_points, median(r.load), cell(a, F).c_str(),
                     cell(b, F).c_str(), a / b, cell(d, V).c_str(), cell(c1, V).c_str(), cell(c2, V).c_str(), d / c1,
-                    cpu ? c2 / c1 : c1 / c2);
+                    cpu ? c2 / c1 : c1 / c2, cpu ? "" : std::to_string(best).substr(0, 4).c_str());
       }
       std::printf("\n");
     };
@@ -567,7 +584,9 @@ int main(int argc, char** argv) {
                    {"estimate_mesh_2", 1e6 * c2 / V},
                    {"cgal_pipeline", 1e6 * d / V}}},
                  {"ratios_wall",
-                  {{"cgal_fit/jet_fit", a / b}, {"cgal_pipeline/estimate_1", d / c1}, {"estimate_1/estimate_2", c1 / c2}}},
+                  {{"cgal_fit/jet_fit", a / b}, {"cgal_pipeline/estimate_1", d / c1}, {"estimate_1/estimate_2", c1 / c2},
+                   {"estimate_1/estimate_2_best_of",
+                    *std::min_element(r.t_est1.begin(), r.t_est1.end()) / *std::min_element(r.t_est2.begin(), r.t_est2.end())}}},
                  {"ratios_cpu",
                   {{"cgal_fit/jet_fit", median(r.c_cgal) / median(r.c_jet)},
                    {"cgal_pipeline/estimate_1", median(r.c_cgal_pipe) / median(r.c_est1)},

@@ -309,6 +309,7 @@ struct AccuracyRow {
   // many vertices have jetridge worse by more than 1e-9 (1 + |k|).
   double worse_k1 = -INFINITY, worse_k2 = -INFINITY;
   std::size_t worse_count = 0;
+  std::string worst_text;  // the vertex where jetridge is most behind CGAL
 };
 
 // Relative errors |k^ - k| / |k| only where |k| > this (the Bezier's median |k|
@@ -327,7 +328,7 @@ void add_errors(const Est& e, const ExactQuantities& q, EstimatorErrors& s) {
   s.normal.add(std::sqrt(dot3(c, c)) / std::sqrt(dot3(e.n, e.n)));
 }
 
-AccuracyRow accuracy(const std::string& grid, const TriMesh& mesh, int degree) {
+AccuracyRow accuracy(const std::string& grid, const TriMesh& mesh, int degree, double margin = 0.05) {
   const HeightField f{HeightField::Kind::bezier44};
   const int m = jet_size(degree);
   const NeighborhoodRule rule{NeighborhoodRule::Kind::at_least, m, 0};
@@ -347,7 +348,7 @@ AccuracyRow accuracy(const std::string& grid, const TriMesh& mesh, int degree) {
   double pts = 0;
   for (index_t v : nb.vertices) {
     const double u = mesh.positions[3 * v], w = mesh.positions[3 * v + 1];
-    if (u < 0.05 || u > 0.95 || w < 0.05 || w > 0.95) continue;
+    if (u < margin || u > 1 - margin || w < margin || w > 1 - margin) continue;
     const ExactQuantities q = exact_quantities(f, u, w);
     CgalFit::Monge_form cf =
         fitter(nb.pts.data() + nb.offsets[v], nb.pts.data() + nb.offsets[v + 1], degree, std::min(degree, 4));
@@ -359,6 +360,15 @@ AccuracyRow accuracy(const std::string& grid, const TriMesh& mesh, int degree) {
     add_errors(ej, q, row.jet);
     const double w1 = std::abs(ej.k1 - q.k1) - std::abs(ec.k1 - q.k1);
     const double w2 = std::abs(ej.k2 - q.k2) - std::abs(ec.k2 - q.k2);
+    if (std::max(w1, w2) > std::max(row.worse_k1, row.worse_k2) || std::isnan(w1 + w2)) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "vertex %d (u %.4f, v %.4f): exact k1 %.6g k2 %.6g; CGAL err %.3g %.3g cond %.3g; jetridge err "
+                    "%.3g %.3g cond %.3g degree %d",
+                    v, u, w, q.k1, q.k2, std::abs(ec.k1 - q.k1), std::abs(ec.k2 - q.k2), fitter.condition_number(),
+                    std::abs(ej.k1 - q.k1), std::abs(ej.k2 - q.k2), jet[v].condition, jet[v].degree);
+      row.worst_text = buf;
+    }
     row.worse_k1 = std::max(row.worse_k1, std::isnan(w1) ? INFINITY : w1);
     row.worse_k2 = std::max(row.worse_k2, std::isnan(w2) ? INFINITY : w2);
     if (!(w1 <= 1e-9 * (1 + std::abs(q.k1))) || !(w2 <= 1e-9 * (1 + std::abs(q.k2)))) ++row.worse_count;
@@ -631,7 +641,10 @@ int main(int argc, char** argv) {
       rows.push_back(accuracy("regular", grid, degree));
       rows.push_back(accuracy("perturbed 0.5", perturbed, degree));
     }
-    std::printf("\nAccuracy on the 245x245 Bezier (4,4) grid, vertices with u, v in [0.05, 0.95];\n"
+    // Every vertex with u, v in [0, 1], the boundary rows included (one-sided, nearly poised fits).
+    rows.push_back(accuracy("regular all", grid, 4, 0.0));
+    rows.push_back(accuracy("perturbed all", perturbed, 4, 0.0));
+    std::printf("\nAccuracy on the 245x245 Bezier (4,4) grid, vertices with u, v in [0.05, 0.95] (\"all\": in [0, 1]);\n"
                 "neighbourhood: whole rings until more than N_d points; Monge degree min(d, 4);\n"
                 "CGAL oriented by the exact normal (comply_wrt_given_normal), jetridge by its mesh normals;\n"
                 "n = sin(angle to the exact normal); rel = |k^ - k| / |k| where |k| > %.1f\n", kRelativeFloor);
@@ -650,7 +663,8 @@ int main(int argc, char** argv) {
     std::printf("\nPer vertex, jetridge's error minus CGAL's (negative: jetridge never worse)\n");
     std::printf("%-13s %1s %12s %12s %28s\n", "grid", "d", "max dk1", "max dk2", "vertices jet worse >1e-9");
     for (const AccuracyRow& r : rows)
-      std::printf("%-13s %1d %12.3e %12.3e %28zu\n", r.grid.c_str(), r.degree, r.worse_k1, r.worse_k2, r.worse_count);
+      std::printf("%-13s %1d %12.3e %12.3e %28zu\n    most behind: %s\n", r.grid.c_str(), r.degree, r.worse_k1,
+                  r.worse_k2, r.worse_count, r.worst_text.c_str());
     for (const AccuracyRow& r : rows) {
       J["accuracy"].push_back({{"grid", r.grid},
                                {"degree", r.degree},
@@ -660,7 +674,8 @@ int main(int argc, char** argv) {
                                {"jetridge", errors_json(r.jet)},
                                {"jet_minus_cgal_max_k1", r.worse_k1},
                                {"jet_minus_cgal_max_k2", r.worse_k2},
-                               {"vertices_jet_worse", r.worse_count}});
+                               {"vertices_jet_worse", r.worse_count},
+                               {"most_behind", r.worst_text}});
     }
   }
 

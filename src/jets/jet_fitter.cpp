@@ -79,8 +79,7 @@ bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
     }
   }
   double y[jet_size(max_jet_degree)];
-  if (!detail::householder_least_squares(M, n, m, ld, y)) return false;
-  detail::singular_range(M, m, ld, jet.condition, jet.sigma_min);
+  if (!detail::least_squares_with_conditioning(M, n, m, ld, y, jet.condition, jet.sigma_min)) return false;
   // A = D Y, D = diag(h^(a+b)).
   double scale = 1.0;
   int col = 0;

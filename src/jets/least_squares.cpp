@@ -2,175 +2,324 @@
 
 #include <jetridge/jet_fitting.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace jetridge::detail {
 
 namespace {
 
-constexpr int cap = padded_width(jet_size(max_jet_degree));
+// The target's native vector of doubles (a divisor of the padded width 8):
+// wider generic vectors are lowered through memory by GCC.
+#if defined(__AVX512F__)
+constexpr int W = 8;
+#elif defined(__AVX__)
+constexpr int W = 4;
+#else
+constexpr int W = 2;
+#endif
+typedef double vd __attribute__((vector_size(W * sizeof(double))));
 
-// The width LD is a compile-time constant so that every row operation is a
-// fixed number of full vector instructions. Columns left of the current one
-// are exactly zero in rows >= j, so updating whole rows is the same reflection.
+inline vd load(const double* p) {
+  vd r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void store(double* p, vd v) { std::memcpy(p, &v, sizeof v); }
+inline double hsum(vd v) {
+  if constexpr (W == 8) {
+    typedef double v4 __attribute__((vector_size(32)));
+    const v4 a = __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
+    return (a[0] + a[2]) + (a[1] + a[3]);
+  } else if constexpr (W == 4) {
+    return (v[0] + v[2]) + (v[1] + v[3]);
+  } else {
+    return v[0] + v[1];
+  }
+}
+
+// Householder bidiagonalization of [M | z], one pass over the rows per column.
+// Step j: the left reflector I - tl v v^T (v = column j below row j, minus
+// alpha e_j) makes column j (alpha, 0, ...); the right reflector I - tr u u^T
+// (u = row j right of column j+1, minus beta e_{j+1}) makes row j
+// (.., alpha, beta, 0, ...). Both are applied to each row i > j in the same
+// pass, which also accumulates, for step j+1, the norm of column j+1 and the
+// row combination sum_i A(i, j+1) A_i: then v^T A = that sum - alpha' A_{j+1}.
+// The columns left of j stay exactly zero below row j (w(j) is set to exactly
+// 1), so whole padded rows are updated; u is zero outside j+1..m-1, so the
+// right-hand side (column m) only sees the left reflectors.
 template <int LD>
-bool householder_fixed(double* A, std::size_t n, int m, double* y) {
-  alignas(64) double w[LD];
+bool bidiag_fixed(double* A, std::size_t n, int m, double* y, double* d, double* e) {
+  constexpr int NV = LD / W;
+  alignas(64) double U[LD][LD];  // right reflector j in row j (zero outside j+1..m-1)
+  double tr[LD];
+  vd acc[NV], w[NV], u[NV];
+  double norm2 = 0;
+  for (int k = 0; k < NV; ++k) acc[k] = vd{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* row = A + i * LD;
+    const double x = row[0];
+    norm2 += x * x;
+    for (int k = 0; k < NV; ++k) acc[k] += x * load(row + W * k);
+  }
   for (int j = 0; j < m; ++j) {
-    double norm2 = 0;
-    for (std::size_t i = j; i < n; ++i) norm2 += A[i * LD + j] * A[i * LD + j];
-    if (norm2 == 0) return false;
-    const double ajj = A[j * LD + j];
-    const double alpha = ajj > 0 ? -std::sqrt(norm2) : std::sqrt(norm2);
-    const double v0 = ajj - alpha;  // v = (v0, A[j+1.., j]); v.v = norm2 - ajj^2 + v0^2
-    const double beta = 2.0 / (norm2 - ajj * ajj + v0 * v0);
-    // w = beta v^T A[j.., :], then A[j.., :] -= v w.
+    double* rj = A + j * LD;
+    const double x0 = rj[j];
+    if (!(norm2 > 0)) return false;
+    const double alpha = x0 > 0 ? -std::sqrt(norm2) : std::sqrt(norm2);
+    const double v0 = x0 - alpha;
+    const double tl = -1.0 / (alpha * v0);  // 2 / v^T v
+    for (int k = 0; k < NV; ++k) {
+      w[k] = tl * (acc[k] - alpha * load(rj + W * k));
+      store(rj + W * k, load(rj + W * k) - v0 * w[k]);
+    }
+    rj[j] = alpha;
+    d[j] = alpha;
+    if (j == m - 1) break;  // the rows below only hold the residual
+    double* uj = U[j];
+    double t = 0;
+    if (j + 2 < m) {
+      double r2 = 0;
+      for (int k = j + 1; k < m; ++k) r2 += rj[k] * rj[k];
+      const double xr = rj[j + 1];
+      const double beta = r2 > 0 ? (xr > 0 ? -std::sqrt(r2) : std::sqrt(r2)) : 0.0;
+      for (int k = 0; k < LD; ++k) uj[k] = k > j && k < m ? rj[k] : 0.0;
+      if (r2 > 0) {
+        uj[j + 1] = xr - beta;
+        t = -1.0 / (beta * uj[j + 1]);
+      }
+      e[j] = beta;
+      rj[j + 1] = beta;
+      for (int k = j + 2; k < m; ++k) rj[k] = 0;
+    } else {
+      e[j] = rj[j + 1];
+    }
+    tr[j] = t;
+    // w(j) = 1 exactly: A(i, j) - A(i, j) w(j) = 0 exactly.
     {
-      const double* row = A + j * LD;
-      for (int k = 0; k < LD; ++k) w[k] = v0 * row[k];
+      double wj[LD];
+      for (int k = 0; k < NV; ++k) store(wj + W * k, w[k]);
+      wj[j] = 1.0;
+      for (int k = 0; k < NV; ++k) w[k] = load(wj + W * k);
     }
-    for (std::size_t i = j + 1; i < n; ++i) {
-      const double vi = A[i * LD + j];
-      const double* row = A + i * LD;
-      for (int k = 0; k < LD; ++k) w[k] += vi * row[k];
-    }
-    for (int k = 0; k < LD; ++k) w[k] *= beta;
-    {
-      double* row = A + j * LD;
-      for (int k = 0; k < LD; ++k) row[k] -= v0 * w[k];
-      row[j] = alpha;
-    }
-    for (std::size_t i = j + 1; i < n; ++i) {
-      double* row = A + i * LD;
-      const double vi = row[j];
-      for (int k = 0; k < LD; ++k) row[k] -= vi * w[k];
-      row[j] = 0;
+    for (int k = 0; k < NV; ++k) u[k] = load(uj + W * k);
+    norm2 = 0;
+    for (int k = 0; k < NV; ++k) acc[k] = vd{};
+    const int next = j + 1;
+    if (t != 0) {
+      for (std::size_t i = j + 1; i < n; ++i) {
+        double* row = A + i * LD;
+        const double vi = row[j];
+        vd r[NV];
+        vd s = vd{};
+        for (int k = 0; k < NV; ++k) {
+          r[k] = load(row + W * k) - vi * w[k];
+          s += r[k] * u[k];
+        }
+        const double f = t * hsum(s);
+        for (int k = 0; k < NV; ++k) {
+          r[k] -= f * u[k];
+          store(row + W * k, r[k]);
+        }
+        const double x = row[next];
+        norm2 += x * x;
+        for (int k = 0; k < NV; ++k) acc[k] += x * r[k];
+      }
+    } else {
+      for (std::size_t i = j + 1; i < n; ++i) {
+        double* row = A + i * LD;
+        const double vi = row[j];
+        vd r[NV];
+        for (int k = 0; k < NV; ++k) {
+          r[k] = load(row + W * k) - vi * w[k];
+          store(row + W * k, r[k]);
+        }
+        const double x = row[next];
+        norm2 += x * x;
+        for (int k = 0; k < NV; ++k) acc[k] += x * r[k];
+      }
     }
   }
-  for (int j = m - 1; j >= 0; --j) {
-    const double* row = A + j * LD;
-    double s = row[m];
-    for (int k = j + 1; k < m; ++k) s -= row[k] * y[k];
-    y[j] = s / row[j];
+  // B y' = c, then y = V y' = U_0 (U_1 (... y')).
+  y[m - 1] = A[(m - 1) * LD + m] / d[m - 1];
+  for (int j = m - 2; j >= 0; --j) y[j] = (A[j * LD + m] - e[j] * y[j + 1]) / d[j];
+  for (int j = m - 3; j >= 0; --j) {
+    if (tr[j] == 0) continue;
+    const double* uj = U[j];
+    double s = 0;
+    for (int k = j + 1; k < m; ++k) s += uj[k] * y[k];
+    s *= tr[j];
+    for (int k = j + 1; k < m; ++k) y[k] -= s * uj[k];
   }
   return true;
 }
 
-// C = A^T B (transpose = true) or A B, for m x m blocks of LD-wide row-major matrices.
-template <int LD>
-void gram(const double* A, const double* B, int m, bool transpose, double* C) {
-  for (int i = 0; i < LD * LD; ++i) C[i] = 0;
-  for (int i = 0; i < m; ++i)
-    for (int r = 0; r < m; ++r) {
-      const double a = transpose ? A[r * LD + i] : A[i * LD + r];
-      if (a == 0) continue;
-      const double* brow = B + r * LD;
-      double* crow = C + i * LD;
-      for (int k = 0; k < LD; ++k) crow[k] += a * brow[k];
-    }
+// The stationary qd transform of B^T B - t I = L+ D+ L+^T from q = d^2,
+// f = e^2 (Dhillon & Parlett; mixed relatively stable), differentiated twice
+// in t, at four shifts t at once (one vector): the number of negative pivots
+// D+ (eigenvalues below t), and G = p'/p = sum_k 1/(t - mu_k) and
+// H = -(p'/p)' = sum_k 1/(t - mu_k)^2 for p(t) = det(B^T B - t I) = prod D+.
+// Below or above the whole spectrum every term of G and H has one sign: no
+// cancellation. One division per pivot (vectorized over the shifts).
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
+struct QdEval {
+  v4 G, H;
+  v4i negative;
+};
+inline QdEval qd_eval(const double* q, const double* f, int m, v4 t) {
+  v4 s = -t, s1 = v4{} - 1.0, s2 = v4{}, G = v4{}, H = v4{};
+  v4i negative = v4i{};
+  for (int i = 0;; ++i) {
+    const v4 D = q[i] + s;
+    const v4 r = 1.0 / D;
+    const v4 g = s1 * r;
+    G += g;
+    H += g * g - s2 * r;
+    negative -= D < v4{};  // true is -1
+    if (i == m - 1) break;
+    const v4 fr = f[i] * r, fqr = fr * q[i] * r;  // f/D, f q / D^2
+    s2 = fqr * (s2 - 2.0 * s1 * s1 * r);
+    s1 = fqr * s1 - 1.0;
+    s = fr * s - t;
+  }
+  return {G, H, negative};
 }
 
-// Largest singular value of the m x m matrix T (row-major, width LD, zero
-// outside m x m): power iteration on H = (G / tr G)^4, G = T^T T, whose
-// eigenvalue ratios are those of G to the 4th power, so a few steps settle;
-// then the Rayleigh quotient of G at the converged vector.
-template <int LD>
-double largest_singular_value(const double* T, int m) {
-  constexpr int max_steps = 40;
-  alignas(64) double G[LD * LD], G2[LD * LD], H[LD * LD], x[LD], y[LD];
-  gram<LD>(T, T, m, true, G);
-  double tr = 0;
-  for (int i = 0; i < m; ++i) tr += G[i * LD + i];
-  if (!(tr > 0) || !std::isfinite(tr)) return tr > 0 ? tr : 0.0;
-  const double inv_tr = 1.0 / tr;
-  for (int i = 0; i < LD * LD; ++i) G[i] *= inv_tr;
-  gram<LD>(G, G, m, false, G2);
-  gram<LD>(G2, G2, m, false, H);
-  for (int i = 0; i < LD; ++i) x[i] = i < m ? 1.0 + 0.01 * i : 0.0;  // fixed start: reproducible
-  double mu = 0;
-  for (int step = 0; step < max_steps; ++step) {
-    double nx = 0;
-    for (int i = 0; i < LD; ++i) nx += x[i] * x[i];
-    nx = 1.0 / std::sqrt(nx);
-    for (int i = 0; i < LD; ++i) x[i] *= nx;
-    for (int i = 0; i < m; ++i) {
-      const double* row = H + i * LD;
-      double s = 0;
-      for (int k = 0; k < LD; ++k) s += row[k] * x[k];
-      y[i] = s;
+// The extreme eigenvalues mu_min, mu_max of B^T B by Laguerre's iteration
+// from below 0 <= mu_min and from above an upper bound: monotone and globally
+// convergent for real-rooted polynomials, cubically to a simple root. Since
+// extreme singular values are often double (symmetric neighbourhoods), where
+// Laguerre is only linear, each side also tries the step for a root of the
+// multiplicity r ~ G^2/H suggested by the iterate; the pivot counts of both
+// candidates tell which are still on the right side (the farthest such is
+// kept) and which crossed (they bound the root from the other side).
+// The standard step d1 satisfies d1 <= dist <= (1 + sqrt(n-1)) d1 (with
+// dist the distance to the root), so stopping at d1 <= tol t bounds the error.
+void extreme_eigenvalues(const double* q, const double* f, int m, double top, double& mu_min, double& mu_max) {
+  constexpr double tol = 1e-11;
+  const double n = m;
+  // Side 0 from below 0 (lanes 0, 1), side 1 from above `top` (lanes 2, 3).
+  double good[2] = {0.0, top}, G[2], H[2], result[2] = {0.0, top};
+  const double dir[2] = {1.0, -1.0};
+  bool done[2] = {false, false};
+  QdEval at = qd_eval(q, f, m, v4{0.0, 0.0, top, top});
+  for (int s = 0; s < 2; ++s) G[s] = at.G[2 * s], H[s] = at.H[2 * s];
+  for (int it = 0; it < 64; ++it) {
+    v4 t;
+    for (int s = 0; s < 2; ++s) {
+      double c1 = good[s], c2 = good[s];
+      if (!done[s]) {
+        const double a = std::abs(G[s]);
+        const double disc = std::max(n * H[s] - G[s] * G[s], 0.0);
+        const double d1 = n / (a + std::sqrt((n - 1) * disc));
+        const double r = std::clamp(std::floor(G[s] * G[s] / H[s]), 2.0, n);
+        const double dr = n / (a + std::sqrt((n - r) / r * disc));
+        c1 = good[s] + dir[s] * d1;
+        c2 = good[s] + dir[s] * dr;
+        if (!(d1 > tol * std::abs(c1))) {
+          done[s] = true;
+          result[s] = std::isfinite(c1) ? c1 : good[s];
+        }
+      }
+      t[2 * s] = c1;
+      t[2 * s + 1] = c2;
     }
-    for (int i = m; i < LD; ++i) y[i] = 0;
-    double ny = 0;
-    for (int i = 0; i < LD; ++i) ny += y[i] * y[i];
-    const double next = std::sqrt(ny);
-    for (int i = 0; i < LD; ++i) x[i] = y[i];
-    if (!(next > 0)) break;
-    const bool settled = std::abs(next - mu) <= 1e-12 * next;
-    mu = next;
-    if (settled) break;
+    if (done[0] && done[1]) break;
+    const QdEval e = qd_eval(q, f, m, t);
+    for (int s = 0; s < 2; ++s) {
+      if (done[s]) continue;
+      const auto beyond = [&](int l) {
+        return (s == 0 ? e.negative[l] == 0 : e.negative[l] == m) && std::isfinite(e.G[l]) && std::isfinite(e.H[l]);
+      };
+      if (!beyond(2 * s)) {
+        // The standard step never crosses in exact arithmetic: it is on the
+        // root to within its rounding error.
+        done[s] = true;
+        result[s] = t[2 * s];
+        continue;
+      }
+      const int l = beyond(2 * s + 1) && dir[s] * (t[2 * s + 1] - t[2 * s]) > 0 ? 2 * s + 1 : 2 * s;
+      good[s] = t[l], G[s] = e.G[l], H[s] = e.H[l];
+    }
   }
-  double nx = 0;
-  for (int i = 0; i < LD; ++i) nx += x[i] * x[i];
-  if (!(nx > 0)) return 0.0;
-  double rho = 0;  // x^T G x / x^T x
-  for (int i = 0; i < m; ++i) {
-    const double* row = G + i * LD;
-    double s = 0;
-    for (int k = 0; k < LD; ++k) s += row[k] * x[k];
-    rho += x[i] * s;
-  }
-  return std::sqrt(rho / nx * tr);
+  mu_min = result[0];
+  mu_max = result[1];
 }
 
 template <int LD>
-void singular_range_fixed(const double* Rqr, int m, double& condition, double& sigma_min) {
-  // R and R^-1 as clean m x m triangles, zero elsewhere (the QR buffer holds Q^T b in column m).
-  alignas(64) double R[LD * LD], Ri[LD * LD];
-  for (int i = 0; i < LD * LD; ++i) R[i] = Ri[i] = 0;
-  for (int i = 0; i < m; ++i)
-    for (int k = i; k < m; ++k) R[i * LD + k] = Rqr[i * LD + k];
-  const double smax = largest_singular_value<LD>(R, m);
-  // sigma_min(R) = 1 / sigma_max(R^-1); R^-1 by back substitution, column by column.
-  for (int c = m - 1; c >= 0; --c) {
-    Ri[c * LD + c] = 1.0 / R[c * LD + c];
-    for (int i = c - 1; i >= 0; --i) {
-      const double* row = R + i * LD;
-      double s = 0;
-      for (int k = i + 1; k <= c; ++k) s += row[k] * Ri[k * LD + c];
-      Ri[i * LD + c] = -s / row[i];
-    }
-  }
-  const double inv = largest_singular_value<LD>(Ri, m);
-  sigma_min = inv > 0 && std::isfinite(inv) ? 1.0 / inv : 0.0;
+bool least_squares_fixed(double* A, std::size_t n, int m, double* y, double& condition, double& sigma_min) {
+  double d[LD], e[LD];
+  if (!bidiag_fixed<LD>(A, n, m, y, d, e)) return false;
+  double smax;
+  bidiagonal_singular_range(d, e, m, smax, sigma_min);
   condition = sigma_min > 0 ? smax / sigma_min : std::numeric_limits<double>::infinity();
+  return true;
 }
 
 }  // namespace
 
-bool householder_least_squares(double* A, std::size_t n, int m, int ld, double* y) {
+bool bidiagonal_least_squares(double* A, std::size_t n, int m, int ld, double* y, double* d, double* e) {
+  if (m < 1 || n < static_cast<std::size_t>(m) || ld != padded_width(m)) return false;
   switch (ld) {
-    case 8: return householder_fixed<8>(A, n, m, y);
-    case 16: return householder_fixed<16>(A, n, m, y);
-    case 24: return householder_fixed<24>(A, n, m, y);
-    case 32: return householder_fixed<32>(A, n, m, y);
-    case 40: return householder_fixed<40>(A, n, m, y);
-    case 48: return householder_fixed<48>(A, n, m, y);
-    case 56: return householder_fixed<56>(A, n, m, y);
+    case 8: return bidiag_fixed<8>(A, n, m, y, d, e);
+    case 16: return bidiag_fixed<16>(A, n, m, y, d, e);
+    case 24: return bidiag_fixed<24>(A, n, m, y, d, e);
+    case 32: return bidiag_fixed<32>(A, n, m, y, d, e);
+    case 40: return bidiag_fixed<40>(A, n, m, y, d, e);
+    case 48: return bidiag_fixed<48>(A, n, m, y, d, e);
+    case 56: return bidiag_fixed<56>(A, n, m, y, d, e);
     default: return false;
   }
 }
 
-void singular_range(const double* R, int m, int ld, double& condition, double& sigma_min) {
+void bidiagonal_singular_range(const double* d, const double* e, int m, double& sigma_max, double& sigma_min) {
+  constexpr int cap = padded_width(jet_size(max_jet_degree));
+  double q[cap], f[cap];
+  double n1 = 0, ninf = 0;
+  bool singular = false;
+  for (int i = 0; i < m; ++i) {
+    q[i] = d[i] * d[i];
+    f[i] = i + 1 < m ? e[i] * e[i] : 0.0;
+    const double left = i > 0 ? std::abs(e[i - 1]) : 0.0, right = i + 1 < m ? std::abs(e[i]) : 0.0;
+    n1 = std::max(n1, std::abs(d[i]) + left);     // column sums
+    ninf = std::max(ninf, std::abs(d[i]) + right);  // row sums
+    singular |= d[i] == 0;
+  }
+  if (!(n1 > 0) || !std::isfinite(n1 * ninf)) {
+    sigma_max = n1 > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+    sigma_min = 0;
+    return;
+  }
+  // sigma_max^2 <= ||B||_1 ||B||_inf, strictly above once nudged.
+  const double top = n1 * ninf * (1 + 0x1p-20);
+  if (singular) {
+    sigma_min = 0;
+    sigma_max = std::sqrt(top);  // (not refined: the fit is rejected anyway)
+    return;
+  }
+  double mu_min, mu_max;
+  extreme_eigenvalues(q, f, m, top, mu_min, mu_max);
+  sigma_min = std::sqrt(mu_min);
+  sigma_max = std::sqrt(mu_max);
+}
+
+bool least_squares_with_conditioning(double* A, std::size_t n, int m, int ld, double* y, double& condition,
+                                     double& sigma_min) {
+  condition = std::numeric_limits<double>::infinity();
+  sigma_min = 0;
+  if (m < 1 || n < static_cast<std::size_t>(m) || ld != padded_width(m)) return false;
   switch (ld) {
-    case 8: return singular_range_fixed<8>(R, m, condition, sigma_min);
-    case 16: return singular_range_fixed<16>(R, m, condition, sigma_min);
-    case 24: return singular_range_fixed<24>(R, m, condition, sigma_min);
-    case 32: return singular_range_fixed<32>(R, m, condition, sigma_min);
-    case 40: return singular_range_fixed<40>(R, m, condition, sigma_min);
-    case 48: return singular_range_fixed<48>(R, m, condition, sigma_min);
-    case 56: return singular_range_fixed<56>(R, m, condition, sigma_min);
-    default: condition = std::numeric_limits<double>::infinity(), sigma_min = 0;
+    case 8: return least_squares_fixed<8>(A, n, m, y, condition, sigma_min);
+    case 16: return least_squares_fixed<16>(A, n, m, y, condition, sigma_min);
+    case 24: return least_squares_fixed<24>(A, n, m, y, condition, sigma_min);
+    case 32: return least_squares_fixed<32>(A, n, m, y, condition, sigma_min);
+    case 40: return least_squares_fixed<40>(A, n, m, y, condition, sigma_min);
+    case 48: return least_squares_fixed<48>(A, n, m, y, condition, sigma_min);
+    case 56: return least_squares_fixed<56>(A, n, m, y, condition, sigma_min);
+    default: return false;
   }
 }
 

@@ -8,18 +8,23 @@ namespace jetridge::detail {
 
 void fitting_frame(std::span<const double> points, FitFrame kind, double frame[9]) {
   const std::size_t n = points.size() / 3;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) mean += Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
-  mean /= static_cast<double>(n);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  const double* p = points.data();
+  // Mean and covariance by plain sums (Eigen's rank updates do not inline).
+  double mx = 0, my = 0, mz = 0;
+  for (std::size_t i = 0; i < n; ++i) mx += p[3 * i], my += p[3 * i + 1], mz += p[3 * i + 2];
+  const double inv_n = 1.0 / static_cast<double>(n);
+  mx *= inv_n, my *= inv_n, mz *= inv_n;
+  double cxx = 0, cxy = 0, cxz = 0, cyy = 0, cyz = 0, czz = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d d = Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]) - mean;
-    cov.selfadjointView<Eigen::Lower>().rankUpdate(d);
+    const double x = p[3 * i] - mx, y = p[3 * i + 1] - my, z = p[3 * i + 2] - mz;
+    cxx += x * x, cxy += x * y, cxz += x * z, cyy += y * y, cyz += y * z, czz += z * z;
   }
+  Eigen::Matrix3d cov;
+  cov << cxx, cxy, cxz, cxy, cyy, cyz, cxz, cyz, czz;
   // Closed form: only the direction of least variance matters and the fit is
   // exact in any frame whose z axis is not tangent, so its accuracy is ample.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(cov.selfadjointView<Eigen::Lower>().toDenseMatrix());
+  eig.computeDirect(cov);
   Eigen::Vector3d e3 = eig.eigenvectors().col(0);  // smallest variance: the rough normal
   Eigen::Vector3d e1 = eig.eigenvectors().col(2);
   if (kind == FitFrame::axis) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace jetridge {
@@ -27,6 +28,41 @@ JetFitter::~JetFitter() = default;
 JetFitter::JetFitter(JetFitter&&) noexcept = default;
 JetFitter& JetFitter::operator=(JetFitter&&) noexcept = default;
 const JetOptions& JetFitter::options() const { return impl_->options; }
+
+namespace {
+
+// Columns 0..m-1 of the rows from the scaled local coordinates (x, y) held in
+// columns 1, 2: degree d from degree d-1, each monomial times x and the last
+// also times y; the padding after the right-hand side (column m) is zeroed.
+template <int D>
+void fill_monomials_fixed(double* M, std::size_t n, double inv_h) {
+  constexpr int m = jet_size(D), ld = detail::padded_width(m);
+  for (std::size_t i = 0; i < n; ++i) {
+    double* row = M + i * ld;
+    const double x = row[1] * inv_h, y = row[2] * inv_h;
+    row[0] = 1.0;
+    row[1] = x;
+    row[2] = y;
+    for (int k = m + 1; k < ld; ++k) row[k] = 0;
+    int col = 3;
+    for (int d = 2; d <= D; ++d) {
+      const int prev = col - d;
+      for (int j = 0; j < d; ++j) row[col + j] = row[prev + j] * x;
+      row[col + d] = row[prev + d - 1] * y;
+      col += d + 1;
+    }
+  }
+}
+
+template <int... D>
+void fill_monomials(std::integer_sequence<int, D...>, double* M, std::size_t n, int degree, double inv_h) {
+  ((degree == D + 1 ? (fill_monomials_fixed<D + 1>(M, n, inv_h), true) : false) || ...);
+}
+void fill_monomials(double* M, std::size_t n, int degree, double inv_h) {
+  fill_monomials(std::make_integer_sequence<int, max_jet_degree>{}, M, n, degree, inv_h);
+}
+
+}  // namespace
 
 
 bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
@@ -63,30 +99,14 @@ bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
   if (!(h > 0) || !std::isfinite(h)) return false;
 
   // M'(i, (a,b)) = (x_i/h)^a (y_i/h)^b, monomials by degree then decreasing power of x (eq. 4.8).
-  const double inv_h = 1.0 / h;
-  for (std::size_t i = 0; i < n; ++i) {
-    double* row = M + i * ld;
-    const double x = row[1] * inv_h, y = row[2] * inv_h;
-    row[0] = 1.0;
-    for (int k = m + 1; k < ld; ++k) row[k] = 0;  // padding stays zero through the QR
-    int col = 1;
-    for (int d = 1; d <= degree; ++d) {
-      // Degree d from degree d-1: each monomial times x, and the last also times y.
-      const int prev = col - d;
-      for (int j = 0; j < d; ++j) row[col + j] = row[prev + j] * x;
-      row[col + d] = row[prev + d - 1] * y;
-      col += d + 1;
-    }
-  }
+  fill_monomials(M, n, degree, 1.0 / h);
   double y[jet_size(max_jet_degree)];
   if (!detail::least_squares_with_conditioning(M, n, m, ld, y, jet.condition, jet.sigma_min)) return false;
   // A = D Y, D = diag(h^(a+b)).
   double scale = 1.0;
-  int col = 0;
-  for (int d = 0; d <= degree; ++d) {
-    for (int j = 0; j <= d; ++j, ++col) jet.coefficients[col] = y[col] / scale;
-    scale *= h;
-  }
+  const double inv_h = 1.0 / h;
+  for (int d = 0, col = 0; d <= degree; ++d, scale *= inv_h)
+    for (int j = 0; j <= d; ++j, ++col) jet.coefficients[col] = y[col] * scale;
   for (int k = 0; k < m; ++k)
     if (!std::isfinite(jet.coefficients[k])) return false;
   return jet.condition <= w.options.max_condition;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 namespace jetridge::detail {
 
@@ -40,6 +41,13 @@ inline double hsum(vd v) {
   }
 }
 
+typedef long long vm __attribute__((vector_size(W * sizeof(long long))));  // lane masks
+inline vd iota(int k) {  // the column indices W k .. W k + W - 1
+  vd r;
+  for (int l = 0; l < W; ++l) r[l] = W * k + l;
+  return r;
+}
+
 // Householder bidiagonalization of [M | z], one pass over the rows per column.
 // Step j: the left reflector I - tl v v^T (v = column j below row j, minus
 // alpha e_j) makes column j (alpha, 0, ...); the right reflector I - tr u u^T
@@ -47,112 +55,148 @@ inline double hsum(vd v) {
 // (.., alpha, beta, 0, ...). Both are applied to each row i > j in the same
 // pass, which also accumulates, for step j+1, the norm of column j+1 and the
 // row combination sum_i A(i, j+1) A_i: then v^T A = that sum - alpha' A_{j+1}.
-// The columns left of j stay exactly zero below row j (w(j) is set to exactly
-// 1), so whole padded rows are updated; u is zero outside j+1..m-1, so the
-// right-hand side (column m) only sees the left reflectors.
+// Only the NB vector blocks holding columns j+1..m (the right-hand side) are
+// updated; the columns of the first block left of j+1 are exactly zero below
+// row j and stay so (w(j) is set to exactly 1), and the blocks before are
+// never read again. u is zero outside j+1..m-1, so the right-hand side only
+// sees the left reflectors. Row j itself is not written back except its
+// right-hand side entry: (alpha, beta) go to d, e.
+struct BidiagState {
+  double norm2;  // |column j below row j-1|^2
+  double* d;
+  double* e;
+  double* tr;
+};
+
+template <int LD, int NB>
+bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj, BidiagState& st) {
+  constexpr int NV = LD / W, K0 = NV - NB;
+  double* rj = A + j * LD;
+  const double x0 = rj[j];
+  const double norm2 = st.norm2;
+  if (!(norm2 > 0)) return false;
+  const double alpha = x0 > 0 ? -std::sqrt(norm2) : std::sqrt(norm2);
+  const double v0 = x0 - alpha;
+  const double tl = -1.0 / (alpha * v0);  // 2 / v^T v
+  st.d[j] = alpha;
+  const vd jd = vd{} + static_cast<double>(j), j1 = jd + 1.0, md = vd{} + static_cast<double>(m);
+  vd w[NB], r[NB], u[NB];
+  vd u2 = vd{};
+  for (int k = 0; k < NB; ++k) {
+    const vd idx = iota(K0 + k);
+    w[k] = tl * (acc[K0 + k] - alpha * load(rj + W * (K0 + k)));
+    r[k] = load(rj + W * (K0 + k)) - v0 * w[k];
+    w[k] = idx == jd ? vd{} + 1.0 : w[k];
+    u[k] = idx >= j1 && idx < md ? r[k] : vd{};
+    u2 += u[k] * u[k];
+  }
+  rj[m] = r[(m / W) - K0][m % W];  // (Q^T z)_j
+  if (j == m - 1) return true;  // the rows below only hold the residual
+  // Right reflector from row j, columns j+1..m-1.
+  const double xr = r[(j + 1) / W - K0][(j + 1) % W];
+  double t = 0;
+  if (j + 2 < m) {
+    const double r2 = hsum(u2);
+    const double beta = r2 > 0 ? (xr > 0 ? -std::sqrt(r2) : std::sqrt(r2)) : 0.0;
+    st.e[j] = beta;
+    if (r2 > 0) {
+      t = -1.0 / (beta * (xr - beta));
+      for (int k = 0; k < NB; ++k) u[k] -= iota(K0 + k) == j1 ? vd{} + beta : vd{};
+    }
+  } else {
+    st.e[j] = xr;
+  }
+  st.tr[j] = t;
+  for (int k = 0; k < K0; ++k) store(uj + W * k, vd{});
+  for (int k = 0; k < NB; ++k) store(uj + W * (K0 + k), u[k]);
+  const int next = j + 1;
+  double nn = 0;
+  vd a[NB];
+  for (int k = 0; k < NB; ++k) a[k] = vd{};
+  if (t != 0) {
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double* row = A + i * LD + W * K0;
+      const double vi = row[j - W * K0];
+      vd x[NB];
+      vd s = vd{};
+      for (int k = 0; k < NB; ++k) {
+        x[k] = load(row + W * k) - vi * w[k];
+        s += x[k] * u[k];
+      }
+      const double f = t * hsum(s);
+      for (int k = 0; k < NB; ++k) {
+        x[k] -= f * u[k];
+        store(row + W * k, x[k]);
+      }
+      const double c = row[next - W * K0];
+      nn += c * c;
+      for (int k = 0; k < NB; ++k) a[k] += c * x[k];
+    }
+  } else {
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double* row = A + i * LD + W * K0;
+      const double vi = row[j - W * K0];
+      vd x[NB];
+      for (int k = 0; k < NB; ++k) {
+        x[k] = load(row + W * k) - vi * w[k];
+        store(row + W * k, x[k]);
+      }
+      const double c = row[next - W * K0];
+      nn += c * c;
+      for (int k = 0; k < NB; ++k) a[k] += c * x[k];
+    }
+  }
+  for (int k = 0; k < NB; ++k) acc[K0 + k] = a[k];
+  st.norm2 = nn;
+  return true;
+}
+
+template <int LD, int... NB>
+bool bidiag_step_dispatch(std::integer_sequence<int, NB...>, int nb, double* A, std::size_t n, int m, int j, vd* acc,
+                          double* uj, BidiagState& st) {
+  bool ok = false;
+  ((nb == NB + 1 ? (ok = bidiag_step<LD, NB + 1>(A, n, m, j, acc, uj, st), true) : false) || ...);
+  return ok;
+}
+
 template <int LD>
 bool bidiag_fixed(double* A, std::size_t n, int m, double* y, double* d, double* e) {
   constexpr int NV = LD / W;
   alignas(64) double U[LD][LD];  // right reflector j in row j (zero outside j+1..m-1)
   double tr[LD];
-  vd acc[NV], w[NV], u[NV];
-  double norm2 = 0;
+  vd acc[NV];
   for (int k = 0; k < NV; ++k) acc[k] = vd{};
+  double norm2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double* row = A + i * LD;
     const double x = row[0];
     norm2 += x * x;
     for (int k = 0; k < NV; ++k) acc[k] += x * load(row + W * k);
   }
+  BidiagState st{norm2, d, e, tr};
   for (int j = 0; j < m; ++j) {
-    double* rj = A + j * LD;
-    const double x0 = rj[j];
-    if (!(norm2 > 0)) return false;
-    const double alpha = x0 > 0 ? -std::sqrt(norm2) : std::sqrt(norm2);
-    const double v0 = x0 - alpha;
-    const double tl = -1.0 / (alpha * v0);  // 2 / v^T v
-    for (int k = 0; k < NV; ++k) {
-      w[k] = tl * (acc[k] - alpha * load(rj + W * k));
-      store(rj + W * k, load(rj + W * k) - v0 * w[k]);
-    }
-    rj[j] = alpha;
-    d[j] = alpha;
-    if (j == m - 1) break;  // the rows below only hold the residual
-    double* uj = U[j];
-    double t = 0;
-    if (j + 2 < m) {
-      double r2 = 0;
-      for (int k = j + 1; k < m; ++k) r2 += rj[k] * rj[k];
-      const double xr = rj[j + 1];
-      const double beta = r2 > 0 ? (xr > 0 ? -std::sqrt(r2) : std::sqrt(r2)) : 0.0;
-      for (int k = 0; k < LD; ++k) uj[k] = k > j && k < m ? rj[k] : 0.0;
-      if (r2 > 0) {
-        uj[j + 1] = xr - beta;
-        t = -1.0 / (beta * uj[j + 1]);
-      }
-      e[j] = beta;
-      rj[j + 1] = beta;
-      for (int k = j + 2; k < m; ++k) rj[k] = 0;
-    } else {
-      e[j] = rj[j + 1];
-    }
-    tr[j] = t;
-    // w(j) = 1 exactly: A(i, j) - A(i, j) w(j) = 0 exactly.
-    {
-      double wj[LD];
-      for (int k = 0; k < NV; ++k) store(wj + W * k, w[k]);
-      wj[j] = 1.0;
-      for (int k = 0; k < NV; ++k) w[k] = load(wj + W * k);
-    }
-    for (int k = 0; k < NV; ++k) u[k] = load(uj + W * k);
-    norm2 = 0;
-    for (int k = 0; k < NV; ++k) acc[k] = vd{};
-    const int next = j + 1;
-    if (t != 0) {
-      for (std::size_t i = j + 1; i < n; ++i) {
-        double* row = A + i * LD;
-        const double vi = row[j];
-        vd r[NV];
-        vd s = vd{};
-        for (int k = 0; k < NV; ++k) {
-          r[k] = load(row + W * k) - vi * w[k];
-          s += r[k] * u[k];
-        }
-        const double f = t * hsum(s);
-        for (int k = 0; k < NV; ++k) {
-          r[k] -= f * u[k];
-          store(row + W * k, r[k]);
-        }
-        const double x = row[next];
-        norm2 += x * x;
-        for (int k = 0; k < NV; ++k) acc[k] += x * r[k];
-      }
-    } else {
-      for (std::size_t i = j + 1; i < n; ++i) {
-        double* row = A + i * LD;
-        const double vi = row[j];
-        vd r[NV];
-        for (int k = 0; k < NV; ++k) {
-          r[k] = load(row + W * k) - vi * w[k];
-          store(row + W * k, r[k]);
-        }
-        const double x = row[next];
-        norm2 += x * x;
-        for (int k = 0; k < NV; ++k) acc[k] += x * r[k];
-      }
-    }
+    const int nb = NV - (j + 1) / W;
+    if (!bidiag_step_dispatch<LD>(std::make_integer_sequence<int, NV>{}, nb, A, n, m, j, acc, U[j], st)) return false;
   }
   // B y' = c, then y = V y' = U_0 (U_1 (... y')).
-  y[m - 1] = A[(m - 1) * LD + m] / d[m - 1];
-  for (int j = m - 2; j >= 0; --j) y[j] = (A[j * LD + m] - e[j] * y[j + 1]) / d[j];
+  double inv[LD];
+  for (int k = 0; k < LD; ++k) inv[k] = k < m ? d[k] : 1.0;
+  for (int k = 0; k < NV; ++k) store(inv + W * k, 1.0 / load(inv + W * k));
+  alignas(64) double yy[LD];
+  for (int k = 0; k < NV; ++k) store(yy + W * k, vd{});
+  yy[m - 1] = A[(m - 1) * LD + m] * inv[m - 1];
+  for (int j = m - 2; j >= 0; --j) yy[j] = (A[j * LD + m] - e[j] * yy[j + 1]) * inv[j];
+  vd yv[NV];
+  for (int k = 0; k < NV; ++k) yv[k] = load(yy + W * k);
   for (int j = m - 3; j >= 0; --j) {
     if (tr[j] == 0) continue;
-    const double* uj = U[j];
-    double s = 0;
-    for (int k = j + 1; k < m; ++k) s += uj[k] * y[k];
-    s *= tr[j];
-    for (int k = j + 1; k < m; ++k) y[k] -= s * uj[k];
+    vd s = vd{};
+    for (int k = 0; k < NV; ++k) s += load(U[j] + W * k) * yv[k];
+    const double f = tr[j] * hsum(s);
+    for (int k = 0; k < NV; ++k) yv[k] -= f * load(U[j] + W * k);
   }
+  for (int k = 0; k < NV; ++k) store(yy + W * k, yv[k]);
+  for (int k = 0; k < m; ++k) y[k] = yy[k];
   return true;
 }
 

@@ -30,12 +30,15 @@ inline vd load(const double* p) {
 }
 inline void store(double* p, vd v) { std::memcpy(p, &v, sizeof v); }
 inline double hsum(vd v) {
+  typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
   if constexpr (W == 8) {
-    typedef double v4 __attribute__((vector_size(32)));
+    typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
     const v4 a = __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
-    return (a[0] + a[2]) + (a[1] + a[3]);
+    const v2 b = __builtin_shufflevector(a, a, 0, 1) + __builtin_shufflevector(a, a, 2, 3);
+    return b[0] + b[1];
   } else if constexpr (W == 4) {
-    return (v[0] + v[2]) + (v[1] + v[3]);
+    const v2 b = __builtin_shufflevector(v, v, 0, 1) + __builtin_shufflevector(v, v, 2, 3);
+    return b[0] + b[1];
   } else {
     return v[0] + v[1];
   }
@@ -68,8 +71,11 @@ struct BidiagState {
   double* tr;
 };
 
+// Always inlined: called with constant j and m (small degrees), it folds the
+// lane masks and lane indices.
 template <int LD, int NB>
-bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj, BidiagState& st) {
+[[gnu::always_inline]] inline bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj,
+                                               BidiagState& st) {
   constexpr int NV = LD / W, K0 = NV - NB;
   double* rj = A + j * LD;
   const double x0 = rj[j];
@@ -109,8 +115,9 @@ bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj, Bi
   st.tr[j] = t;
   for (int k = 0; k < K0; ++k) store(uj + W * k, vd{});
   for (int k = 0; k < NB; ++k) store(uj + W * (K0 + k), u[k]);
+  // The next column's entries c_i and the row combination sum_i c_i A_i,
+  // whose entry `next` is the norm^2 of that column.
   const int next = j + 1;
-  double nn = 0;
   vd a[NB];
   for (int k = 0; k < NB; ++k) a[k] = vd{};
   if (t != 0) {
@@ -118,8 +125,9 @@ bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj, Bi
       double* row = A + i * LD + W * K0;
       const double vi = row[j - W * K0];
       vd x[NB];
-      vd s = vd{};
-      for (int k = 0; k < NB; ++k) {
+      x[0] = load(row) - vi * w[0];
+      vd s = x[0] * u[0];
+      for (int k = 1; k < NB; ++k) {
         x[k] = load(row + W * k) - vi * w[k];
         s += x[k] * u[k];
       }
@@ -129,7 +137,6 @@ bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj, Bi
         store(row + W * k, x[k]);
       }
       const double c = row[next - W * K0];
-      nn += c * c;
       for (int k = 0; k < NB; ++k) a[k] += c * x[k];
     }
   } else {
@@ -142,12 +149,11 @@ bool bidiag_step(double* A, std::size_t n, int m, int j, vd* acc, double* uj, Bi
         store(row + W * k, x[k]);
       }
       const double c = row[next - W * K0];
-      nn += c * c;
       for (int k = 0; k < NB; ++k) a[k] += c * x[k];
     }
   }
   for (int k = 0; k < NB; ++k) acc[K0 + k] = a[k];
-  st.norm2 = nn;
+  st.norm2 = a[next / W - K0][next % W];
   return true;
 }
 
@@ -159,9 +165,19 @@ bool bidiag_step_dispatch(std::integer_sequence<int, NB...>, int nb, double* A, 
   return ok;
 }
 
-template <int LD>
-bool bidiag_fixed(double* A, std::size_t n, int m, double* y, double* d, double* e) {
+// The steps unrolled at compile time: j and m constants.
+template <int LD, int M, int... J>
+bool bidiag_unrolled(std::integer_sequence<int, J...>, double* A, std::size_t n, vd* acc, double (*U)[LD],
+                     BidiagState& st) {
+  return (bidiag_step<LD, LD / W - (J + 1) / W>(A, n, M, J, acc, U[J], st) && ...);
+}
+
+// MC: the number of unknowns when known at compile time (the steps are then
+// unrolled), else 0 and m_rt.
+template <int LD, int MC>
+bool bidiag_fixed(double* A, std::size_t n, int m_rt, double* y, double* d, double* e) {
   constexpr int NV = LD / W;
+  const int m = MC ? MC : m_rt;
   alignas(64) double U[LD][LD];  // right reflector j in row j (zero outside j+1..m-1)
   double tr[LD];
   vd acc[NV];
@@ -174,9 +190,14 @@ bool bidiag_fixed(double* A, std::size_t n, int m, double* y, double* d, double*
     for (int k = 0; k < NV; ++k) acc[k] += x * load(row + W * k);
   }
   BidiagState st{norm2, d, e, tr};
-  for (int j = 0; j < m; ++j) {
-    const int nb = NV - (j + 1) / W;
-    if (!bidiag_step_dispatch<LD>(std::make_integer_sequence<int, NV>{}, nb, A, n, m, j, acc, U[j], st)) return false;
+  if constexpr (MC != 0) {
+    if (!bidiag_unrolled<LD, MC>(std::make_integer_sequence<int, MC>{}, A, n, acc, U, st)) return false;
+  } else {
+    for (int j = 0; j < m; ++j) {
+      const int nb = NV - (j + 1) / W;
+      if (!bidiag_step_dispatch<LD>(std::make_integer_sequence<int, NV>{}, nb, A, n, m, j, acc, U[j], st))
+        return false;
+    }
   }
   // B y' = c, then y = V y' = U_0 (U_1 (... y')).
   double inv[LD];
@@ -243,7 +264,7 @@ inline QdEval qd_eval(const double* q, const double* f, int m, v4 t) {
 // The standard step d1 satisfies d1 <= dist <= (1 + sqrt(n-1)) d1 (with
 // dist the distance to the root), so stopping at d1 <= tol t bounds the error.
 void extreme_eigenvalues(const double* q, const double* f, int m, double top, double& mu_min, double& mu_max) {
-  constexpr double tol = 1e-11;
+  constexpr double tol = 1e-9;
   const double n = m;
   // Side 0 from below 0 (lanes 0, 1), side 1 from above `top` (lanes 2, 3).
   double good[2] = {0.0, top}, G[2], H[2], result[2] = {0.0, top};
@@ -263,7 +284,9 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
         const double dr = n / (a + std::sqrt((n - r) / r * disc));
         c1 = good[s] + dir[s] * d1;
         c2 = good[s] + dir[s] * dr;
-        if (!(d1 > tol * std::abs(c1))) {
+        // The root is within [d1, |G| / H] of good (H <= a_1 |G| with a_1 = 1 / distance).
+        const double du = a / H[s];
+        if (!(du - d1 > tol * std::abs(c1))) {
           done[s] = true;
           result[s] = std::isfinite(c1) ? c1 : good[s];
         }
@@ -293,30 +316,46 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
   mu_max = result[1];
 }
 
-template <int LD>
+template <int LD, int MC>
 bool least_squares_fixed(double* A, std::size_t n, int m, double* y, double& condition, double& sigma_min) {
   double d[LD], e[LD];
-  if (!bidiag_fixed<LD>(A, n, m, y, d, e)) return false;
+  if (!bidiag_fixed<LD, MC>(A, n, m, y, d, e)) return false;
   double smax;
   bidiagonal_singular_range(d, e, m, smax, sigma_min);
   condition = sigma_min > 0 ? smax / sigma_min : std::numeric_limits<double>::infinity();
   return true;
 }
 
+// f.template operator()<LD, MC>() for the padded width of m: the jet sizes of
+// degrees up to 4 with m at compile time (short passes: the per-step work
+// matters), the others by width.
+template <class F>
+bool dispatch(int m, int ld, F&& f) {
+  if (m < 1 || ld != padded_width(m) || ld > padded_width(jet_size(max_jet_degree))) return false;
+  switch (m) {
+    case jet_size(1): return f.template operator()<padded_width(jet_size(1)), jet_size(1)>();
+    case jet_size(2): return f.template operator()<padded_width(jet_size(2)), jet_size(2)>();
+    case jet_size(3): return f.template operator()<padded_width(jet_size(3)), jet_size(3)>();
+    case jet_size(4): return f.template operator()<padded_width(jet_size(4)), jet_size(4)>();
+    default: break;
+  }
+  switch (ld) {
+    case 8: return f.template operator()<8, 0>();
+    case 16: return f.template operator()<16, 0>();
+    case 24: return f.template operator()<24, 0>();
+    case 32: return f.template operator()<32, 0>();
+    case 40: return f.template operator()<40, 0>();
+    case 48: return f.template operator()<48, 0>();
+    case 56: return f.template operator()<56, 0>();
+    default: return false;
+  }
+}
+
 }  // namespace
 
 bool bidiagonal_least_squares(double* A, std::size_t n, int m, int ld, double* y, double* d, double* e) {
-  if (m < 1 || n < static_cast<std::size_t>(m) || ld != padded_width(m)) return false;
-  switch (ld) {
-    case 8: return bidiag_fixed<8>(A, n, m, y, d, e);
-    case 16: return bidiag_fixed<16>(A, n, m, y, d, e);
-    case 24: return bidiag_fixed<24>(A, n, m, y, d, e);
-    case 32: return bidiag_fixed<32>(A, n, m, y, d, e);
-    case 40: return bidiag_fixed<40>(A, n, m, y, d, e);
-    case 48: return bidiag_fixed<48>(A, n, m, y, d, e);
-    case 56: return bidiag_fixed<56>(A, n, m, y, d, e);
-    default: return false;
-  }
+  if (m < 1 || n < static_cast<std::size_t>(m)) return false;
+  return dispatch(m, ld, [&]<int LD, int MC>() { return bidiag_fixed<LD, MC>(A, n, m, y, d, e); });
 }
 
 void bidiagonal_singular_range(const double* d, const double* e, int m, double& sigma_max, double& sigma_min) {
@@ -354,17 +393,9 @@ bool least_squares_with_conditioning(double* A, std::size_t n, int m, int ld, do
                                      double& sigma_min) {
   condition = std::numeric_limits<double>::infinity();
   sigma_min = 0;
-  if (m < 1 || n < static_cast<std::size_t>(m) || ld != padded_width(m)) return false;
-  switch (ld) {
-    case 8: return least_squares_fixed<8>(A, n, m, y, condition, sigma_min);
-    case 16: return least_squares_fixed<16>(A, n, m, y, condition, sigma_min);
-    case 24: return least_squares_fixed<24>(A, n, m, y, condition, sigma_min);
-    case 32: return least_squares_fixed<32>(A, n, m, y, condition, sigma_min);
-    case 40: return least_squares_fixed<40>(A, n, m, y, condition, sigma_min);
-    case 48: return least_squares_fixed<48>(A, n, m, y, condition, sigma_min);
-    case 56: return least_squares_fixed<56>(A, n, m, y, condition, sigma_min);
-    default: return false;
-  }
+  if (m < 1 || n < static_cast<std::size_t>(m)) return false;
+  return dispatch(m, ld,
+                  [&]<int LD, int MC>() { return least_squares_fixed<LD, MC>(A, n, m, y, condition, sigma_min); });
 }
 
 }  // namespace jetridge::detail

@@ -234,21 +234,37 @@ struct QdEval {
   v4 G, H;
   v4i negative;
 };
-inline QdEval qd_eval(const double* q, const double* f, int m, v4 t) {
-  v4 s = -t, s1 = v4{} - 1.0, s2 = v4{}, G = v4{}, H = v4{};
+//
+// The shift recurrence s+ = f s / D - t (D = q + s) is carried projectively,
+// s = N / Z: P = q Z + N (= D Z), N+ = f N - t P, Z+ = P, which takes the
+// division off the dependency chain (two FMAs per pivot instead of a
+// division); N and Z are rescaled by a power of two every four pivots.
+// MC: m at compile time (the loop is unrolled), else 0.
+template <int MC>
+[[gnu::always_inline]] inline QdEval qd_eval(const double* q, const double* f, int m_rt, v4 t) {
+  const int m = MC ? MC : m_rt;
+  v4 N = -t, Z = v4{} + 1.0, s1 = v4{} - 1.0, s2 = v4{}, G = v4{}, H = v4{};
   v4i negative = v4i{};
-  for (int i = 0;; ++i) {
-    const v4 D = q[i] + s;
-    const v4 r = 1.0 / D;
+#pragma GCC unroll 16
+  for (int i = 0; i < m; ++i) {
+    const v4 P = q[i] * Z + N;
+    const v4 r = Z / P;  // 1 / D
     const v4 g = s1 * r;
     G += g;
     H += g * g - s2 * r;
-    negative -= D < v4{};  // true is -1
+    negative -= r < v4{};  // true is -1
     if (i == m - 1) break;
     const v4 fr = f[i] * r, fqr = fr * q[i] * r;  // f/D, f q / D^2
     s2 = fqr * (s2 - 2.0 * s1 * s1 * r);
     s1 = fqr * s1 - 1.0;
-    s = fr * s - t;
+    N = f[i] * N - t * P;
+    Z = P;
+    if ((i & 3) == 3) {  // |Z| to [1, 2): exact
+      const v4i e = (__builtin_bit_cast(v4i, Z) >> 52) & 0x7ff;
+      const v4 scale = __builtin_bit_cast(v4, (2046 - e) << 52);
+      N *= scale;
+      Z *= scale;
+    }
   }
   return {G, H, negative};
 }
@@ -263,6 +279,7 @@ inline QdEval qd_eval(const double* q, const double* f, int m, v4 t) {
 // kept) and which crossed (they bound the root from the other side).
 // The standard step d1 satisfies d1 <= dist <= (1 + sqrt(n-1)) d1 (with
 // dist the distance to the root), so stopping at d1 <= tol t bounds the error.
+template <int MC>
 void extreme_eigenvalues(const double* q, const double* f, int m, double top, double& mu_min, double& mu_max) {
   constexpr double tol = 1e-9;
   const double n = m;
@@ -270,7 +287,7 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
   double good[2] = {0.0, top}, G[2], H[2], result[2] = {0.0, top};
   const double dir[2] = {1.0, -1.0};
   bool done[2] = {false, false};
-  QdEval at = qd_eval(q, f, m, v4{0.0, 0.0, top, top});
+  QdEval at = qd_eval<MC>(q, f, m, v4{0.0, 0.0, top, top});
   for (int s = 0; s < 2; ++s) G[s] = at.G[2 * s], H[s] = at.H[2 * s];
   for (int it = 0; it < 64; ++it) {
     v4 t;
@@ -295,7 +312,7 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
       t[2 * s + 1] = c2;
     }
     if (done[0] && done[1]) break;
-    const QdEval e = qd_eval(q, f, m, t);
+    const QdEval e = qd_eval<MC>(q, f, m, t);
     for (int s = 0; s < 2; ++s) {
       if (done[s]) continue;
       const auto beyond = [&](int l) {
@@ -316,12 +333,44 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
   mu_max = result[1];
 }
 
+template <int MC>
+void singular_range_fixed(const double* d, const double* e, int m, double& sigma_max, double& sigma_min) {
+  constexpr int cap = padded_width(jet_size(max_jet_degree));
+  double q[cap], f[cap];
+  double n1 = 0, ninf = 0;
+  bool singular = false;
+  for (int i = 0; i < m; ++i) {
+    q[i] = d[i] * d[i];
+    f[i] = i + 1 < m ? e[i] * e[i] : 0.0;
+    const double left = i > 0 ? std::abs(e[i - 1]) : 0.0, right = i + 1 < m ? std::abs(e[i]) : 0.0;
+    n1 = std::max(n1, std::abs(d[i]) + left);     // column sums
+    ninf = std::max(ninf, std::abs(d[i]) + right);  // row sums
+    singular |= d[i] == 0;
+  }
+  if (!(n1 > 0) || !std::isfinite(n1 * ninf)) {
+    sigma_max = n1 > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+    sigma_min = 0;
+    return;
+  }
+  // sigma_max^2 <= ||B||_1 ||B||_inf, strictly above once nudged.
+  const double top = n1 * ninf * (1 + 0x1p-20);
+  if (singular) {
+    sigma_min = 0;
+    sigma_max = std::sqrt(top);  // (not refined: the fit is rejected anyway)
+    return;
+  }
+  double mu_min, mu_max;
+  extreme_eigenvalues<MC>(q, f, m, top, mu_min, mu_max);
+  sigma_min = std::sqrt(mu_min);
+  sigma_max = std::sqrt(mu_max);
+}
+
 template <int LD, int MC>
 bool least_squares_fixed(double* A, std::size_t n, int m, double* y, double& condition, double& sigma_min) {
   double d[LD], e[LD];
   if (!bidiag_fixed<LD, MC>(A, n, m, y, d, e)) return false;
   double smax;
-  bidiagonal_singular_range(d, e, m, smax, sigma_min);
+  singular_range_fixed<MC>(d, e, m, smax, sigma_min);
   condition = sigma_min > 0 ? smax / sigma_min : std::numeric_limits<double>::infinity();
   return true;
 }
@@ -359,34 +408,11 @@ bool bidiagonal_least_squares(double* A, std::size_t n, int m, int ld, double* y
 }
 
 void bidiagonal_singular_range(const double* d, const double* e, int m, double& sigma_max, double& sigma_min) {
-  constexpr int cap = padded_width(jet_size(max_jet_degree));
-  double q[cap], f[cap];
-  double n1 = 0, ninf = 0;
-  bool singular = false;
-  for (int i = 0; i < m; ++i) {
-    q[i] = d[i] * d[i];
-    f[i] = i + 1 < m ? e[i] * e[i] : 0.0;
-    const double left = i > 0 ? std::abs(e[i - 1]) : 0.0, right = i + 1 < m ? std::abs(e[i]) : 0.0;
-    n1 = std::max(n1, std::abs(d[i]) + left);     // column sums
-    ninf = std::max(ninf, std::abs(d[i]) + right);  // row sums
-    singular |= d[i] == 0;
-  }
-  if (!(n1 > 0) || !std::isfinite(n1 * ninf)) {
-    sigma_max = n1 > 0 ? std::numeric_limits<double>::infinity() : 0.0;
-    sigma_min = 0;
+  if (m < 1 || m > padded_width(jet_size(max_jet_degree))) {
+    sigma_max = sigma_min = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  // sigma_max^2 <= ||B||_1 ||B||_inf, strictly above once nudged.
-  const double top = n1 * ninf * (1 + 0x1p-20);
-  if (singular) {
-    sigma_min = 0;
-    sigma_max = std::sqrt(top);  // (not refined: the fit is rejected anyway)
-    return;
-  }
-  double mu_min, mu_max;
-  extreme_eigenvalues(q, f, m, top, mu_min, mu_max);
-  sigma_min = std::sqrt(mu_min);
-  sigma_max = std::sqrt(mu_max);
+  singular_range_fixed<0>(d, e, m, sigma_max, sigma_min);
 }
 
 bool least_squares_with_conditioning(double* A, std::size_t n, int m, int ld, double* y, double& condition,

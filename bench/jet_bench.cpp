@@ -12,7 +12,8 @@
 //       vertex normals, rings, fit and Monge form, from the mesh;
 //   (d) the same pipeline with CGAL's estimator: vertex_adjacency,
 //       vertex_normals, RingCollector, copy into a std::vector<Point_3>,
-//       Monge_via_jet_fitting, comply_wrt_given_normal; one thread.
+//       Monge_via_jet_fitting, comply_wrt_given_normal; one thread;
+//   (r) that pipeline without any fit (adjacency, normals, rings, gather).
 // Each measurement is repeated (--reps, default 5) interleaved a, b, c1, c2, d,
 // a, b, ... and the medians are reported; ratios are of medians of one run.
 //
@@ -151,6 +152,7 @@ struct SpeedRow {
   std::size_t min_points = 0, max_points = 0;
   std::vector<double> t_cgal, t_jet, t_est1, t_est2, t_cgal_pipe;  // wall seconds per repetition
   std::vector<double> c_cgal, c_jet, c_est1, c_est2, c_cgal_pipe;  // process CPU seconds
+  std::vector<double> t_rings, c_rings;  // (r) the pipeline without the fits
   std::vector<double> load;                                        // 1-minute load average before each repetition
   // Agreement of (a) and (b) on the same point sets.
   double max_dk = 0, max_dn = 0, k_scale = 0;
@@ -206,6 +208,23 @@ void cgal_pipeline(const TriMesh& mesh, const NeighborhoodRule& rule, int degree
   if (sink == 12345.678) std::puts("");
 }
 
+// (r): what estimate_mesh does besides fitting: adjacency, vertex normals,
+// rings and the gather of the points into one buffer per vertex.
+void rings_only(const TriMesh& mesh, const NeighborhoodRule& rule, std::vector<double>& pts, double& sink) {
+  const std::size_t nv = mesh.num_vertices();
+  const Csr adj = vertex_adjacency(mesh.triangles, nv);
+  const std::vector<double> normals = vertex_normals(view(mesh));
+  RingCollector rings(nv);
+  std::vector<index_t> idx;
+  for (std::size_t v = 0; v < nv; ++v) {
+    rings.collect(adj, mesh.positions, static_cast<index_t>(v), rule, idx);
+    pts.resize(3 * idx.size());
+    for (std::size_t j = 0; j < idx.size(); ++j)
+      for (int k = 0; k < 3; ++k) pts[3 * j + k] = mesh.positions[3 * idx[j] + k];
+    sink += pts.back() + normals[3 * v];
+  }
+}
+
 void jet_pipeline(const TriMesh& mesh, const NeighborhoodRule& rule, int threads, std::vector<MongeForm>& out) {
   EstimateOptions eo;
   eo.jet.degree = 4;
@@ -249,6 +268,10 @@ SpeedRow speed(const std::string& name, const TriMesh& mesh, const NeighborhoodR
     record(timed([&] { jet_pipeline(mesh, rule, 1, e1); }), row.t_est1, row.c_est1);
     record(timed([&] { jet_pipeline(mesh, rule, 2, e2); }), row.t_est2, row.c_est2);
     record(timed([&] { cgal_pipeline(mesh, rule, degree, nullptr); }), row.t_cgal_pipe, row.c_cgal_pipe);
+    std::vector<double> buf;
+    double sink = 0;
+    record(timed([&] { rings_only(mesh, rule, buf, sink); }), row.t_rings, row.c_rings);
+    if (sink == 12345.678) std::puts("");
     std::fprintf(stderr, "  %s %s rep %d/%d: cgal %.3fs jet %.3fs est1 %.3fs est2 %.3fs cgal-pipe %.3fs\n",
                  name.c_str(), row.rule.c_str(), r + 1, reps, row.t_cgal.back(), row.t_jet.back(),
                  row.t_est1.back(), row.t_est2.back(), row.t_cgal_pipe.back());
@@ -427,7 +450,7 @@ json errors_json(const EstimatorErrors& e) {
 void usage() {
   std::puts(
       "jet_bench [--json FILE] [--reps R] [--data DIR] [--meshes a,b,...] [--no-speed] [--no-accuracy]\n"
-      "          [--no-exactly30] [--bezier-only] [--profile jet|cgal]\n"
+      "          [--no-exactly30] [--bezier-only] [--profile jet|cgal|estimate]\n"
       "  Times CGAL's Monge_via_jet_fitting and jetridge side by side (degree 4) on the\n"
       "  245x245 Bezier grid and CGAL's sample meshes, and compares their accuracy.");
 }
@@ -478,6 +501,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < reps; ++r) {
       const Timing t = timed([&] {
         if (profile == "cgal") cgal_fit_all(nb, normals, 4, nullptr);
+        else if (profile == "estimate") jet_pipeline(grid, {NeighborhoodRule::Kind::at_least, 15, 0}, 1, out);
         else jet_fit_all(nb, normals, jo, out);
       });
       std::printf("%s fit: %.3f us/vertex (cpu %.3f)\n", profile.c_str(), 1e6 * t.wall / nb.vertices.size(),
@@ -580,19 +604,22 @@ int main(int argc, char** argv) {
                    {"jet_fit", r.t_jet},
                    {"estimate_mesh_1", r.t_est1},
                    {"estimate_mesh_2", r.t_est2},
-                   {"cgal_pipeline", r.t_cgal_pipe}}},
+                   {"cgal_pipeline", r.t_cgal_pipe},
+                   {"rings_only", r.t_rings}}},
                  {"cpu_seconds",
                   {{"cgal_fit", r.c_cgal},
                    {"jet_fit", r.c_jet},
                    {"estimate_mesh_1", r.c_est1},
                    {"estimate_mesh_2", r.c_est2},
-                   {"cgal_pipeline", r.c_cgal_pipe}}},
+                   {"cgal_pipeline", r.c_cgal_pipe},
+                   {"rings_only", r.c_rings}}},
                  {"us_per_vertex_wall",
                   {{"cgal_fit", 1e6 * a / F},
                    {"jet_fit", 1e6 * b / F},
                    {"estimate_mesh_1", 1e6 * c1 / V},
                    {"estimate_mesh_2", 1e6 * c2 / V},
-                   {"cgal_pipeline", 1e6 * d / V}}},
+                   {"cgal_pipeline", 1e6 * d / V},
+                   {"rings_only", 1e6 * median(r.t_rings) / V}}},
                  {"ratios_wall",
                   {{"cgal_fit/jet_fit", a / b}, {"cgal_pipeline/estimate_1", d / c1}, {"estimate_1/estimate_2", c1 / c2},
                    {"estimate_1/estimate_2_best_of",
@@ -614,6 +641,15 @@ int main(int argc, char** argv) {
                    {"largest_difference", r.worst_text}}}};
       J["speed"].push_back(jr);
     }
+    std::printf("Where estimate_mesh's time goes (1 thread, wall): (r) = adjacency + vertex normals + rings + gather, no fit\n");
+    std::printf("%-20s %-11s | %10s %10s %10s | %12s\n", "mesh", "rule", "(b) fit", "(r) rings", "(c1) all", "r / c1");
+    for (const SpeedRow& r : rows) {
+      const double V = static_cast<double>(r.vertices), F = static_cast<double>(r.fitted);
+      std::printf("%-20s %-11s | %10.2f %10.2f %10.2f | %11.0f%%\n", r.mesh.c_str(), r.rule.c_str(),
+                  1e6 * median(r.t_jet) / F, 1e6 * median(r.t_rings) / V, 1e6 * median(r.t_est1) / V,
+                  100 * median(r.t_rings) / median(r.t_est1));
+    }
+    std::printf("\n");
     std::printf("Agreement of (a) and (b) on identical point sets (k in the mesh's units)\n");
     std::printf("%-22s %-11s %12s %12s %14s %12s %10s\n", "mesh", "rule", "max|dk|", "median|k|", "max(1-|n.n'|)",
                 "dk>1e-6|k|", "jet lowered");

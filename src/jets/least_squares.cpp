@@ -44,26 +44,26 @@ inline double hsum(vd v) {
   }
 }
 
-typedef long long vm __attribute__((vector_size(W * sizeof(long long))));  // lane masks
-inline vd iota(int k) {  // the column indices W k .. W k + W - 1
-  vd r;
-  for (int l = 0; l < W; ++l) r[l] = W * k + l;
-  return r;
-}
+alignas(64) constexpr double kIota[64] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15,
+                                          16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31,
+                                          32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47,
+                                          48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63};  // column indices
 
 // Householder bidiagonalization of [M | z], one pass over the rows per column.
-// Step j: the left reflector I - tl v v^T (v = column j below row j, minus
-// alpha e_j) makes column j (alpha, 0, ...); the right reflector I - tr u u^T
-// (u = row j right of column j+1, minus beta e_{j+1}) makes row j
-// (.., alpha, beta, 0, ...). Both are applied to each row i > j in the same
-// pass, which also accumulates, for step j+1, the norm of column j+1 and the
-// row combination sum_i A(i, j+1) A_i: then v^T A = that sum - alpha' A_{j+1}.
-// Only the NB vector blocks holding columns j+1..m (the right-hand side) are
-// updated; the columns of the first block left of j+1 are exactly zero below
-// row j and stay so (w(j) is set to exactly 1), and the blocks before are
-// never read again. u is zero outside j+1..m-1, so the right-hand side only
-// sees the left reflectors. Row j itself is not written back except its
-// right-hand side entry: (alpha, beta) go to d, e.
+// Step j: the left reflector I - tl v v^T (v = column j from row j down, minus
+// alpha e_j) makes column j (alpha, 0, ...); the right reflector I - t u u^T
+// makes row j (..., alpha, beta, 0, ...) right of the diagonal. Both are
+// applied to each row i > j in the same pass, which also accumulates, for step
+// j+1, acc = sum_i A(i, j+1) A_i over the rows below j: then v^T A = acc -
+// alpha' A_{j+1}, and acc(j+1) is the norm^2 of the column. Since row j after
+// the left reflector is acc / alpha (H e_j = x / alpha), the right reflector
+// is formed from acc too, without waiting for the left one (see bidiag_step).
+// Only the NB vector blocks holding columns j+1..m (m: the right-hand side)
+// are updated; the columns of the first block left of j+1 are exactly zero
+// below row j and stay so (w(j) is set to exactly 1), and the blocks before
+// are never read again. u is zero outside j+1..m-1, so the right-hand side
+// only sees the left reflectors. Row j itself is not written back except its
+// right-hand side entry (U^T z)_j; alpha and alpha beta go to d, e.
 struct BidiagState {
   double norm2;  // |column j below row j-1|^2
   double* d;
@@ -85,33 +85,33 @@ template <int LD, int NB>
   const double v0 = x0 - alpha;
   const double tl = -1.0 / (alpha * v0);  // 2 / v^T v
   st.d[j] = alpha;
+  // Row j after the left reflector is acc / alpha (H e_j = x / alpha), so the
+  // right reflector comes from acc directly, in parallel with the left one:
+  // u = acc on columns j+1..m-1, gamma = -sign(acc_{j+1}) |u| = alpha beta,
+  // u_{j+1} -= gamma, t = 2 / u^T u; beta = gamma / alpha is left for later.
   const vd jd = vd{} + static_cast<double>(j), j1 = jd + 1.0, md = vd{} + static_cast<double>(m);
-  vd w[NB], r[NB], u[NB];
+  vd w[NB], u[NB];
   vd u2 = vd{};
   for (int k = 0; k < NB; ++k) {
-    const vd idx = iota(K0 + k);
-    w[k] = tl * (acc[K0 + k] - alpha * load(rj + W * (K0 + k)));
-    r[k] = load(rj + W * (K0 + k)) - v0 * w[k];
-    w[k] = idx == jd ? vd{} + 1.0 : w[k];
-    u[k] = idx >= j1 && idx < md ? r[k] : vd{};
+    const vd idx = load(kIota + W * (K0 + k));
+    u[k] = idx >= j1 && idx < md ? acc[K0 + k] : vd{};
     u2 += u[k] * u[k];
+    w[k] = tl * (acc[K0 + k] - alpha * load(rj + W * (K0 + k)));
   }
-  rj[m] = r[(m / W) - K0][m % W];  // (Q^T z)_j
+  rj[m] -= v0 * w[(m / W) - K0][m % W];  // (Q^T z)_j
   if (j == m - 1) return true;  // the rows below only hold the residual
-  // Right reflector from row j, columns j+1..m-1.
-  const double xr = r[(j + 1) / W - K0][(j + 1) % W];
-  double t = 0;
+  for (int k = 0; k < NB; ++k) w[k] = load(kIota + W * (K0 + k)) == jd ? vd{} + 1.0 : w[k];
+  const double a1 = acc[(j + 1) / W][(j + 1) % W];
+  double t = 0, gamma = a1;
   if (j + 2 < m) {
-    const double r2 = hsum(u2);
-    const double beta = r2 > 0 ? (xr > 0 ? -std::sqrt(r2) : std::sqrt(r2)) : 0.0;
-    st.e[j] = beta;
-    if (r2 > 0) {
-      t = -1.0 / (beta * (xr - beta));
-      for (int k = 0; k < NB; ++k) u[k] -= iota(K0 + k) == j1 ? vd{} + beta : vd{};
+    const double S = hsum(u2);
+    gamma = S > 0 ? (a1 > 0 ? -std::sqrt(S) : std::sqrt(S)) : 0.0;
+    if (S > 0) {
+      t = -1.0 / (gamma * (a1 - gamma));
+      for (int k = 0; k < NB; ++k) u[k] -= load(kIota + W * (K0 + k)) == j1 ? vd{} + gamma : vd{};
     }
-  } else {
-    st.e[j] = xr;
   }
+  st.e[j] = gamma;  // alpha e_j
   st.tr[j] = t;
   for (int k = 0; k < K0; ++k) store(uj + W * k, vd{});
   for (int k = 0; k < NB; ++k) store(uj + W * (K0 + k), u[k]);
@@ -203,6 +203,7 @@ bool bidiag_fixed(double* A, std::size_t n, int m_rt, double* y, double* d, doub
   double inv[LD];
   for (int k = 0; k < LD; ++k) inv[k] = k < m ? d[k] : 1.0;
   for (int k = 0; k < NV; ++k) store(inv + W * k, 1.0 / load(inv + W * k));
+  for (int k = 0; k + 1 < m; ++k) e[k] *= inv[k];  // beta = gamma / alpha
   alignas(64) double yy[LD];
   for (int k = 0; k < NV; ++k) store(yy + W * k, vd{});
   yy[m - 1] = A[(m - 1) * LD + m] * inv[m - 1];
@@ -270,15 +271,18 @@ template <int MC>
 }
 
 // The extreme eigenvalues mu_min, mu_max of B^T B by Laguerre's iteration
-// from below 0 <= mu_min and from above an upper bound: monotone and globally
-// convergent for real-rooted polynomials, cubically to a simple root. Since
-// extreme singular values are often double (symmetric neighbourhoods), where
-// Laguerre is only linear, each side also tries the step for a root of the
-// multiplicity r ~ G^2/H suggested by the iterate; the pivot counts of both
-// candidates tell which are still on the right side (the farthest such is
-// kept) and which crossed (they bound the root from the other side).
-// The standard step d1 satisfies d1 <= dist <= (1 + sqrt(n-1)) d1 (with
-// dist the distance to the root), so stopping at d1 <= tol t bounds the error.
+// from below 0 <= mu_min and from above an upper bound, both sides in the
+// lanes of one qd evaluation: monotone and globally convergent for
+// real-rooted polynomials, cubically to a simple root. Since extreme singular
+// values are often double (symmetric neighbourhoods), where Laguerre is only
+// linear, each side also tries the step for a root of the multiplicity
+// r ~ G^2/H the iterate suggests, kept if the pivot count shows it did not
+// cross the root. With a_k = 1/|t - mu_k| (all of one sign beyond the
+// spectrum), the distance to the nearest root lies between the Laguerre step
+// d1 (the largest a_1 compatible with G and H) and |G|/H (as H <= a_1 |G|):
+// iterating until that bracket is below tol relative bounds the error.
+// A standard step that crosses the root (the count changed) can only do so
+// by rounding: it is then on the root to rounding accuracy.
 template <int MC>
 void extreme_eigenvalues(const double* q, const double* f, int m, double top, double& mu_min, double& mu_max) {
   constexpr double tol = 1e-9;

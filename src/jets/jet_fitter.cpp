@@ -34,8 +34,9 @@ namespace {
 // Columns 0..m-1 of the rows from the scaled local coordinates (x, y) held in
 // columns 1, 2: degree d from degree d-1, each monomial times x and the last
 // also times y; the padding after the right-hand side (column m) is zeroed.
+// Row by row: vectorizing across the rows (strided) costs more than it saves.
 template <int D>
-void fill_monomials_fixed(double* M, std::size_t n, double inv_h) {
+[[gnu::optimize("no-tree-vectorize")]] void fill_monomials_fixed(double* M, std::size_t n, double inv_h) {
   constexpr int m = jet_size(D), ld = detail::padded_width(m);
   for (std::size_t i = 0; i < n; ++i) {
     double* row = M + i * ld;
@@ -44,12 +45,12 @@ void fill_monomials_fixed(double* M, std::size_t n, double inv_h) {
     row[1] = x;
     row[2] = y;
     for (int k = m + 1; k < ld; ++k) row[k] = 0;
-    int col = 3;
-    for (int d = 2; d <= D; ++d) {
+#pragma GCC unroll 16
+    for (int d = 2, col = 3; d <= D; col += d + 1, ++d) {
       const int prev = col - d;
+#pragma GCC unroll 16
       for (int j = 0; j < d; ++j) row[col + j] = row[prev + j] * x;
       row[col + d] = row[prev + d - 1] * y;
-      col += d + 1;
     }
   }
 }

@@ -29,10 +29,25 @@ inline vd load(const double* p) {
   return r;
 }
 inline void store(double* p, vd v) { std::memcpy(p, &v, sizeof v); }
-inline double hsum(vd v) {
-  typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+// Sums of the lanes of two vectors, and of one (in the cheapest association
+// order for each; fixed, so the results are reproducible).
+typedef double v2 __attribute__((vector_size(2 * sizeof(double))));
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+inline v2 hsum2(vd a, vd b) {
   if constexpr (W == 8) {
-    typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+    const v4 a4 = __builtin_shufflevector(a, a, 0, 1, 2, 3) + __builtin_shufflevector(a, a, 4, 5, 6, 7);
+    const v4 b4 = __builtin_shufflevector(b, b, 0, 1, 2, 3) + __builtin_shufflevector(b, b, 4, 5, 6, 7);
+    const v4 h = __builtin_shufflevector(a4, b4, 0, 4, 2, 6) + __builtin_shufflevector(a4, b4, 1, 5, 3, 7);
+    return __builtin_shufflevector(h, h, 0, 1) + __builtin_shufflevector(h, h, 2, 3);
+  } else if constexpr (W == 4) {
+    const v4 h = __builtin_shufflevector(a, b, 0, 4, 2, 6) + __builtin_shufflevector(a, b, 1, 5, 3, 7);
+    return __builtin_shufflevector(h, h, 0, 1) + __builtin_shufflevector(h, h, 2, 3);
+  } else {
+    return __builtin_shufflevector(a, b, 0, 2) + __builtin_shufflevector(a, b, 1, 3);
+  }
+}
+inline double hsum(vd v) {
+  if constexpr (W == 8) {
     const v4 a = __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
     const v2 b = __builtin_shufflevector(a, a, 0, 1) + __builtin_shufflevector(a, a, 2, 3);
     return b[0] + b[1];
@@ -121,7 +136,36 @@ template <int LD, int NB>
   vd a[NB];
   for (int k = 0; k < NB; ++k) a[k] = vd{};
   if (t != 0) {
-    for (std::size_t i = j + 1; i < n; ++i) {
+    // Rows two at a time (one reduction for both) when the registers allow.
+    constexpr bool paired = 5 * NB + 2 <= (W == 8 ? 32 : 16);
+    std::size_t i = j + 1;
+    if constexpr (paired) {
+      for (; i + 1 < n; i += 2) {
+        double* ra = A + i * LD + W * K0;
+        double* rb = ra + LD;
+        const double va = ra[j - W * K0], vb = rb[j - W * K0];
+        vd xa[NB], xb[NB];
+        xa[0] = load(ra) - va * w[0];
+        xb[0] = load(rb) - vb * w[0];
+        vd sa = xa[0] * u[0], sb = xb[0] * u[0];
+        for (int k = 1; k < NB; ++k) {
+          xa[k] = load(ra + W * k) - va * w[k];
+          xb[k] = load(rb + W * k) - vb * w[k];
+          sa += xa[k] * u[k];
+          sb += xb[k] * u[k];
+        }
+        const v2 f = t * hsum2(sa, sb);
+        for (int k = 0; k < NB; ++k) {
+          xa[k] -= f[0] * u[k];
+          xb[k] -= f[1] * u[k];
+          store(ra + W * k, xa[k]);
+          store(rb + W * k, xb[k]);
+        }
+        const double ca = ra[next - W * K0], cb = rb[next - W * K0];
+        for (int k = 0; k < NB; ++k) a[k] = (a[k] + ca * xa[k]) + cb * xb[k];
+      }
+    }
+    for (; i < n; ++i) {
       double* row = A + i * LD + W * K0;
       const double vi = row[j - W * K0];
       vd x[NB];
@@ -158,7 +202,7 @@ template <int LD, int NB>
 }
 
 template <int LD, int... NB>
-bool bidiag_step_dispatch(std::integer_sequence<int, NB...>, int nb, double* A, std::size_t n, int m, int j, vd* acc,
+[[gnu::always_inline]] inline bool bidiag_step_dispatch(std::integer_sequence<int, NB...>, int nb, double* A, std::size_t n, int m, int j, vd* acc,
                           double* uj, BidiagState& st) {
   bool ok = false;
   ((nb == NB + 1 ? (ok = bidiag_step<LD, NB + 1>(A, n, m, j, acc, uj, st), true) : false) || ...);
@@ -229,7 +273,6 @@ bool bidiag_fixed(double* A, std::size_t n, int m_rt, double* y, double* d, doub
 // H = -(p'/p)' = sum_k 1/(t - mu_k)^2 for p(t) = det(B^T B - t I) = prod D+.
 // Below or above the whole spectrum every term of G and H has one sign: no
 // cancellation. One division per pivot (vectorized over the shifts).
-typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
 typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
 struct QdEval {
   v4 G, H;
@@ -282,7 +325,10 @@ template <int MC>
 // d1 (the largest a_1 compatible with G and H) and |G|/H (as H <= a_1 |G|):
 // iterating until that bracket is below tol relative bounds the error.
 // A standard step that crosses the root (the count changed) can only do so
-// by rounding: it is then on the root to rounding accuracy.
+// through rounding, in G and H or in the cancellation of n H - G^2; the latter
+// matters only when all the roots are within ~1e-8 (relative to their distance
+// from t) of one another, so either way the step lands on the root to that
+// accuracy and is returned.
 template <int MC>
 void extreme_eigenvalues(const double* q, const double* f, int m, double top, double& mu_min, double& mu_max) {
   constexpr double tol = 1e-9;

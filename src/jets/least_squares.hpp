@@ -20,9 +20,10 @@ constexpr int padded_width(int m) { return ((m + 1 + 7) / 8) * 8; }
 // on an exactly zero (or NaN) column pivot, i.e. M singular. A is left overwritten.
 bool bidiagonal_least_squares(double* A, std::size_t n, int m, int ld, double* y, double* d, double* e);
 
-// sigma_max and sigma_min of the m x m upper bidiagonal matrix (d, e), to a
-// certified 5e-10 relative (sigma_min to high relative accuracy whatever the
-// condition, the qd transform being relatively stable): Laguerre's iteration
+// sigma_max and sigma_min of the m x m upper bidiagonal matrix (d, e), to
+// 5e-10 relative (1e-8 for clusters of all the singular values within 1e-8 of
+// each other), sigma_min to high relative accuracy whatever the condition (the
+// qd transform is relatively stable): Laguerre's iteration
 // on det(B^T B - t I) from above and from below, the determinant's
 // logarithmic derivatives by the stationary qd transform. No allocation.
 void bidiagonal_singular_range(const double* d, const double* e, int m, double& sigma_max, double& sigma_min);

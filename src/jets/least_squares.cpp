@@ -137,7 +137,7 @@ template <int LD, int NB>
   for (int k = 0; k < NB; ++k) a[k] = vd{};
   if (t != 0) {
     // Rows two at a time (one reduction for both) when the registers allow.
-    constexpr bool paired = 5 * NB + 2 <= (W == 8 ? 32 : 16);
+    constexpr bool paired = NB <= (W == 8 ? 6 : 4);  // measured: a few spills still pay
     std::size_t i = j + 1;
     if constexpr (paired) {
       for (; i + 1 < n; i += 2) {
@@ -274,6 +274,10 @@ bool bidiag_fixed(double* A, std::size_t n, int m_rt, double* y, double* d, doub
 // Below or above the whole spectrum every term of G and H has one sign: no
 // cancellation. One division per pivot (vectorized over the shifts).
 typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
+inline v4 sqrt4(v4 x) {
+  for (int l = 0; l < 4; ++l) x[l] = __builtin_sqrt(x[l]);
+  return x;
+}
 struct QdEval {
   v4 G, H;
   v4i negative;
@@ -333,50 +337,45 @@ template <int MC>
 void extreme_eigenvalues(const double* q, const double* f, int m, double top, double& mu_min, double& mu_max) {
   constexpr double tol = 1e-9;
   const double n = m;
-  // Side 0 from below 0 (lanes 0, 1), side 1 from above `top` (lanes 2, 3).
-  double good[2] = {0.0, top}, G[2], H[2], result[2] = {0.0, top};
-  const double dir[2] = {1.0, -1.0};
+  // Lanes: 0, 1 from below 0 (standard, multiplicity step), 2, 3 from above `top`.
+  const v4 dir = {1.0, 1.0, -1.0, -1.0}, one_r = {1.0, 0.0, 1.0, 0.0};
+  const v4i beyond_count = {0, 0, m, m};  // negative pivots beyond the spectrum
+  v4 good = {0.0, 0.0, top, top};
+  const QdEval at = qd_eval<MC>(q, f, m, good);
+  v4 G = at.G, H = at.H;  // at `good`, one pair of lanes per side
+  double result[2] = {0.0, top};
   bool done[2] = {false, false};
-  QdEval at = qd_eval<MC>(q, f, m, v4{0.0, 0.0, top, top});
-  for (int s = 0; s < 2; ++s) G[s] = at.G[2 * s], H[s] = at.H[2 * s];
   for (int it = 0; it < 64; ++it) {
-    v4 t;
-    for (int s = 0; s < 2; ++s) {
-      double c1 = good[s], c2 = good[s];
-      if (!done[s]) {
-        const double a = std::abs(G[s]);
-        const double disc = std::max(n * H[s] - G[s] * G[s], 0.0);
-        const double d1 = n / (a + std::sqrt((n - 1) * disc));
-        const double r = std::clamp(std::floor(G[s] * G[s] / H[s]), 2.0, n);
-        const double dr = n / (a + std::sqrt((n - r) / r * disc));
-        c1 = good[s] + dir[s] * d1;
-        c2 = good[s] + dir[s] * dr;
-        // The root is within [d1, |G| / H] of good (H <= a_1 |G| with a_1 = 1 / distance).
-        const double du = a / H[s];
-        if (!(du - d1 > tol * std::abs(c1))) {
-          done[s] = true;
-          result[s] = std::isfinite(c1) ? c1 : good[s];
-        }
+    const v4 a = G < v4{} ? -G : G;
+    v4 disc = n * H - G * G;
+    disc = disc > v4{} ? disc : v4{};
+    v4 r = G * G / H;  // multiplicity estimate, for lanes 1 and 3 (1 in lanes 0, 2)
+    for (int l = 0; l < 4; ++l) r[l] = one_r[l] != 0 ? 1.0 : std::clamp(std::floor(r[l]), 2.0, n);
+    const v4 step = n / (a + sqrt4((n - r) / r * disc));
+    const v4 t = good + dir * step;
+    // The root is within [step, |G| / H] of good (lanes 0, 2).
+    const v4 width = a / H - step;
+    for (int s = 0; s < 2; ++s)
+      if (!done[s] && !(width[2 * s] > tol * std::abs(t[2 * s]))) {
+        done[s] = true;
+        result[s] = std::isfinite(t[2 * s]) ? t[2 * s] : good[2 * s];
       }
-      t[2 * s] = c1;
-      t[2 * s + 1] = c2;
-    }
     if (done[0] && done[1]) break;
     const QdEval e = qd_eval<MC>(q, f, m, t);
+    const v4i beyond = (e.negative == beyond_count) & (e.G - e.G == v4{}) & (e.H - e.H == v4{});
     for (int s = 0; s < 2; ++s) {
       if (done[s]) continue;
-      const auto beyond = [&](int l) {
-        return (s == 0 ? e.negative[l] == 0 : e.negative[l] == m) && std::isfinite(e.G[l]) && std::isfinite(e.H[l]);
-      };
-      if (!beyond(2 * s)) {
+      if (!beyond[2 * s]) {
         // The standard step never crosses in exact arithmetic: it is on the
         // root to within its rounding error.
         done[s] = true;
         result[s] = t[2 * s];
         continue;
       }
-      const int l = beyond(2 * s + 1) && dir[s] * (t[2 * s + 1] - t[2 * s]) > 0 ? 2 * s + 1 : 2 * s;
-      good[s] = t[l], G[s] = e.G[l], H[s] = e.H[l];
+      const int l = beyond[2 * s + 1] ? 2 * s + 1 : 2 * s;
+      good[2 * s] = good[2 * s + 1] = t[l];
+      G[2 * s] = G[2 * s + 1] = e.G[l];
+      H[2 * s] = H[2 * s + 1] = e.H[l];
     }
   }
   mu_min = result[0];

@@ -350,7 +350,7 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
     v4 disc = n * H - G * G;
     disc = disc > v4{} ? disc : v4{};
     v4 r = G * G / H;  // multiplicity estimate, for lanes 1 and 3 (1 in lanes 0, 2)
-    for (int l = 0; l < 4; ++l) r[l] = one_r[l] != 0 ? 1.0 : std::clamp(std::floor(r[l]), 2.0, n);
+    for (int l = 0; l < 4; ++l) r[l] = one_r[l] != 0 ? 1.0 : std::min(std::max(std::floor(r[l]), 2.0), std::max(n, 2.0));
     const v4 step = n / (a + sqrt4((n - r) / r * disc));
     const v4 t = good + dir * step;
     // The root is within [step, |G| / H] of good (lanes 0, 2).

@@ -245,3 +245,37 @@ TEST(LeastSquares, DeterministicBitForBit) {
   EXPECT_EQ(a.sigma_min, b.sigma_min);
   for (int k = 0; k < 15; ++k) EXPECT_EQ(a.y(k), b.y(k));
 }
+
+TEST(LeastSquares, FitJetConditionMatchesJacobiSvdOfItsSystem) {
+  // In the axis frame of a nearly horizontal patch the local coordinates are
+  // the world ones relative to p, so M' can be rebuilt here independently.
+  std::mt19937_64 g(41);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int degree = 1; degree <= 9; ++degree) {
+    const int m = jet_size(degree);
+    for (int n : {m, m + 5, 2 * m}) {
+      std::vector<double> pts = {0, 0, 0};
+      std::vector<std::array<double, 2>> xy = {{0, 0}};
+      for (int i = 1; i < n; ++i) {
+        const double x = 0.2 * U(g), y = 0.2 * U(g);
+        pts.insert(pts.end(), {x, y, 0.1 * x + 0.05 * y + 0.5 * x * x - 0.3 * x * y + std::sin(3 * x) * y * y});
+        xy.push_back({x, y});
+      }
+      JetOptions o;
+      o.degree = degree;
+      o.frame = FitFrame::axis;
+      o.max_condition = 1e300;
+      JetFitter fitter(o);
+      Jet jet;
+      fitter.fit_jet(pts, degree, jet);
+      ASSERT_EQ(jet.frame[8], 1.0);
+      const Eigen::JacobiSVD<MatrixXd> svd(vandermonde(xy, degree));
+      const VectorXd& s = svd.singularValues();
+      const double kappa = s(0) / s(m - 1);
+      if (kappa > 1e8) continue;  // beyond the accuracy claimed (and rejected by default)
+      SCOPED_TRACE("degree " + std::to_string(degree) + " n " + std::to_string(n));
+      EXPECT_NEAR(jet.sigma_min, s(m - 1), 1e-6 * s(m - 1));
+      EXPECT_NEAR(jet.condition, kappa, 1e-6 * kappa);
+    }
+  }
+}

@@ -565,11 +565,12 @@ int main(int argc, char** argv) {
       return std::string(buf);
     };
     auto table = [&](bool cpu) {
-      std::printf("%s\n", cpu ? "Process CPU time (robust to other jobs on a one-thread run; for c2 the sum over both threads)"
+      std::printf("%s\n", cpu ? "Process CPU time (robust to other jobs on a one-thread run; for c2 the sum over both threads;\n"
+                                 "cores = CPU / wall of c2: below 2 when another job held a core)"
                                : "Wall-clock time");
       std::printf("%-20s %-11s %6s %5s %5s | %16s %16s %6s | %16s %16s %16s | %6s %6s %5s\n", "mesh", "rule", "V", "N",
                   "load", "(a) CGAL fit", "(b) jet fit", "a/b", "(d) CGAL pipe", "(c1) est 1 thr", "(c2) est 2 thr",
-                  "d/c1", cpu ? "c2/c1" : "c1/c2", cpu ? "" : "best");
+                  "d/c1", cpu ? "c2/c1" : "c1/c2", cpu ? "cores" : "best");
       for (const SpeedRow& r : rows) {
         const double V = static_cast<double>(r.vertices), F = static_cast<double>(r.fitted);
         const double a = median(cpu ? r.c_cgal : r.t_cgal), b = median(cpu ? r.c_jet : r.t_jet),
@@ -580,7 +581,8 @@ int main(int argc, char** argv) {
         std::printf("%-20s %-11s %6zu %5.1f %5.2f | %16s %16s %6.1f | %16s %16s %16s | %6.1f %6.2f %5s\n",
                     r.mesh.c_str(), r.rule.c_str(), r.vertices, r.mean_points, median(r.load), cell(a, F).c_str(),
                     cell(b, F).c_str(), a / b, cell(d, V).c_str(), cell(c1, V).c_str(), cell(c2, V).c_str(), d / c1,
-                    cpu ? c2 / c1 : c1 / c2, cpu ? "" : std::to_string(best).substr(0, 4).c_str());
+                    cpu ? c2 / c1 : c1 / c2,
+                    std::to_string(cpu ? median(r.c_est2) / median(r.t_est2) : best).substr(0, 4).c_str());
       }
       std::printf("\n");
     };
@@ -696,7 +698,7 @@ int main(int argc, char** argv) {
                     e.k2_rel.max, e.normal.mean(), e.normal.max, e.order_violations, e.flipped, e.lowered);
       }
     }
-    std::printf("\nPer vertex, jetridge's error minus CGAL's (negative: jetridge never worse)\n");
+    std::printf("\nPer vertex, jetridge's error minus CGAL's (<= 0: jetridge never worse; ~1e-11: rounding)\n");
     std::printf("%-13s %1s %12s %12s %28s\n", "grid", "d", "max dk1", "max dk2", "vertices jet worse >1e-9");
     for (const AccuracyRow& r : rows)
       std::printf("%-13s %1d %12.3e %12.3e %28zu\n    most behind: %s\n", r.grid.c_str(), r.degree, r.worse_k1,

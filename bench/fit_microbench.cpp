@@ -3,10 +3,10 @@
 // Not a CMake target (bench/CMakeLists.txt builds jet_bench); build it against
 // a library configured with -DJETRIDGE_NATIVE=OFF -DCMAKE_CXX_FLAGS=-march=x86-64-v3
 // (valgrind does not run AVX-512), e.g.
-//   g++ -std=c++20 -O3 -fno-math-errno -march=x86-64-v3 -Iinclude -I/usr/include/eigen3 \
+//   g++ -std=c++20 -O3 -fno-math-errno -march=x86-64-v3 -Iinclude -I/usr/include/eigen3
 //       bench/fit_microbench.cpp build-v3/libjetridge.a -fopenmp -o fit_microbench
 //   fit_microbench N degree [fits]          wall time per fit (min over repeats)
-//   valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
+//   valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no
 //       fit_microbench N degree 64 count    instructions of exactly `fits` fits (totals / fits)
 #include <jetridge/jet_fitting.hpp>
 

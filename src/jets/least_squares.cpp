@@ -59,10 +59,11 @@ inline double hsum(vd v) {
 #endif
 }
 
+// Column indices, for lane masks.
 alignas(64) constexpr double kIota[64] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15,
                                           16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31,
                                           32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47,
-                                          48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63};  // column indices
+                                          48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63};
 
 // Householder bidiagonalization of [M | z], one pass over the rows per column.
 // Step j: the left reflector I - tl v v^T (v = column j from row j down, minus
@@ -202,8 +203,9 @@ template <int LD, int NB>
 }
 
 template <int LD, int... NB>
-[[gnu::always_inline]] inline bool bidiag_step_dispatch(std::integer_sequence<int, NB...>, int nb, double* A, std::size_t n, int m, int j, vd* acc,
-                          double* uj, BidiagState& st) {
+[[gnu::always_inline]] inline bool bidiag_step_dispatch(std::integer_sequence<int, NB...>, int nb, double* A,
+                                                        std::size_t n, int m, int j, vd* acc, double* uj,
+                                                        BidiagState& st) {
   bool ok = false;
   ((nb == NB + 1 ? (ok = bidiag_step<LD, NB + 1>(A, n, m, j, acc, uj, st), true) : false) || ...);
   return ok;
@@ -350,7 +352,8 @@ void extreme_eigenvalues(const double* q, const double* f, int m, double top, do
     v4 disc = n * H - G * G;
     disc = disc > v4{} ? disc : v4{};
     v4 r = G * G / H;  // multiplicity estimate, for lanes 1 and 3 (1 in lanes 0, 2)
-    for (int l = 0; l < 4; ++l) r[l] = one_r[l] != 0 ? 1.0 : std::min(std::max(std::floor(r[l]), 2.0), std::max(n, 2.0));
+    for (int l = 0; l < 4; ++l)
+      r[l] = one_r[l] != 0 ? 1.0 : std::min(std::max(std::floor(r[l]), 2.0), std::max(n, 2.0));
     const v4 step = n / (a + sqrt4((n - r) / r * disc));
     const v4 t = good + dir * step;
     // The root is within [step, |G| / H] of good (lanes 0, 2).

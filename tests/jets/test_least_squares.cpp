@@ -143,7 +143,8 @@ TEST(LeastSquares, VandermondeOfSymmetricAndRandomNeighbourhoods) {
   // Rings of 6r points: symmetric, with exactly double extreme singular values.
   std::vector<std::array<double, 2>> rings = {{0, 0}};
   for (int r = 1; r <= 5; ++r)
-    for (int k = 0; k < 6 * r; ++k) rings.push_back({r * std::cos(M_PI * k / (3 * r)), r * std::sin(M_PI * k / (3 * r))});
+    for (int k = 0; k < 6 * r; ++k)
+      rings.push_back({r * std::cos(M_PI * k / (3 * r)), r * std::sin(M_PI * k / (3 * r))});
   std::mt19937_64 g(9);
   std::uniform_real_distribution<double> U(-1, 1);
   for (int degree = 1; degree <= 9; ++degree) {

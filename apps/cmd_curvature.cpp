@@ -37,6 +37,8 @@ void run_curvature(const CurvatureArgs& a) {
   jetridge::ReadOptions ro;
   ro.lenient = a.lenient;
   const jetridge::SurfaceSample sample = jetridge::read_surface(a.input, ro);
+  if (!sample.is_mesh && a.fit.rings > 0)
+    throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
   const auto t1 = clock::now();
 
   ProgressBar bar("jets", !a.quiet);
@@ -62,6 +64,7 @@ void run_curvature(const CurvatureArgs& a) {
     s.output = a.output;
     s.vertices = positions.size() / 3;
     s.faces = sample.is_mesh ? sample.mesh.num_faces() : 0;
+    s.point_cloud = !sample.is_mesh;
     s.read_s = std::chrono::duration<double>(t1 - t0).count();
     s.fit_s = std::chrono::duration<double>(t2 - t1).count();
     s.write_s = std::chrono::duration<double>(t3 - t2).count();

@@ -23,12 +23,18 @@ void print_summary(std::FILE* out, const RunSummary& s, std::span<const jetridge
     }
   }
   const auto rule = resolved_neighborhood(s.options);
-  const char* kind = rule.kind == NeighborhoodRule::Kind::rings ? "rings" : rule.kind == NeighborhoodRule::Kind::exactly ? "exactly" : "more than";
+  const char* kind = s.point_cloud ? "nearest"
+                     : rule.kind == NeighborhoodRule::Kind::rings ? "rings"
+                     : rule.kind == NeighborhoodRule::Kind::exactly ? "exactly"
+                                                                    : "more than";
+  const int amount = s.point_cloud ? (s.options.neighborhood.count > 0 ? s.options.neighborhood.count
+                                                                       : default_point_cloud_k(s.options.jet))
+                     : rule.kind == NeighborhoodRule::Kind::rings ? rule.rings
+                                                                  : rule.count;
   std::fprintf(out, "input      %s: %zu vertices, %zu faces\n", s.input.c_str(), s.vertices, s.faces);
   std::fprintf(out, "jet        degree %d, Monge order %d, %s, frame %s, neighbourhood %s %d\n", s.options.jet.degree,
                s.options.jet.monge_degree, s.options.jet.scheme == FitScheme::interpolation ? "interpolation" : "approximation",
-               s.options.jet.frame == FitFrame::axis ? "axis" : "pca", kind,
-               rule.kind == NeighborhoodRule::Kind::rings ? rule.rings : rule.count);
+               s.options.jet.frame == FitFrame::axis ? "axis" : "pca", kind, amount);
   std::fprintf(out, "curvature  k2 min %.6g, k1 max %.6g, mean condition %.3g\n", kmin, kmax, ok ? cond_sum / ok : 0.0);
   std::fprintf(out, "flags      %zu degree lowered, %zu points added, %zu ill-conditioned, %zu failed, %zu isolated\n",
                lowered, added, ill, failed, isolated);

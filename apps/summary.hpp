@@ -10,6 +10,7 @@
 struct RunSummary {
   std::string input, output;
   std::size_t vertices = 0, faces = 0;
+  bool point_cloud = false;  // neighbourhoods are k nearest neighbours, not rings
   double read_s = 0, fit_s = 0, write_s = 0;
   jetridge::EstimateOptions options;
 };

@@ -38,12 +38,23 @@ file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/jets/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp
   ${CMAKE_SOURCE_DIR}/src/surfaces/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/study/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/study/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/polysurf/*.cpp)
 add_library(jetridge STATIC ${JETRIDGE_SOURCES})
 target_include_directories(jetridge PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(jetridge
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG)
+
+# Exact arithmetic of the polysurf layer (Debian: libflint-dev, libflint-arb-dev, libgmp-dev;
+# no pkg-config files, so found by name). FLINT is public: polysurf's headers expose fmpz_mpoly.
+find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly.h REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
+find_path(ARB_INCLUDE_DIR arb.h PATH_SUFFIXES arb flint-arb REQUIRED)
+find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+target_include_directories(jetridge PUBLIC ${FLINT_INCLUDE_DIR} PRIVATE ${ARB_INCLUDE_DIR})
+target_link_libraries(jetridge PUBLIC ${FLINT_LIBRARY} ${GMP_LIBRARY} PRIVATE ${ARB_LIBRARY})
 
 file(GLOB JETRIDGE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(jetridge_cli ${JETRIDGE_APP_SOURCES})

@@ -40,11 +40,24 @@ file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/surfaces/*.cpp
   ${CMAKE_SOURCE_DIR}/src/study/*.cpp
   ${CMAKE_SOURCE_DIR}/src/polysurf/*.cpp)
+# CGAL's Surface_mesher meshes the blend of two ellipsoids (`jetridge generate blend`):
+# the library's only CGAL code, one translation unit with CGAL's flags (-frounding-math)
+# kept to itself; it links GMP/MPFR. Without CGAL that generator throws.
+list(FILTER JETRIDGE_SOURCES EXCLUDE REGEX "/src/surfaces/blend_mesher\\.cpp$")
+add_library(jetridge_blend_mesher OBJECT ${CMAKE_SOURCE_DIR}/src/surfaces/blend_mesher.cpp)
+target_include_directories(jetridge_blend_mesher PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  target_link_libraries(jetridge_blend_mesher PRIVATE CGAL::CGAL)
+  target_compile_definitions(jetridge_blend_mesher PRIVATE JETRIDGE_HAVE_CGAL)
+else()
+  message(WARNING "CGAL not found: 'jetridge generate blend' will be unavailable")
+endif()
 add_library(jetridge STATIC ${JETRIDGE_SOURCES})
 target_include_directories(jetridge PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(jetridge
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG)
+  PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG jetridge_blend_mesher)
 
 # Exact arithmetic of the polysurf layer (Debian: libflint-dev, libflint-arb-dev, libgmp-dev;
 # no pkg-config files, so found by name). FLINT is public: polysurf's headers expose fmpz_mpoly.

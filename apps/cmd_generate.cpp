@@ -1,21 +1,20 @@
-// jetridge generate SURFACE -o OUT.off: the thesis's test meshes.
+// jetridge generate SURFACE [options] -o OUT.off: the thesis's test meshes.
 #include "commands.hpp"
 
 #include <jetridge/io.hpp>
 #include <jetridge/surfaces.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <vector>
 
 namespace {
-
-struct GenerateArgs {
-  std::string surface = "bezier";
-  std::string output;
-  int n = 0;  // 0: the surface's default resolution
-  double perturbation = 0.0;
-  std::uint64_t seed = 1;
-};
 
 // Domain and default grid of each height field.
 struct GridSpec {
@@ -25,6 +24,205 @@ struct GridSpec {
 GridSpec grid_spec(const std::string& name) {
   if (name == "bezier") return {0, 1, 0, 1, 244};  // 245^2 = 60025 vertices, the thesis's 60k grid
   return {-0.5, 0.5, -0.5, 0.5, 64};
+}
+
+struct GridArgs {
+  int n = 0;  // 0: the surface's default resolution
+  double perturbation = 0.0;
+  std::uint64_t seed = 1;
+};
+
+struct EllipsoidArgs {
+  std::vector<double> axes{1, 0.8, 0.6};
+  std::size_t vertices = 10242;
+  int frequency = 0;
+  int relax = -1;  // 8 n
+};
+
+struct TorusArgs {
+  double R = 1, r = 0.4;
+  std::size_t vertices = 10000;
+  int around = 0, tube = 0;
+};
+
+struct BlendArgs {
+  std::size_t vertices = 40000;
+  double angle = 30, radius = 0, distance = 0, error_bound = 1e-7;
+  std::uint64_t seed = 1;
+};
+
+// A finite number > 0 (kPositive's message prints DBL_MAX in full).
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double v = 0;
+      try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) return "not a number: " + text;
+      } catch (const std::exception&) {
+        return "not a number: " + text;
+      }
+      return v > 0 && std::isfinite(v) ? std::string() : "must be a positive number: " + text;
+    },
+    "POSITIVE");
+
+// Only OFF holds a mesh among jetridge's writers; refuse other extensions
+// rather than writing OFF under a misleading name.
+void check_output(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".off") throw std::invalid_argument(path + ": the mesh is written as OFF: name the output *.off");
+}
+
+void write(const std::string& output, const jetridge::TriMesh& mesh, double seconds) {
+  jetridge::write_off(output, jetridge::view(mesh));
+  std::printf("%s: %zu vertices, %zu faces (%.2f s)\n", output.c_str(), mesh.num_vertices(), mesh.num_faces(), seconds);
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+CLI::App* add_output(CLI::App* cmd, std::string& output) {
+  cmd->add_option("-o,--output", output, "Output mesh, OFF (*.off), written atomically")->required();
+  return cmd;
+}
+
+void add_grid_command(CLI::App* generate, const std::string& name, const std::string& what,
+                      const std::shared_ptr<std::string>& output) {
+  auto args = std::make_shared<GridArgs>();
+  CLI::App* cmd = generate->add_subcommand(name, what);
+  add_output(cmd, *output);
+  const GridSpec g = grid_spec(name);
+  cmd->add_option("-n,--resolution", args->n,
+                  "Grid cells per side (default " + std::to_string(g.n) + ", i.e. " +
+                      std::to_string((g.n + 1) * (g.n + 1)) + " vertices)")
+      ->check(CLI::Range(1, 20000));
+  cmd->add_option("--perturb", args->perturbation,
+                  "Move each grid point by (delta h, delta' h), delta, delta' uniform in [0, P] (the thesis uses 0.9)")
+      ->check(CLI::Range(0.0, 0.99));
+  cmd->add_option("--seed", args->seed, "Random seed of the perturbation")->capture_default_str();
+  cmd->callback([args, output, name] {
+    check_output(*output);
+    const auto t0 = std::chrono::steady_clock::now();
+    const jetridge::TriMesh mesh = generate_height_field(name, args->n, args->perturbation, args->seed);
+    write(*output, mesh, since(t0));  // mesh made before the time is read
+  });
+}
+
+void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string>& output) {
+  auto args = std::make_shared<EllipsoidArgs>();
+  CLI::App* cmd = generate->add_subcommand("ellipsoid", "An ellipsoid with three distinct axes (Figs. 3.14-3.15)");
+  cmd->footer(
+      "The ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1; with a > b > c its 4 umbilics (index +1/2) lie in the xz-plane\n"
+      "at x = +-a sqrt((a^2-b^2)/(a^2-c^2)), z = +-c sqrt((b^2-c^2)/(a^2-c^2)). The mesh is a geodesic icosahedron of\n"
+      "frequency n (10 n^2 + 2 vertices: n = 32 gives 10242, n = 64 gives 40962) scaled to the axes, then relaxed on\n"
+      "the surface by springs of equal rest length so the triangles are near-equilateral and of near-equal size.\n"
+      "Vertices on the ellipsoid to rounding, faces counter-clockwise seen from outside.");
+  add_output(cmd, *output);
+  cmd->add_option("--axes", args->axes, "Semi-axes a b c along x, y, z")
+      ->expected(3)
+      ->check(kPositive)
+      ->capture_default_str();
+  cmd->add_option("--vertices", args->vertices,
+                  "About this many vertices: the frequency n whose 10 n^2 + 2 is nearest")
+      ->check(CLI::Range(12, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--frequency", args->frequency, "The frequency n itself (overrides --vertices)")
+      ->check(CLI::Range(1, 3000));
+  cmd->add_option("--relax", args->relax,
+                  "Relaxation steps on the surface (default 8 n, converged; 0: the scaled geodesic sphere)")
+      ->check(CLI::Range(0, 1000000));
+  cmd->callback([args, output] {
+    check_output(*output);
+    const auto t0 = std::chrono::steady_clock::now();
+    const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
+    const int n = args->frequency > 0 ? args->frequency : jetridge::ellipsoid_frequency(args->vertices);
+    const jetridge::TriMesh mesh = jetridge::ellipsoid_mesh(e, n, args->relax);
+    write(*output, mesh, since(t0));
+  });
+}
+
+void add_torus_command(CLI::App* generate, const std::shared_ptr<std::string>& output) {
+  auto args = std::make_shared<TorusArgs>();
+  CLI::App* cmd = generate->add_subcommand("torus", "A torus (no umbilics, Euler characteristic 0)");
+  cmd->footer(
+      "The torus of axis z, centre circle of radius R in the plane z = 0, tube of radius r: with t the angle around\n"
+      "the tube, k1 = -cos t / (R + r cos t) along the parallels and k2 = -1/r along the meridians. The mesh is a\n"
+      "regular grid of its two angles, every other ring shifted by half a step (isosceles triangles); vertices on\n"
+      "the torus to rounding, faces counter-clockwise seen from outside.");
+  add_output(cmd, *output);
+  cmd->add_option("-R,--major-radius", args->R, "Radius R of the centre circle")
+      ->check(kPositive)
+      ->capture_default_str();
+  cmd->add_option("-r,--minor-radius", args->r, "Radius r of the tube (< R)")
+      ->check(kPositive)
+      ->capture_default_str();
+  cmd->add_option("--vertices", args->vertices,
+                  "About this many vertices, the grid chosen for near-equilateral triangles on top of the tube")
+      ->check(CLI::Range(12, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--around", args->around, "Points per ring around the z axis (with --tube, overrides --vertices)")
+      ->check(CLI::Range(3, 1000000));
+  cmd->add_option("--tube", args->tube, "Rings around the tube, even (with --around)")->check(CLI::Range(4, 1000000));
+  cmd->callback([args, output] {
+    check_output(*output);
+    if ((args->around > 0) != (args->tube > 0)) throw std::invalid_argument("torus: give both --around and --tube");
+    if (args->tube % 2 != 0) throw std::invalid_argument("torus: --tube must be even");
+    const auto t0 = std::chrono::steady_clock::now();
+    const jetridge::Torus torus(args->R, args->r);
+    std::array<int, 2> res = {args->around, args->tube};
+    if (args->around == 0) res = jetridge::torus_resolution(torus, args->vertices);
+    const jetridge::TriMesh mesh = jetridge::torus_mesh(torus, res[0], res[1]);
+    write(*output, mesh, since(t0));
+  });
+}
+
+void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& output) {
+  auto args = std::make_shared<BlendArgs>();
+  CLI::App* cmd = generate->add_subcommand("blend", "The implicit blend of two ellipsoids (eq. 3.13-3.14, Fig. 3.16)");
+  cmd->footer(
+      "The surface 1 - exp(-0.7(x^2/0.15^2 + y^2/0.25^2 + z^2/0.35^2 - 1))\n"
+      "            - exp(-0.7((x-0.25)^2/0.1^2 + (y-0.1)^2/0.2^2 + (z-0.1)^2/0.3^2 - 1)) = 0\n"
+      "(6 umbilics of index +1/2 and 2 of index -1/2), meshed by CGAL's Surface_mesher (the Boissonnat-Oudot\n"
+      "algorithm the thesis used) with Surface_mesh_default_criteria_3(angle, radius, distance) and the manifold\n"
+      "tag; the vertices are then moved onto the surface by Newton steps and the faces oriented outward. The\n"
+      "result is a closed 2-manifold of genus 0. About 6 s for 40k vertices; reproducible for a given --seed.");
+  add_output(cmd, *output);
+  cmd->add_option("--vertices", args->vertices,
+                  "About this many vertices (sets --radius and --distance from a measured density; within a few %)")
+      ->check(CLI::Range(100, 50000000))
+      ->capture_default_str();
+  cmd->add_option("--angle", args->angle, "Lower bound on facet angles, degrees (Surface_mesh_default_criteria_3)")
+      ->check(CLI::Range(1.0, 30.0))
+      ->capture_default_str();
+  cmd->add_option("--radius", args->radius,
+                  "Upper bound on the radii of surface Delaunay balls (default from --vertices: 0.0045 at 40000)")
+      ->check(kPositive);
+  cmd->add_option("--distance", args->distance,
+                  "Upper bound on the distance from a facet's circumcentre to its surface Delaunay ball's centre "
+                  "(default: radius / 10)")
+      ->check(kPositive);
+  cmd->add_option("--error-bound", args->error_bound,
+                  "Precision of the mesher's surface intersections, relative to the bounding radius")
+      ->check(CLI::Range(1e-15, 1e-2))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points")->capture_default_str();
+  cmd->callback([args, output] {
+    check_output(*output);
+    const auto t0 = std::chrono::steady_clock::now();
+    jetridge::SurfaceMesherCriteria c = jetridge::blend_criteria(args->vertices);
+    c.angle = args->angle;
+    if (args->radius > 0) {
+      c.radius = args->radius;
+      c.distance = args->radius / 10;
+    }
+    if (args->distance > 0) c.distance = args->distance;
+    c.error_bound = args->error_bound;
+    c.seed = args->seed;
+    const jetridge::TriMesh mesh = jetridge::blend_mesh(jetridge::EllipsoidBlend(), c);
+    write(*output, mesh, since(t0));
+  });
 }
 
 }  // namespace
@@ -37,23 +235,17 @@ jetridge::TriMesh generate_height_field(const std::string& name, int n, double p
 }
 
 void register_generate_command(CLI::App& app) {
-  auto args = std::make_shared<GenerateArgs>();
-  CLI::App* cmd = app.add_subcommand("generate", "Make the thesis's test surfaces as triangle meshes");
-  cmd->add_option("SURFACE", args->surface,
-                  "bezier: the (4,4) Bezier height field of eq. 3.15-3.16 over [0,1]^2; exp: 0.1 exp(2u+v-v^2) and "
-                  "poly: 4u^2+2v^2 over [-0.5,0.5]^2 (§4.7.1)")
-      ->check(CLI::IsMember({"bezier", "exp", "poly"}))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", args->output, "Output mesh (.off, .csv and .ply are not meshes: use .off)")->required();
-  cmd->add_option("-n,--resolution", args->n, "Grid cells per side (default: bezier 244, i.e. 60025 vertices; others 64)")
-      ->check(CLI::Range(1, 20000));
-  cmd->add_option("--perturb", args->perturbation,
-                  "Move each grid point by (delta h, delta' h), delta, delta' uniform in [0, P] (the thesis uses 0.9)")
-      ->check(CLI::Range(0.0, 0.99));
-  cmd->add_option("--seed", args->seed, "Random seed of the perturbation")->capture_default_str();
-  cmd->callback([args] {
-    const jetridge::TriMesh mesh = generate_height_field(args->surface, args->n, args->perturbation, args->seed);
-    jetridge::write_off(args->output, jetridge::view(mesh));
-    std::printf("%s: %zu vertices, %zu faces\n", args->output.c_str(), mesh.num_vertices(), mesh.num_faces());
-  });
+  CLI::App* cmd = app.add_subcommand(
+      "generate",
+      "Make the thesis's test surfaces as triangle meshes: 'jetridge generate SURFACE -o OUT.off [options]', "
+      "SURFACE one of bezier, exp, poly, ellipsoid, torus, blend ('jetridge generate SURFACE --help' for its "
+      "parameters)");
+  cmd->require_subcommand(1);
+  auto output = std::make_shared<std::string>();
+  add_grid_command(cmd, "bezier", "The (4,4) Bezier height field of eq. 3.15-3.16 on a grid over [0,1]^2", output);
+  add_grid_command(cmd, "exp", "The graph of 0.1 exp(2u + v - v^2) over [-0.5,0.5]^2 (§4.7.1)", output);
+  add_grid_command(cmd, "poly", "The graph of 4u^2 + 2v^2 over [-0.5,0.5]^2 (§4.7.1)", output);
+  add_ellipsoid_command(cmd, output);
+  add_torus_command(cmd, output);
+  add_blend_command(cmd, output);
 }

@@ -26,6 +26,9 @@ struct EstimateOptions {
   // approximation: whole rings until more than N_n points; interpolation: exactly N_n.
   NeighborhoodRule neighborhood;
   int threads = 0;  // 0: all cores
+  // Walk a breadth-first renumbered copy of the mesh (results unchanged, in
+  // input order): automatic when neighbours are numbered far apart.
+  enum class Renumber { automatic, never, always } renumber = Renumber::automatic;
   ProgressFn progress;
 };
 

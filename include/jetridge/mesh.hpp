@@ -55,6 +55,18 @@ struct Csr {
 // edge once per endpoint, duplicates removed, rows sorted.
 Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices);
 
+// Renumbering for memory locality. A ring walk touches the rows and positions
+// of nearby vertices; when their numbers are far apart (scans, simplified or
+// merged meshes) every step misses cache. Breadth-first order, component by
+// component, gives neighbours nearby numbers. order[i] is the old number of
+// new vertex i; rank is its inverse (rank[order[i]] = i).
+std::vector<index_t> breadth_first_order(const Csr& adjacency);
+std::vector<index_t> inverse_permutation(std::span<const index_t> order);
+// Row i of the result is row order[i] of `adjacency`, its entries mapped by rank.
+Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std::span<const index_t> rank);
+// Mean |v - w| over the edges of about `samples` rows: how far apart neighbours are numbered.
+double mean_index_gap(const Csr& adjacency, std::size_t samples = 4096);
+
 // Area-weighted vertex normals (unnormalized sums of face cross products),
 // 3 per vertex. Used to orient jet normals consistently with the mesh.
 std::vector<double> vertex_normals(const MeshView& mesh);

@@ -30,7 +30,9 @@ struct NeighborhoodRule {
 // no array is cleared or allocated per vertex.
 class RingCollector {
  public:
-  explicit RingCollector(std::size_t num_vertices);
+  // `labels` (default: the vertex numbers) break ties between equally distant
+  // points of the last ring; a renumbered copy passes the original numbers.
+  explicit RingCollector(std::size_t num_vertices, std::span<const index_t> labels = {});
   // Appends the neighbourhood of v (v first) to `out` (cleared first).
   // Returns the number of whole rings visited. `max_rings` bounds the search.
   int collect(const Csr& adjacency, std::span<const double> positions, index_t v,
@@ -39,9 +41,15 @@ class RingCollector {
  private:
   std::vector<std::uint32_t> stamp_;
   std::uint32_t current_ = 0;
-  std::vector<index_t> ring_;        // current ring being expanded
-  std::vector<index_t> next_ring_;
-  std::vector<std::pair<double, index_t>> by_distance_;
+  std::vector<index_t> queue_;  // the rings found so far, one after another
+  std::span<const index_t> labels_;
+  struct Candidate {
+    double d;      // squared distance to the centre
+    double label;  // tie-break
+    index_t w;
+  };
+  std::vector<Candidate> by_distance_;  // long rings
+  std::vector<double> cand_;             // short rings: distances, labels
 };
 
 // The k nearest neighbours (the point itself first) of every query point of a cloud.

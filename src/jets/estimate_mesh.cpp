@@ -43,15 +43,63 @@ void orientation_references(const MeshView& mesh, const Csr& adjacency, std::vec
     for (double& x : normals) x = -x;
 }
 
+
+// A copy of the mesh renumbered in breadth-first order (see mesh.hpp): the
+// fitting loop then walks rings whose rows and positions sit close in memory.
+struct LocalCopy {
+  std::vector<index_t> order, rank;  // order[new] = old, rank[old] = new
+  std::vector<double> positions, normals;
+  std::vector<unsigned char> boundary;
+  Csr adjacency;
+};
+
+// Renumber only when neighbours are numbered far apart: on a grid or an
+// already local mesh the copy costs more than it saves.
+constexpr double renumber_gap = 1024;
+
+LocalCopy local_copy(const MeshView& mesh, const Csr& adjacency, const std::vector<double>& normals,
+                     const std::vector<unsigned char>& boundary, int threads) {
+  LocalCopy c;
+  c.order = breadth_first_order(adjacency);
+  c.rank = inverse_permutation(c.order);
+  c.adjacency = permuted_adjacency(adjacency, c.order, c.rank);
+  const std::size_t nv = c.order.size();
+  c.positions.resize(3 * nv);
+  c.normals.resize(3 * nv);
+  c.boundary.resize(nv);
+#pragma omp parallel for schedule(static, 1024) num_threads(threads)
+  for (std::size_t i = 0; i < nv; ++i) {
+    const std::size_t v = c.order[i];
+    for (int k = 0; k < 3; ++k) {
+      c.positions[3 * i + k] = mesh.positions[3 * v + k];
+      c.normals[3 * i + k] = normals[3 * v + k];
+    }
+    c.boundary[i] = boundary[v];
+  }
+  return c;
+}
+
 }  // namespace
 
 void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const index_t> vertices,
                    const EstimateOptions& options, std::span<MongeForm> out) {
   const std::size_t nv = mesh.num_vertices();
   const std::size_t count = vertices.empty() ? nv : vertices.size();
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   std::vector<double> normals;
   std::vector<unsigned char> boundary;
   orientation_references(mesh, adjacency, normals, boundary);
+
+  // The arrays the loop reads: the caller's, or a renumbered copy.
+  LocalCopy copy;
+  using R = EstimateOptions::Renumber;
+  const bool renumbered = options.renumber == R::always ||
+                          (options.renumber == R::automatic && count > 4096 && mean_index_gap(adjacency) > renumber_gap);
+  if (renumbered) copy = local_copy(mesh, adjacency, normals, boundary, threads);
+  const Csr& adj = renumbered ? copy.adjacency : adjacency;
+  const std::span<const double> positions = renumbered ? std::span<const double>(copy.positions) : mesh.positions;
+  const std::vector<double>& ref_normals = renumbered ? copy.normals : normals;
+  const std::vector<unsigned char>& on_boundary = renumbered ? copy.boundary : boundary;
 
   const NeighborhoodRule rule = resolved_neighborhood(options);
   const int m = jet_size(std::clamp(options.jet.degree, 1, max_jet_degree));
@@ -60,12 +108,11 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
                                       ? NeighborhoodRule{NeighborhoodRule::Kind::exactly, m, 0}
                                       : NeighborhoodRule{NeighborhoodRule::Kind::at_least, m, 0};
   std::atomic<std::size_t> done{0};
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const std::size_t chunk = 256;
 
 #pragma omp parallel num_threads(threads)
   {
-    RingCollector rings(nv);
+    RingCollector rings(nv, renumbered ? std::span<const index_t>(copy.order) : std::span<const index_t>());
     JetFitter fitter(options.jet);
     std::vector<index_t> nb;
     std::vector<double> pts;
@@ -73,24 +120,32 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
     pts.reserve(768);
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t i = 0; i < count; ++i) {
-      const index_t v = vertices.empty() ? static_cast<index_t>(i) : vertices[i];
-      MongeForm& f = out[i];
-      if (adjacency.offsets[v + 1] == adjacency.offsets[v]) {
+      // Whole mesh: walk the new numbering in order, write at the old index.
+      std::size_t slot = i;
+      index_t v;
+      if (vertices.empty()) {
+        v = static_cast<index_t>(i);
+        if (renumbered) slot = copy.order[i];
+      } else {
+        v = renumbered ? copy.rank[vertices[i]] : vertices[i];
+      }
+      MongeForm& f = out[slot];
+      if (adj.offsets[v + 1] == adj.offsets[v]) {
         set_nan(f);
         f.flags = monge_flag::isolated | monge_flag::failed;
         continue;
       }
-      std::uint32_t extra = boundary[v] ? std::uint32_t{monge_flag::boundary} : 0u;
-      rings.collect(adjacency, mesh.positions, v, rule, nb);
+      std::uint32_t extra = on_boundary[v] ? std::uint32_t{monge_flag::boundary} : 0u;
+      rings.collect(adj, positions, v, rule, nb);
       if (nb.size() < static_cast<std::size_t>(m)) {
         const std::size_t before = nb.size();
-        rings.collect(adjacency, mesh.positions, v, enough, nb);
+        rings.collect(adj, positions, v, enough, nb);
         if (nb.size() > before) extra |= monge_flag::points_added;
       }
       pts.resize(3 * nb.size());
       for (std::size_t j = 0; j < nb.size(); ++j)
-        for (int k = 0; k < 3; ++k) pts[3 * j + k] = mesh.positions[3 * nb[j] + k];
-      const double* ref = &normals[3 * v];
+        for (int k = 0; k < 3; ++k) pts[3 * j + k] = positions[3 * nb[j] + k];
+      const double* ref = &ref_normals[3 * v];
       const bool has_ref = ref[0] != 0 || ref[1] != 0 || ref[2] != 0;
       fitter.fit(pts, has_ref ? ref : nullptr, f);
       f.flags |= extra;

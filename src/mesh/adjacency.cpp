@@ -25,22 +25,32 @@ Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertice
       csr.indices[fill[a]++] = t[(c + 2) % 3];
     }
   }
-  // Compact each row in place.
-  index_t write = 0;
+  // Sort and deduplicate each row where it is (in parallel: this is most of
+  // the cost), then compact the rows into the final array.
+  std::vector<index_t> kept(num_vertices + 1, 0);
+#pragma omp parallel for schedule(static, 2048)
   for (std::size_t v = 0; v < num_vertices; ++v) {
-    const index_t begin = csr.offsets[v], end = csr.offsets[v + 1];
-    std::sort(csr.indices.begin() + begin, csr.indices.begin() + end);
-    csr.offsets[v] = write;
-    index_t last = -1;
-    for (index_t i = begin; i < end; ++i) {
-      const index_t u = csr.indices[i];
-      if (u != last && u != static_cast<index_t>(v)) csr.indices[write++] = u;
-      last = u;
+    index_t* row = csr.indices.data() + csr.offsets[v];
+    const index_t n = csr.offsets[v + 1] - csr.offsets[v];
+    for (index_t i = 1; i < n; ++i) {  // rows are short: insertion sort
+      const index_t x = row[i];
+      index_t j = i;
+      for (; j > 0 && row[j - 1] > x; --j) row[j] = row[j - 1];
+      row[j] = x;
     }
+    index_t w = 0, last = -1;
+    for (index_t i = 0; i < n; ++i)
+      if (row[i] != last && row[i] != static_cast<index_t>(v)) last = row[w++] = row[i];
+      else last = row[i];
+    kept[v + 1] = w;
   }
-  csr.offsets[num_vertices] = write;
-  csr.indices.resize(write);
-  csr.indices.shrink_to_fit();
+  for (std::size_t v = 0; v < num_vertices; ++v) kept[v + 1] += kept[v];
+  std::vector<index_t> indices(kept[num_vertices]);
+#pragma omp parallel for schedule(static, 2048)
+  for (std::size_t v = 0; v < num_vertices; ++v)
+    std::copy_n(csr.indices.data() + csr.offsets[v], kept[v + 1] - kept[v], indices.data() + kept[v]);
+  csr.offsets.swap(kept);
+  csr.indices.swap(indices);
   return csr;
 }
 

@@ -5,7 +5,8 @@
 
 namespace jetridge {
 
-RingCollector::RingCollector(std::size_t num_vertices) : stamp_(num_vertices, 0) {}
+RingCollector::RingCollector(std::size_t num_vertices, std::span<const index_t> labels)
+    : stamp_(num_vertices, 0), labels_(labels) {}
 
 int RingCollector::collect(const Csr& adjacency, std::span<const double> positions, index_t v,
                            const NeighborhoodRule& rule, std::vector<index_t>& out, int max_rings) {
@@ -13,42 +14,82 @@ int RingCollector::collect(const Csr& adjacency, std::span<const double> positio
     std::fill(stamp_.begin(), stamp_.end(), 0);
     current_ = 1;
   }
-  out.clear();
-  out.push_back(v);
-  stamp_[v] = current_;
-  ring_.assign(1, v);
+  // Locals, so the compiler keeps them in registers across the stores below.
+  std::uint32_t* const stamp = stamp_.data();
+  const std::uint32_t now = current_;
+  const index_t* const offsets = adjacency.offsets.data();
+  const index_t* const indices = adjacency.indices.data();
   const std::size_t want = rule.kind == NeighborhoodRule::Kind::exactly ? static_cast<std::size_t>(rule.count) : 0;
+
+  // The queue holds the rings one after another: ring k is queue[begin, end).
+  if (queue_.size() < 64) queue_.resize(64);
+  queue_[0] = v;
+  stamp[v] = now;
+  std::size_t begin = 0, end = 1;
   int rings = 0;
   while (rings < max_rings) {
     if (rule.kind == NeighborhoodRule::Kind::rings && rings >= rule.rings) break;
-    if (rule.kind == NeighborhoodRule::Kind::at_least && out.size() > static_cast<std::size_t>(rule.count)) break;
-    if (rule.kind == NeighborhoodRule::Kind::exactly && out.size() >= want) break;
-    next_ring_.clear();
-    for (index_t u : ring_)
-      for (index_t w : adjacency.row(u))
-        if (stamp_[w] != current_) {
-          stamp_[w] = current_;
-          next_ring_.push_back(w);
-        }
-    if (next_ring_.empty()) break;  // the component is exhausted
-    ++rings;
-    if (rule.kind == NeighborhoodRule::Kind::exactly && out.size() + next_ring_.size() > want) {
-      // Complement from the k-th ring: its points nearest to v, so the patch stays round.
-      const double* p = &positions[3 * v];
-      by_distance_.clear();
-      for (index_t w : next_ring_) {
-        const double* q = &positions[3 * w];
-        const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
-        by_distance_.emplace_back(d, w);
+    if (rule.kind == NeighborhoodRule::Kind::at_least && end > static_cast<std::size_t>(rule.count)) break;
+    if (rule.kind == NeighborhoodRule::Kind::exactly && end >= want) break;
+    std::size_t bound = end;
+    for (std::size_t i = begin; i < end; ++i) bound += offsets[queue_[i] + 1] - offsets[queue_[i]];
+    if (queue_.size() < 2 * bound) queue_.resize(4 * bound);  // room for the scratch below
+    index_t* const q = queue_.data();
+    // Append every unvisited neighbour without a branch: write it, advance
+    // only if it was new (visit tests are unpredictable).
+    std::size_t next = end;
+    for (std::size_t i = begin; i < end; ++i) {
+      const index_t u = q[i];
+      for (index_t e = offsets[u]; e < offsets[u + 1]; ++e) {
+        const index_t w = indices[e];
+        q[next] = w;
+        next += stamp[w] != now;
+        stamp[w] = now;
       }
-      const std::size_t take = want - out.size();
-      std::partial_sort(by_distance_.begin(), by_distance_.begin() + take, by_distance_.end());
-      for (std::size_t i = 0; i < take; ++i) out.push_back(by_distance_[i].second);
+    }
+    if (next == end) break;  // the component is exhausted
+    ++rings;
+    if (rule.kind == NeighborhoodRule::Kind::exactly && next > want) {
+      // Complement from the k-th ring: its points nearest to v, so the patch
+      // stays round; ties go to the smaller label.
+      const double* p = &positions[3 * v];
+      const std::size_t n = next - end, take = want - end;
+      cand_.resize(2 * n);
+      double* const d = cand_.data();  // squared distances, then labels (exact as doubles)
+      for (std::size_t i = 0; i < n; ++i) {
+        const index_t w = q[end + i];
+        const double* r = &positions[3 * w];
+        d[i] = (r[0] - p[0]) * (r[0] - p[0]) + (r[1] - p[1]) * (r[1] - p[1]) + (r[2] - p[2]) * (r[2] - p[2]);
+        d[n + i] = labels_.empty() ? w : labels_[w];
+      }
+      if (n <= 64) {
+        // Rank by counting, branch-free (the ring is short): candidate i is
+        // kept when fewer than `take` candidates come before it.
+        index_t* const keep = q + next;  // scratch past the queue's end
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const double di = d[i], li = d[n + i];
+          std::size_t rank = 0;
+          for (std::size_t j = 0; j < n; ++j) rank += (d[j] < di) | ((d[j] == di) & (d[n + j] < li));
+          keep[kept] = q[end + i];
+          kept += rank < take;
+        }
+        std::copy_n(keep, take, q + end);
+      } else {
+        by_distance_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) by_distance_[i] = {d[i], d[n + i], q[end + i]};
+        std::nth_element(by_distance_.begin(), by_distance_.begin() + (take - 1), by_distance_.end(),
+                         [](const Candidate& x, const Candidate& y) { return x.d != y.d ? x.d < y.d : x.label < y.label; });
+        for (std::size_t i = 0; i < take; ++i) q[end + i] = by_distance_[i].w;
+      }
+      next = want;
+      end = next;
       break;
     }
-    out.insert(out.end(), next_ring_.begin(), next_ring_.end());
-    ring_.swap(next_ring_);
+    begin = end;
+    end = next;
   }
+  out.assign(queue_.begin(), queue_.begin() + end);
   return rings;
 }
 

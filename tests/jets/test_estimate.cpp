@@ -161,3 +161,47 @@ TEST(EstimatePointCloud, AgreesWithTheMeshPathOnTheSameSamples) {
     }
   EXPECT_EQ(compared, 41u * 41u);
 }
+
+TEST(EstimateMesh, RenumberedWalkGivesTheSameResultsInInputOrder) {
+  // A shuffled numbering triggers the breadth-first copy; results must be the
+  // same Monge forms (up to rounding from the points' order), at the same indices.
+  TriMesh m = wavy_grid(80, 0.01);
+  const std::size_t nv = m.num_vertices();
+  std::vector<index_t> new_of_old(nv);
+  for (std::size_t v = 0; v < nv; ++v) new_of_old[v] = static_cast<index_t>(v);
+  std::mt19937 g(9);
+  std::shuffle(new_of_old.begin(), new_of_old.end(), g);
+  TriMesh s;
+  s.positions.resize(3 * nv);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k) s.positions[3 * new_of_old[v] + k] = m.positions[3 * v + k];
+  for (index_t t : m.triangles) s.triangles.push_back(new_of_old[t]);
+  for (NeighborhoodRule rule : {NeighborhoodRule{}, NeighborhoodRule{NeighborhoodRule::Kind::exactly, 30, 0}}) {
+    EstimateOptions o;
+    o.neighborhood = rule;
+    o.renumber = EstimateOptions::Renumber::never;
+    const std::vector<MongeForm> plain = estimate_mesh(s, o);
+    o.renumber = EstimateOptions::Renumber::always;
+    const std::vector<MongeForm> copy = estimate_mesh(s, o);
+    o.renumber = EstimateOptions::Renumber::automatic;
+    const std::vector<MongeForm> autom = estimate_mesh(s, o);
+    const std::vector<MongeForm> original = estimate_mesh(m, o);
+    for (std::size_t v = 0; v < nv; ++v) {
+      const MongeForm& a = plain[new_of_old[v]];
+      for (const MongeForm* b : {&copy[new_of_old[v]], &autom[new_of_old[v]], &original[v]}) {
+        ASSERT_NEAR(a.k1, b->k1, 1e-9 * (1 + std::abs(a.k1))) << v;
+        ASSERT_NEAR(a.k2, b->k2, 1e-9 * (1 + std::abs(a.k2))) << v;
+        ASSERT_NEAR(a.b[0], b->b[0], 1e-7 * (1 + std::abs(a.b[0]))) << v;
+        ASSERT_EQ(a.flags, b->flags) << v;
+        ASSERT_EQ(a.degree, b->degree) << v;
+      }
+    }
+    // A subset of the shuffled mesh through the copy lands at its own slots.
+    std::vector<index_t> subset = {new_of_old[0], new_of_old[3000], new_of_old[6560]};
+    std::vector<MongeForm> part(subset.size());
+    o.renumber = EstimateOptions::Renumber::always;
+    const Csr a = vertex_adjacency(s.triangles, nv);
+    estimate_mesh(view(s), a, subset, o, part);
+    for (std::size_t i = 0; i < subset.size(); ++i) EXPECT_EQ(part[i].k1, copy[subset[i]].k1);
+  }
+}

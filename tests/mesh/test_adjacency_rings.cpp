@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 
 using namespace jetridge;
@@ -124,4 +125,108 @@ TEST(PointCloud, RoughNormalOfPlanarSamplesIsThePlaneNormal) {
   ASSERT_TRUE(rough_normal(p, 0, nb, n));
   const double l = std::sqrt(1.25);
   EXPECT_NEAR(std::abs(n[0] * -0.5 / l + n[2] / l), 1.0, 1e-12);
+}
+
+namespace {
+// The grid with its vertices renumbered at random (as scans and merged meshes come).
+TriMesh shuffled(const TriMesh& m, unsigned seed, std::vector<index_t>& new_of_old) {
+  const std::size_t nv = m.num_vertices();
+  new_of_old.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) new_of_old[v] = static_cast<index_t>(v);
+  std::mt19937 g(seed);
+  std::shuffle(new_of_old.begin(), new_of_old.end(), g);
+  TriMesh s;
+  s.positions.resize(3 * nv);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k) s.positions[3 * new_of_old[v] + k] = m.positions[3 * v + k];
+  for (index_t t : m.triangles) s.triangles.push_back(new_of_old[t]);
+  return s;
+}
+}  // namespace
+
+TEST(Adjacency, RowsAreSortedUniqueAndSymmetricOnAShuffledGrid) {
+  std::vector<index_t> map;
+  const TriMesh m = shuffled(six_regular_grid(30), 3, map);
+  const Csr a = vertex_adjacency(m.triangles, m.num_vertices());
+  std::size_t entries = 0;
+  for (std::size_t v = 0; v < a.size(); ++v) {
+    const auto row = a.row(static_cast<index_t>(v));
+    entries += row.size();
+    for (std::size_t j = 1; j < row.size(); ++j) ASSERT_LT(row[j - 1], row[j]);
+    for (index_t w : row) {
+      ASSERT_NE(w, static_cast<index_t>(v));
+      const auto back = a.row(w);
+      ASSERT_TRUE(std::binary_search(back.begin(), back.end(), static_cast<index_t>(v)));
+    }
+  }
+  EXPECT_EQ(entries, 2u * (3u * 30 * 30 + 2u * 30));  // 2 x edges of the grid
+}
+
+TEST(Reorder, BreadthFirstOrderIsAPermutationAndKeepsTheGraph) {
+  std::vector<index_t> map;
+  TriMesh m = shuffled(six_regular_grid(30), 7, map);
+  // A second component, so the order must restart.
+  const index_t base = static_cast<index_t>(m.num_vertices());
+  m.positions.insert(m.positions.end(), {100, 0, 0, 101, 0, 0, 100, 1, 0});
+  m.triangles.insert(m.triangles.end(), {base, base + 1, base + 2});
+  const Csr a = vertex_adjacency(m.triangles, m.num_vertices());
+  const std::vector<index_t> order = breadth_first_order(a);
+  ASSERT_EQ(order.size(), m.num_vertices());
+  const std::vector<index_t> rank = inverse_permutation(order);
+  for (std::size_t i = 0; i < order.size(); ++i) ASSERT_EQ(rank[order[i]], static_cast<index_t>(i));
+  const Csr b = permuted_adjacency(a, order, rank);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    std::vector<index_t> mapped;
+    for (index_t w : a.row(order[i])) mapped.push_back(rank[w]);
+    const auto row = b.row(static_cast<index_t>(i));
+    ASSERT_EQ(std::vector<index_t>(row.begin(), row.end()), mapped);
+  }
+  // Breadth-first numbers neighbours closely: far below the shuffled gap.
+  EXPECT_GT(mean_index_gap(a), 200.0);
+  EXPECT_LT(mean_index_gap(b), 60.0);
+}
+
+TEST(Rings, ExactlyRuleTakesTheNearestOfTheLastRingWithTiesToTheSmallerLabel) {
+  // Against a brute force on a perturbed, shuffled grid: the last ring's
+  // points sorted by (distance, label), the first `take` kept.
+  // The regular grid has many equally distant points: ties must follow the labels.
+  for (double amplitude : {0.0, 0.2}) {
+  std::vector<index_t> map;
+  TriMesh m = six_regular_grid(24);
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> U(-amplitude, amplitude);
+  for (std::size_t v = 0; v < m.num_vertices(); ++v) m.positions[3 * v] += U(g), m.positions[3 * v + 1] += U(g);
+  m = shuffled(m, 5, map);
+  const Csr a = vertex_adjacency(m.triangles, m.num_vertices());
+  std::vector<index_t> labels(m.num_vertices());
+  for (std::size_t v = 0; v < labels.size(); ++v) labels[v] = static_cast<index_t>(labels.size() - 1 - v);
+  for (bool with_labels : {false, true}) {
+    RingCollector rc(m.num_vertices(), with_labels ? std::span<const index_t>(labels) : std::span<const index_t>());
+    RingCollector whole(m.num_vertices());
+    std::vector<index_t> out, two, three;
+    for (int count : {10, 30, 70}) {
+      for (index_t v = 0; v < static_cast<index_t>(m.num_vertices()); v += 7) {
+        const int rings = rc.collect(a, m.positions, v, {NeighborhoodRule::Kind::exactly, count, 0}, out);
+        if (static_cast<int>(out.size()) < count) continue;  // near the border
+        ASSERT_EQ(out.size(), static_cast<std::size_t>(count));
+        whole.collect(a, m.positions, v, {NeighborhoodRule::Kind::rings, 0, rings - 1}, two);
+        whole.collect(a, m.positions, v, {NeighborhoodRule::Kind::rings, 0, rings}, three);
+        const std::set<index_t> inner(two.begin(), two.end());
+        std::vector<std::pair<double, index_t>> last;
+        const double* p = &m.positions[3 * v];
+        for (index_t w : three)
+          if (!inner.count(w)) {
+            const double* q = &m.positions[3 * w];
+            const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+            last.push_back({d, with_labels ? labels[w] : w});
+          }
+        std::sort(last.begin(), last.end());
+        std::set<index_t> expect = inner;
+        for (std::size_t i = 0; expect.size() < static_cast<std::size_t>(count); ++i)
+          expect.insert(with_labels ? labels[last[i].second] : last[i].second);  // labels are an involution here
+        ASSERT_EQ(std::set<index_t>(out.begin(), out.end()), expect) << v << " " << count;
+      }
+    }
+  }
+  }
 }

@@ -187,7 +187,7 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
       "(6 umbilics of index +1/2 and 2 of index -1/2), meshed by CGAL's Surface_mesher (the Boissonnat-Oudot\n"
       "algorithm the thesis used) with Surface_mesh_default_criteria_3(angle, radius, distance) and the manifold\n"
       "tag; the vertices are then moved onto the surface by Newton steps and the faces oriented outward. The\n"
-      "result is a closed 2-manifold of genus 0. About 6 s for 40k vertices; reproducible for a given --seed.");
+      "result is a closed 2-manifold of genus 0. A few seconds for 40k vertices; the same --seed gives the same file.");
   add_output(cmd, *output);
   cmd->add_option("--vertices", args->vertices,
                   "About this many vertices (sets --radius and --distance from a measured density; within a few %)")

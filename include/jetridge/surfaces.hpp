@@ -112,7 +112,8 @@ class Torus final : public ImplicitSurface {
 // F = 1 - exp(-alpha (q1 - 1)) - exp(-alpha (q2 - 1)), q_k = sum_i ((x_i - o_ki) / s_ki)^2,
 // with alpha = 0.7, ellipsoid 1 centred at 0 with semi-axes (0.15, 0.25, 0.35)
 // and ellipsoid 2 centred at (0.25, 0.1, 0.1) with semi-axes (0.1, 0.2, 0.3).
-// The thesis reports six umbilics of index +1/2 and two of index -1/2.
+// The thesis reports six umbilics of index +1/2 and two of index -1/2, which
+// find_umbilics confirms (tests/surfaces/test_implicit_surfaces.cpp).
 class EllipsoidBlend final : public ImplicitSurface {
  public:
   EllipsoidBlend();
@@ -169,9 +170,28 @@ TriMesh mesh_implicit_surface(const ImplicitSurface& surface, const double cente
                               const SurfaceMesherCriteria& criteria);
 
 // Criteria giving about `vertices` vertices on the blend of two ellipsoids
-// (radius and distance bounds scaled from a measured density; angle 30).
+// (radius bound 0.0045 sqrt(40000 / vertices), from a measured density;
+// distance bound radius / 10; angle 30): 40000 gives 39708 vertices.
 SurfaceMesherCriteria blend_criteria(std::size_t vertices = 40000);
 TriMesh blend_mesh(const EllipsoidBlend& blend, const SurfaceMesherCriteria& criteria);
+
+// An umbilic of an implicit surface: position, index of the principal
+// foliation (+1/2 or -1/2; a lemon or monstar is +1/2, a star -1/2) and the
+// common curvature k1 = k2.
+struct ImplicitUmbilic {
+  std::array<double, 3> position;
+  double index;
+  double k;
+};
+
+// The generic umbilics of an implicit surface, found to rounding (|k1 - k2| <
+// 1e-11 |k|) by Newton's method on the traceless part of the shape operator,
+// started at each vertex of `mesh` (a mesh of the surface) where the exact
+// k1 - k2 is a local minimum over the 1-ring; duplicates (closer than half a
+// mean edge) merged. The index is the sign of that map's Jacobian over 2. An
+// umbilic closer to another than about an edge may be missed: use a fine
+// enough mesh. Sorted by position.
+std::vector<ImplicitUmbilic> find_umbilics(const ImplicitSurface& surface, const TriMesh& mesh);
 
 // Consistent outward orientation of a closed triangle mesh in place: faces of
 // each connected component flipped to agree with one face across every edge,

@@ -111,8 +111,9 @@ TriMesh mesh_implicit_surface(const ImplicitSurface& surface, const double cente
 }
 
 SurfaceMesherCriteria blend_criteria(std::size_t vertices) {
-  // Measured on the blend with angle 30: radius 0.00426, distance 0.000426
-  // give about 40k vertices; the count goes as radius^-2.
+  // Measured on the blend with angle 30: radius 0.0045 gives 39708 vertices
+  // (10000 asked: 9941, 3000: 2965); the count goes as radius^-2. The
+  // distance bound (radius / 10) is never the active one there.
   SurfaceMesherCriteria c;
   const double scale = std::sqrt(40000.0 / static_cast<double>(std::max<std::size_t>(vertices, 100)));
   c.radius = 0.0045 * scale;

@@ -226,3 +226,37 @@ TEST(ImplicitSurface, ProjectionLandsOnTheSurface) {
     EXPECT_LT(std::hypot(p[0] - before[0], p[1] - before[1], p[2] - before[2]), 0.1);
   }
 }
+
+TEST(FindUmbilics, EllipsoidMatchesTheClosedForm) {
+  const Ellipsoid e;
+  const std::vector<ImplicitUmbilic> u = find_umbilics(e, ellipsoid_mesh(e, 16, 0));
+  ASSERT_EQ(u.size(), 4u);
+  const auto exact = e.umbilics();
+  for (const ImplicitUmbilic& x : u) {
+    double nearest = 1e9;
+    for (const auto& p : exact) nearest = std::min(nearest, std::hypot(x.position[0] - p[0], x.position[1] - p[1], x.position[2] - p[2]));
+    EXPECT_LT(nearest, 1e-9);
+    EXPECT_EQ(x.index, 0.5);  // lemons
+    EXPECT_NEAR(x.k, -e.a * e.c / (e.b * e.b * e.b), 1e-9);
+  }
+}
+
+TEST(FindUmbilics, TorusHasNone) {
+  const Torus t;
+  EXPECT_TRUE(find_umbilics(t, torus_mesh(t, 60, 24)).empty());
+}
+
+TEST(FindUmbilics, BlendHasSixPlusHalfAndTwoMinusHalf) {
+  // The thesis's count for Fig. 3.16; the indices sum to the Euler characteristic 2.
+  const EllipsoidBlend b;
+  const std::vector<ImplicitUmbilic> u = find_umbilics(b, blend_mesh(b, blend_criteria(3000)));
+  int plus = 0, minus = 0;
+  for (const ImplicitUmbilic& x : u) {
+    EXPECT_LT(b.distance_estimate(x.position.data()), 1e-13);
+    const ExactQuantities q = b.exact_quantities(x.position.data());
+    EXPECT_LT(q.k1 - q.k2, 1e-9 * std::abs(q.k1));
+    (x.index > 0 ? plus : minus) += 1;
+  }
+  EXPECT_EQ(plus, 6);
+  EXPECT_EQ(minus, 2);
+}

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   register_generate_command(app);
   register_demo_command(app);
   register_study_command(app);
+  register_polysurf_command(app);
 
   try {
     app.parse(argc, argv);

@@ -2,6 +2,13 @@
 # CGAL (Debian's libcgal-dev, header-only) is used here only, never by the library.
 # Not part of the test suite: no add_test; build and run it by hand:
 #   cmake --build build --target jet_bench && build/bench/jet_bench
+# polysurf_bench: the exact ridge polynomial by jetridge (FLINT) and by Singular (Debian's
+# `singular`, run as a separate process, used only here), side by side. Needs no CGAL:
+#   cmake --build build --target polysurf_bench && build/bench/polysurf_bench
+add_executable(polysurf_bench polysurf_bench.cpp)
+target_link_libraries(polysurf_bench PRIVATE jetridge nlohmann_json::nlohmann_json)
+target_compile_definitions(polysurf_bench PRIVATE JETRIDGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 find_package(CGAL QUIET)
 if(NOT CGAL_FOUND)
   message(STATUS "jet_bench: CGAL not found, the benchmark is skipped")

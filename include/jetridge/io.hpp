@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace jetridge {
 
@@ -60,6 +61,9 @@ void write_quantities_csv(const std::string& path, std::span<const double> posit
 // plus the faces when `triangles` is not empty.
 void write_quantities_ply(const std::string& path, std::span<const double> positions,
                           std::span<const index_t> triangles, std::span<const MongeForm> quantities);
+
+// Any bytes, atomically: the file appears only complete (std::runtime_error on failure).
+void write_file_atomic(const std::string& path, std::string_view bytes);
 
 // The CSV/PLY column names, in order.
 std::span<const char* const> quantity_columns();

@@ -55,7 +55,7 @@ struct ParseOptions {
   // Largest total degree accepted for x, y, z (and any intermediate result), and for bezier
   // M + N. The ridge polynomial grows like 15d (height) or 33d (general) in total degree and
   // its computation time like a high power of d; see docs/benchmarks.md.
-  int max_degree = 24;
+  int max_degree = 30;
 };
 
 Surface parse_surface(std::string_view text, const std::string& source = "<input>", const ParseOptions& options = {});

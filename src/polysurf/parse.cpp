@@ -67,11 +67,14 @@ class Lexer {
             j = k;
           }
         }
-        if (j < s_.size() && (s_[j] == '.' || std::isalpha(static_cast<unsigned char>(s_[j])) || s_[j] == '_'))
-          fail(static_cast<int>(j) + 1, j < s_.size() && s_[j] == '.'
-                                             ? "malformed number '" + std::string(s_.substr(i, j - i + 1)) + "'"
-                                             : "missing '*' between '" + std::string(s_.substr(i, j - i)) + "' and '" +
-                                                   std::string(1, s_[j]) + "'");
+        if (j < s_.size() && s_[j] == '.') {
+          std::size_t k = j;
+          while (k < s_.size() && (std::isdigit(static_cast<unsigned char>(s_[k])) || s_[k] == '.')) ++k;
+          fail(t.column, "malformed number '" + std::string(s_.substr(i, k - i)) + "'");
+        }
+        if (j < s_.size() && (std::isalpha(static_cast<unsigned char>(s_[j])) || s_[j] == '_'))
+          fail(static_cast<int>(j) + 1,
+               "missing '*' between '" + std::string(s_.substr(i, j - i)) + "' and '" + std::string(1, s_[j]) + "'");
         t.kind = Tok::number;
         t.text = std::string(s_.substr(i, j - i));
         if (t.text.size() > max_number_length)
@@ -289,12 +292,12 @@ class SurfaceParser {
   Surface run(std::string_view text) {
     int line_number = 0;
     std::size_t start = 0;
-    while (start <= text.size()) {
+    // Lines end at '\n'; a final '\n' does not start another line.
+    while (start < text.size()) {
       std::size_t end = text.find('\n', start);
       if (end == std::string_view::npos) end = text.size();
       ++line_number;
       line(text.substr(start, end - start), line_number);
-      if (end == text.size()) break;
       start = end + 1;
     }
     last_line_ = line_number;

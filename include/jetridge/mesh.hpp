@@ -55,6 +55,26 @@ struct Csr {
 // edge once per endpoint, duplicates removed, rows sorted.
 Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices);
 
+// Edges and triangle adjacency of a triangle mesh.
+// Edge e joins edge_vertices[2e] < edge_vertices[2e+1]. Side i of face f joins
+// its corners i and (i+1)%3 and is edge face_edges[3f+i]. edge_faces[2e..2e+1]
+// are the faces on it (-1 when missing: boundary). An edge with more than two
+// faces (non-manifold) keeps its first two and is marked in `non_manifold`.
+struct EdgeTopology {
+  std::vector<index_t> edge_vertices;  // 2 per edge
+  std::vector<index_t> face_edges;     // 3 per face
+  std::vector<index_t> edge_faces;     // 2 per edge
+  std::vector<unsigned char> non_manifold;  // 1 per edge
+  std::size_t num_edges() const { return edge_vertices.size() / 2; }
+  // The face across side i of face f, or -1 (boundary; non-manifold edges count as boundary).
+  index_t opposite_face(index_t f, int i) const {
+    const index_t e = face_edges[3 * f + i];
+    if (non_manifold[e]) return -1;
+    return edge_faces[2 * e] == f ? edge_faces[2 * e + 1] : edge_faces[2 * e];
+  }
+};
+EdgeTopology edge_topology(const MeshView& mesh);
+
 // Renumbering for memory locality. A ring walk touches the rows and positions
 // of nearby vertices; when their numbers are far apart (scans, simplified or
 // merged meshes) every step misses cache. Breadth-first order, component by

@@ -230,3 +230,38 @@ TEST(Rings, ExactlyRuleTakesTheNearestOfTheLastRingWithTiesToTheSmallerLabel) {
   }
   }
 }
+
+TEST(EdgeTopology, GridEdgesFacesAndBoundary) {
+  const int n = 5;
+  const TriMesh m = six_regular_grid(n);
+  const EdgeTopology t = edge_topology(view(m));
+  // Euler: E = V + F - 1 for a disk.
+  EXPECT_EQ(t.num_edges(), m.num_vertices() + m.num_faces() - 1);
+  std::size_t boundary = 0;
+  for (std::size_t e = 0; e < t.num_edges(); ++e) {
+    EXPECT_LT(t.edge_vertices[2 * e], t.edge_vertices[2 * e + 1]);
+    boundary += t.edge_faces[2 * e + 1] < 0;
+    EXPECT_FALSE(t.non_manifold[e]);
+  }
+  EXPECT_EQ(boundary, 4u * n);
+  for (std::size_t f = 0; f < m.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const index_t e = t.face_edges[3 * f + i];
+      const index_t a = m.triangles[3 * f + i], b = m.triangles[3 * f + (i + 1) % 3];
+      EXPECT_EQ(std::minmax(a, b), std::minmax(t.edge_vertices[2 * e], t.edge_vertices[2 * e + 1]));
+      const index_t g = t.opposite_face(static_cast<index_t>(f), i);
+      if (g >= 0) {  // the neighbour shares the side, in the opposite direction (consistent orientation)
+        bool found = false;
+        for (int j = 0; j < 3; ++j)
+          found |= m.triangles[3 * g + j] == b && m.triangles[3 * g + (j + 1) % 3] == a;
+        EXPECT_TRUE(found);
+      }
+    }
+  TriMesh nm;
+  nm.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1};
+  nm.triangles = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+  const EdgeTopology u = edge_topology(view(nm));
+  const index_t e01 = u.face_edges[0];
+  EXPECT_TRUE(u.non_manifold[e01]);
+  EXPECT_EQ(u.opposite_face(0, 0), -1);
+}

@@ -1,0 +1,99 @@
+// jetridge/ridges.hpp — ridges and umbilics of a triangle mesh (thesis ch. 5).
+//
+// Input: a mesh, its CSR adjacency and a Monge form per vertex (from
+// estimate_mesh, degree 3 or 4). The pipeline follows GenericRidges (Fig. 5.7)
+// with the heuristics of §5.4:
+//   1. umbilics (§5.4.2): a disk-shaped umbilic_patch per triangle, kept where
+//      k1 - k2 is minimal, index of d1 along its contour by the acute_rule;
+//   2. ridge crossings on the edges outside or on the boundary of the patches
+//      (§5.4.3, eq. 5.1), joined two by two in triangles outside the patches;
+//   3. inside each patch, its 1 or 3 boundary crossings joined to the umbilic
+//      by non-crossing polylines on the mesh (step (c));
+//   4. segments assembled into ridge lines, tagged elliptic/hyperbolic
+//      (§5.4.4), with turning and purple points, strength and sharpness (§5.5).
+// Blue ridges are those of k1 (zeros of b0), red ones those of k2 (zeros of b3).
+#pragma once
+
+#include <jetridge/mesh.hpp>
+#include <jetridge/monge_form.hpp>
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace jetridge {
+
+// ---------------------------------------------------------------- results
+enum class RidgeColor : std::uint8_t { blue = 0, red = 1 };            // k1 (b0) / k2 (b3)
+enum class RidgeType : std::uint8_t { elliptic = 0, hyperbolic = 1, mixed = 2 };
+enum class UmbilicKind : std::uint8_t { lemon = 0, monstar = 1, star = 2 };
+
+struct Umbilic {
+  std::array<double, 3> position{};  // centroid of the centre triangle
+  index_t triangle = -1;             // the centre triangle of its patch
+  double index = 0;                  // +1/2 or -1/2 (acute rule along the contour)
+  UmbilicKind kind = UmbilicKind::lemon;  // index and discriminant of the Jacobian cubic (eq. 3.8)
+  int ridges = 1;                    // 1 or 3: real factor lines of the Monge cubic (Thm. 6)
+  bool symmetric = false;            // 3-ridge: T < 0 (colours alternate, §3.4.4)
+  double k1_minus_k2 = 0;            // triangle mean at the centre
+  std::vector<index_t> patch;        // its triangles (the centre first)
+};
+
+struct RidgeLine {
+  RidgeColor color = RidgeColor::blue;
+  RidgeType type = RidgeType::elliptic;
+  std::vector<double> points;               // 3 per point, on the mesh
+  std::vector<index_t> point_faces;         // a face containing each point
+  std::vector<RidgeType> segment_types;     // one per segment (elliptic/hyperbolic)
+  std::array<index_t, 2> umbilics{-1, -1};  // umbilic at the first / last point, or -1
+  bool closed = false;
+  double length = 0;     // sum of segment lengths
+  double strength = 0;   // integral of |k| (k1 blue, k2 red): dimensionless
+  double sharpness = 0;  // integral of |P/(k1-k2)| times the squared model size: dimensionless
+  bool crest = false;    // elliptic everywhere and an extremum of max(|k1|, |k2|)
+  std::size_t num_points() const { return points.size() / 3; }
+};
+
+struct RidgeReport {
+  std::vector<Umbilic> umbilics;
+  std::vector<RidgeLine> lines;
+  std::vector<std::array<double, 3>> purple_points;   // blue and red segments crossing in one triangle
+  std::vector<std::array<double, 3>> turning_points;  // type changes along a line
+  std::size_t odd_triangles = 0;  // triangles outside patches with 1 or 3 crossings of a colour (non-compliant mesh)
+  double model_size = 0;          // bounding-box diagonal
+  std::vector<std::pair<std::string, double>> timings_s;  // per stage
+};
+
+// ---------------------------------------------------------------- options
+enum class RidgeFilter : std::uint8_t { none, strength, sharpness };
+
+struct RidgeOptions {
+  int tag = 3;                // 3: third-order triangle rule (§5.4.4); 4: sign of P1 / P2
+  double umbilic_patch = 3;   // patch size as a multiple of the largest 1-ring grade (§5.4.2)
+  RidgeFilter filter = RidgeFilter::none;
+  double threshold = 0;       // lines below it are dropped (scale independent)
+  bool crest = false;         // keep crest lines only
+  int threads = 0;            // 0: all cores
+};
+
+// ---------------------------------------------------------------- stages
+// The acute rule (Def. 14): +1 when d1 at p and q make an acute angle, else -1.
+inline double acute_rule(const double* d1p, const double* d1q) {
+  return d1p[0] * d1q[0] + d1p[1] * d1q[1] + d1p[2] * d1q[2] >= 0 ? 1.0 : -1.0;
+}
+
+// Umbilics (§5.4.2). `patch_of_face` gets, per face, the umbilic whose patch
+// holds it or -1. Patches are disjoint (D1).
+std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                                   const RidgeOptions& options, std::vector<index_t>& patch_of_face);
+
+// The whole chapter: umbilics, ridge lines, tags, turning and purple points, filters.
+RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options);
+
+const char* to_string(RidgeColor c);
+const char* to_string(RidgeType t);
+const char* to_string(UmbilicKind k);
+
+}  // namespace jetridge

@@ -150,7 +150,9 @@ TriMesh torus_mesh(const Torus& torus, int around, int tube);
 std::array<int, 2> torus_resolution(const Torus& torus, std::size_t vertices);
 
 // Criteria of CGAL's Surface_mesher (Boissonnat-Oudot), CGAL's names:
-// Surface_mesh_default_criteria_3(angle, radius, distance).
+// Surface_mesh_default_criteria_3(angle, radius, distance). Radius and
+// distance are lengths in the surface's units: blend_criteria gives the
+// blend's.
 struct SurfaceMesherCriteria {
   double angle = 30;        // lower bound on the angles of the facets, degrees (<= 30 to terminate)
   double radius = 0.01;     // upper bound on the radii of the surface Delaunay balls

@@ -102,7 +102,7 @@ TriMesh mesh_implicit_surface(const ImplicitSurface& surface, const double cente
   // The mesher's points are within error_bound * radius of the surface; Newton
   // steps along the gradient put them on it to rounding (a move far below the
   // edge lengths, so the triangulation stays valid).
-  const double tolerance = 1e-12 * radius;
+  const double tolerance = 1e-14 * radius;
   for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
     if (!surface.project(&mesh.positions[3 * v], tolerance))
       throw std::runtime_error("mesh_implicit_surface: a vertex could not be projected onto the surface");

@@ -284,41 +284,24 @@ TEST(OrientOutward, RepairsScrambledAndReversedFaces) {
   EXPECT_THROW(orient_outward(open), std::runtime_error);
 }
 
-// The blend of two ellipsoids through CGAL's Surface_mesher, once at a moderate
-// size (about 1 s): the 40k default is exercised by the CLI's timing only.
-class BlendMesh : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { mesh_ = new TriMesh(blend_mesh(EllipsoidBlend(), blend_criteria(10000))); }
-  static void TearDownTestSuite() {
-    delete mesh_;
-    mesh_ = nullptr;
-  }
-  static TriMesh* mesh_;
-};
-TriMesh* BlendMesh::mesh_ = nullptr;
-
-TEST_F(BlendMesh, IsAClosedManifoldOfGenusZero) {
-  const TriMesh& m = *mesh_;
-  EXPECT_NEAR(static_cast<double>(m.num_vertices()), 10000, 1500);
-  EXPECT_EQ(euler_characteristic(m), 2);
-  expect_closed(m);
-}
-
-TEST_F(BlendMesh, VerticesOnTheSurfaceAndFacesOutward) {
-  const TriMesh& m = *mesh_;
+// The blend of two ellipsoids through CGAL's Surface_mesher, generated once at
+// a moderate size (about 1 s): the 40k default is exercised by hand (README).
+TEST(BlendMesh, ClosedManifoldOnTheSurfaceOutwardAndAccurate) {
   const EllipsoidBlend b;
+  const TriMesh m = blend_mesh(b, blend_criteria(10000));
+  EXPECT_NEAR(static_cast<double>(m.num_vertices()), 10000, 1000);
+  EXPECT_EQ(euler_characteristic(m), 2);  // genus 0
+  expect_closed(m);
   EXPECT_LT(max_distance(m, b), 1e-12);
   EXPECT_EQ(faces_against_gradient(m, b), 0u);
   const double volume = signed_volume(view(m));
   EXPECT_GT(volume, 0);
-  // Larger than the union of the two ellipsoids' volumes minus overlap: more than the first one's 4/3 pi abc.
+  // More than the first ellipsoid's 4/3 pi abc, which the blend contains.
   EXPECT_GT(volume, 4.0 / 3 * std::numbers::pi * 0.15 * 0.25 * 0.35);
   // The mesher's angle bound (30 degrees) survives the projection.
   EXPECT_GT(shape(m).min_angle_deg, 29.5);
-}
-
-TEST_F(BlendMesh, EstimatorIsAccurate) {
-  const Accuracy a = accuracy(*mesh_, EllipsoidBlend());
+  // The jet estimator against the exact curvatures (measured: ~1e-3 at 10k, ~2.5e-4 at 40k).
+  const Accuracy a = accuracy(m, b);
   EXPECT_LT(a.mean_k1, 2e-3) << a.mean_k1;
   EXPECT_LT(a.mean_k2, 2e-3) << a.mean_k2;
   EXPECT_GT(a.min_normal_dot, 0.999);

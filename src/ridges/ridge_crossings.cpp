@@ -1,0 +1,68 @@
+// Stage (a) of GenericRidges: ridge crossings on edges (§5.4.3, eq. 5.1).
+#include "ridges/ridge_detail.hpp"
+
+#include <cmath>
+
+namespace jetridge::ridge_detail {
+
+namespace {
+
+bool usable(const MongeForm& m, const ColorView& c) {
+  return !(m.flags & monge_flag::failed) && std::isfinite(c.b(m)) && std::isfinite(m.k1) && std::isfinite(m.k2);
+}
+
+// An edge is processed unless it lies inside one patch (all its faces in it).
+bool inside_patch(const EdgeTopology& topo, std::span<const index_t> patch_of_face, index_t e) {
+  const index_t f = topo.edge_faces[2 * e], g = topo.edge_faces[2 * e + 1];
+  if (patch_of_face.empty() || g < 0 || topo.non_manifold[e]) return false;
+  return patch_of_face[f] >= 0 && patch_of_face[f] == patch_of_face[g];
+}
+
+}  // namespace
+
+RidgePoint point_on_edge(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                         RidgeColor color, index_t e, double t, index_t face) {
+  const ColorView c{color};
+  const index_t p = topo.edge_vertices[2 * e], q = topo.edge_vertices[2 * e + 1];
+  RidgePoint r;
+  for (int k = 0; k < 3; ++k) r.x[k] = (1 - t) * mesh.positions[3 * p + k] + t * mesh.positions[3 * q + k];
+  r.face = face;
+  r.k1 = (1 - t) * monge[p].k1 + t * monge[q].k1;
+  r.k2 = (1 - t) * monge[p].k2 + t * monge[q].k2;
+  r.P = (1 - t) * c.P(monge[p]) + t * c.P(monge[q]);
+  return r;
+}
+
+Crossings find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                         std::span<const index_t> patch_of_face, RidgeColor color, int threads) {
+  const ColorView c{color};
+  const std::size_t ne = topo.num_edges();
+  Crossings out;
+  out.of_edge.assign(ne, -1);
+  // Fraction of the crossing on each edge (NaN: none), in parallel; then numbered in edge order.
+  std::vector<double> at(ne);
+#pragma omp parallel for schedule(static, 4096) num_threads(threads)
+  for (std::size_t e = 0; e < ne; ++e) {
+    at[e] = NAN;
+    const index_t p = topo.edge_vertices[2 * e], q = topo.edge_vertices[2 * e + 1];
+    const MongeForm &mp = monge[p], &mq = monge[q];
+    if (!usable(mp, c) || !usable(mq, c) || inside_patch(topo, patch_of_face, static_cast<index_t>(e))) continue;
+    // Acute rule (Def. 14) orients q's direction like p's; b is odd in it.
+    const double s = acute_rule(c.dir(mp), c.dir(mq));
+    const double bp = c.b(mp), bq = s * c.b(mq);
+    // A zero value counts as +epsilon (simulation of genericity S1, proof of Thm. 13).
+    const bool pos_p = bp >= 0, pos_q = bq >= 0;
+    if (pos_p == pos_q) continue;
+    const double ap = std::abs(bp), aq = std::abs(bq);
+    at[e] = ap + aq > 0 ? ap / (ap + aq) : 0.5;  // eq. 5.1: r = (|b(q)| p + |b(p)| q) / (|b(p)| + |b(q)|)
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (std::isnan(at[e])) continue;
+    out.of_edge[e] = static_cast<index_t>(out.edge.size());
+    out.edge.push_back(static_cast<index_t>(e));
+    out.point.push_back(point_on_edge(mesh, topo, monge, color, static_cast<index_t>(e), at[e], topo.edge_faces[2 * e]));
+  }
+  return out;
+}
+
+}  // namespace jetridge::ridge_detail

@@ -1,0 +1,81 @@
+// Internal stages of extract_ridges (ch. 5): crossings, segments, patch paths, lines.
+#pragma once
+
+#include <jetridge/ridges.hpp>
+
+#include <vector>
+
+namespace jetridge::ridge_detail {
+
+// What a colour reads of a vertex's Monge form: blue uses (d1, b0, k1, P1),
+// red (d2, b3, k2, P2). b is the derivative of k along the direction.
+struct ColorView {
+  RidgeColor color;
+  const double* dir(const MongeForm& m) const { return color == RidgeColor::blue ? m.d1 : m.d2; }
+  double b(const MongeForm& m) const { return color == RidgeColor::blue ? m.b[0] : m.b[3]; }
+  double k(const MongeForm& m) const { return color == RidgeColor::blue ? m.k1 : m.k2; }
+  double P(const MongeForm& m) const { return color == RidgeColor::blue ? m.P1 : m.P2; }
+};
+
+// A point of a ridge line with the quantities interpolated there.
+struct RidgePoint {
+  double x[3];
+  index_t face;   // a face containing the point
+  double k1, k2;  // principal curvatures
+  double P;       // P1 (blue) or P2 (red); NaN below degree 4
+};
+
+// Quantities interpolated on edge e at fraction t from its first vertex.
+RidgePoint point_on_edge(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                         RidgeColor color, index_t e, double t, index_t face);
+
+// Stage (a): crossings of colour c on the edges outside or on the boundary of
+// the umbilic patches (§5.4.3, eq. 5.1). crossing_of_edge[e] is the index of
+// the crossing on edge e, or -1.
+struct Crossings {
+  std::vector<index_t> of_edge;   // per edge
+  std::vector<index_t> edge;      // per crossing
+  std::vector<RidgePoint> point;  // per crossing
+};
+Crossings find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                         std::span<const index_t> patch_of_face, RidgeColor color, int threads);
+
+// A piece of ridge between two nodes of the ridge graph. Nodes are crossings
+// (0 .. n-1) and umbilics (n + u). `inner` are the points strictly between.
+struct Piece {
+  index_t from, to;
+  index_t face = -1;  // the triangle of a stage (b) piece; -1 inside a patch
+  std::vector<RidgePoint> inner;
+  std::vector<RidgeType> types;  // one per segment: inner.size() + 1
+};
+
+// Stage (b): one piece per triangle outside the patches with two crossings,
+// typed by the triangle rule (tag 3) or the sign of P (tag 4, a turning point
+// inserted where P changes sign). Counts the triangles with 1 or 3 crossings.
+void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                     std::span<const index_t> patch_of_face, const Crossings& crossings, RidgeColor color, int tag,
+                     std::vector<Piece>& pieces, std::size_t& odd_triangles);
+
+// Stage (c): inside each patch, every crossing on its boundary joined to the
+// umbilic by a path of the patch's dual graph (shortest by centroid distance),
+// points on the shared edges; hyperbolic (Observation 4).
+void umbilic_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                    std::span<const Umbilic> umbilics, std::span<const index_t> patch_of_face,
+                    const Crossings& crossings, RidgeColor color, std::vector<Piece>& pieces);
+
+// Chains the pieces into lines (open between umbilics / ends, or closed),
+// with length, strength, sharpness, crest flag and turning points. With
+// options.crest only the crest runs are kept, each as its own line (§5.5).
+void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, std::vector<Piece>& pieces,
+                    RidgeColor color, double model_size, const RidgeOptions& options, std::vector<RidgeLine>& lines,
+                    std::vector<std::array<double, 3>>& turning_points);
+
+// Purple points: a blue and a red stage (b) piece crossing inside one triangle.
+std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, const std::vector<Piece>& blue,
+                                                 const Crossings& blue_crossings, const std::vector<Piece>& red,
+                                                 const Crossings& red_crossings);
+
+// Drops the lines whose strength or sharpness is below the threshold (§5.5).
+void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options);
+
+}  // namespace jetridge::ridge_detail

@@ -1,0 +1,181 @@
+// Ridge lines from pieces: chaining, measures (§5.5), turning points, filters.
+#include "ridges/ridge_detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jetridge::ridge_detail {
+
+namespace {
+
+struct Chain {
+  std::vector<RidgePoint> points;
+  std::vector<RidgeType> types;  // one per segment
+  std::array<index_t, 2> umbilics{-1, -1};
+  bool closed = false;
+};
+
+// The point standing for umbilic u, with the quantities of its neighbour on
+// the line (k1 - k2 vanishes at the umbilic: its own values would make the
+// sharpness integrand blow up).
+RidgePoint umbilic_point(const Umbilic& u, const RidgePoint& neighbour) {
+  RidgePoint p = neighbour;
+  for (int k = 0; k < 3; ++k) p.x[k] = u.position[k];
+  p.face = u.triangle;
+  return p;
+}
+
+// Crest (§5.5): an elliptic ridge of the principal curvature of larger absolute value.
+bool crest_segment(RidgeColor color, RidgeType type, const RidgePoint& a, const RidgePoint& b) {
+  if (type != RidgeType::elliptic) return false;
+  const double mean = 0.5 * (a.k1 + a.k2 + b.k1 + b.k2);  // |k1| >= |k2| iff k1 + k2 >= 0 (k1 >= k2)
+  return color == RidgeColor::blue ? mean >= 0 : mean <= 0;
+}
+
+RidgeLine make_line(const Chain& c, RidgeColor color, double model_size,
+                    std::vector<std::array<double, 3>>& turning_points) {
+  RidgeLine l;
+  l.color = color;
+  l.closed = c.closed;
+  l.umbilics = c.umbilics;
+  l.segment_types = c.types;
+  const std::size_t np = c.points.size();
+  l.points.reserve(3 * np);
+  l.point_faces.reserve(np);
+  for (const RidgePoint& p : c.points) {
+    l.points.insert(l.points.end(), p.x, p.x + 3);
+    l.point_faces.push_back(p.face);
+  }
+  const double size2 = model_size * model_size;
+  bool all_crest = !c.types.empty();
+  for (std::size_t i = 0; i + 1 < np; ++i) {
+    const RidgePoint &a = c.points[i], &b = c.points[i + 1];
+    const double len = std::sqrt((a.x[0] - b.x[0]) * (a.x[0] - b.x[0]) + (a.x[1] - b.x[1]) * (a.x[1] - b.x[1]) +
+                                 (a.x[2] - b.x[2]) * (a.x[2] - b.x[2]));
+    l.length += len;
+    const double ka = color == RidgeColor::blue ? a.k1 : a.k2, kb = color == RidgeColor::blue ? b.k1 : b.k2;
+    l.strength += 0.5 * len * (std::abs(ka) + std::abs(kb));
+    // k'' along the curvature line is P / (k1 - k2) at a ridge point (Observation 8).
+    const double sa = std::abs(a.P / (a.k1 - a.k2)), sb = std::abs(b.P / (b.k1 - b.k2));
+    if (std::isfinite(sa) && std::isfinite(sb)) l.sharpness += 0.5 * len * (sa + sb) * size2;
+    all_crest &= crest_segment(color, c.types[i], a, b);
+    if (i > 0 && c.types[i] != c.types[i - 1]) turning_points.push_back({a.x[0], a.x[1], a.x[2]});
+  }
+  if (c.closed && c.types.size() > 1 && c.types.front() != c.types.back())
+    turning_points.push_back({c.points[0].x[0], c.points[0].x[1], c.points[0].x[2]});
+  l.crest = all_crest;
+  l.type = c.types.empty() ? RidgeType::elliptic : c.types[0];
+  for (RidgeType t : c.types)
+    if (t != l.type) l.type = RidgeType::mixed;
+  return l;
+}
+
+}  // namespace
+
+void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, std::vector<Piece>& pieces,
+                    RidgeColor color, double model_size, const RidgeOptions& options, std::vector<RidgeLine>& lines,
+                    std::vector<std::array<double, 3>>& turning_points) {
+  const index_t n = static_cast<index_t>(crossings.edge.size());
+  const std::size_t nodes = static_cast<std::size_t>(n) + umbilics.size();
+  // Node -> pieces (CSR).
+  std::vector<index_t> offsets(nodes + 1, 0), incident(2 * pieces.size());
+  for (const Piece& p : pieces) ++offsets[p.from + 1], ++offsets[p.to + 1];
+  for (std::size_t i = 0; i < nodes; ++i) offsets[i + 1] += offsets[i];
+  {
+    std::vector<index_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      incident[fill[pieces[i].from]++] = static_cast<index_t>(i);
+      incident[fill[pieces[i].to]++] = static_cast<index_t>(i);
+    }
+  }
+  auto degree = [&](index_t v) { return offsets[v + 1] - offsets[v]; };
+  auto node_point = [&](index_t v, const RidgePoint& neighbour) {
+    return v < n ? crossings.point[v] : umbilic_point(umbilics[v - n], neighbour);
+  };
+  std::vector<unsigned char> used(pieces.size(), 0);
+
+  // Walks from node `start` along piece `first`, through nodes of degree 2.
+  auto walk = [&](index_t start, index_t first) {
+    Chain c;
+    index_t v = start, p = first;
+    bool first_point = true;
+    while (true) {
+      used[p] = 1;
+      const Piece& piece = pieces[p];
+      const bool forward = piece.from == v;
+      const index_t w = forward ? piece.to : piece.from;
+      std::vector<RidgePoint> inner = piece.inner;
+      std::vector<RidgeType> types = piece.types;
+      if (!forward) std::reverse(inner.begin(), inner.end()), std::reverse(types.begin(), types.end());
+      const RidgePoint& after_v = !inner.empty() ? inner.front() : (w < n ? crossings.point[w] : crossings.point[v]);
+      if (first_point) {
+        c.points.push_back(node_point(v, after_v));
+        if (v >= n) c.umbilics[0] = v - n;
+        first_point = false;
+      }
+      c.points.insert(c.points.end(), inner.begin(), inner.end());
+      c.types.insert(c.types.end(), types.begin(), types.end());
+      c.points.push_back(node_point(w, c.points.back()));
+      v = w;
+      if (v == start) {
+        c.closed = true;
+        break;
+      }
+      if (v >= n || degree(v) != 2) {
+        if (v >= n) c.umbilics[1] = v - n;
+        break;
+      }
+      const index_t a = incident[offsets[v]], b = incident[offsets[v] + 1];
+      const index_t next = a == p ? b : a;
+      if (used[next]) break;
+      p = next;
+    }
+    return c;
+  };
+
+  std::vector<Chain> chains;
+  // Open lines: from every end (umbilic, or a crossing not of degree 2).
+  for (index_t v = 0; v < static_cast<index_t>(nodes); ++v) {
+    if (v < n && degree(v) == 2) continue;
+    for (index_t i = offsets[v]; i < offsets[v + 1]; ++i)
+      if (!used[incident[i]]) chains.push_back(walk(v, incident[i]));
+  }
+  // What is left are closed lines through crossings of degree 2.
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (!used[i]) chains.push_back(walk(pieces[i].from, static_cast<index_t>(i)));
+
+  for (const Chain& c : chains) {
+    if (!options.crest) {
+      lines.push_back(make_line(c, color, model_size, turning_points));
+      continue;
+    }
+    // Crest lines only: the runs of crest segments, each its own line.
+    std::vector<std::array<double, 3>> ignored;
+    std::size_t i = 0;
+    const std::size_t ns = c.types.size();
+    while (i < ns) {
+      while (i < ns && !crest_segment(color, c.types[i], c.points[i], c.points[i + 1])) ++i;
+      std::size_t j = i;
+      while (j < ns && crest_segment(color, c.types[j], c.points[j], c.points[j + 1])) ++j;
+      if (j > i) {
+        Chain run;
+        run.points.assign(c.points.begin() + i, c.points.begin() + j + 1);
+        run.types.assign(c.types.begin() + i, c.types.begin() + j);
+        run.closed = c.closed && i == 0 && j == ns;
+        run.umbilics = {i == 0 ? c.umbilics[0] : -1, j == ns ? c.umbilics[1] : -1};
+        lines.push_back(make_line(run, color, model_size, ignored));
+      }
+      i = j;
+    }
+  }
+}
+
+void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options) {
+  if (options.filter == RidgeFilter::none) return;
+  std::erase_if(lines, [&](const RidgeLine& l) {
+    const double v = options.filter == RidgeFilter::strength ? l.strength : l.sharpness;
+    return !(v >= options.threshold);
+  });
+}
+
+}  // namespace jetridge::ridge_detail

@@ -1,0 +1,158 @@
+// Stage (b) of GenericRidges: ridge segments in triangles outside the umbilic
+// patches, and their type (§5.4.4).
+#include "ridges/ridge_detail.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace jetridge::ridge_detail {
+
+namespace {
+
+inline void sub(const double* a, const double* b, double* r) { r[0] = a[0] - b[0], r[1] = a[1] - b[1], r[2] = a[2] - b[2]; }
+inline void cross(const double* a, const double* b, double* r) {
+  r[0] = a[1] * b[2] - a[2] * b[1], r[1] = a[2] * b[0] - a[0] * b[2], r[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Third-order rule (§5.4.4, Fig. 5.11): at each vertex, the sign of b for the
+// principal vector pointing towards the segment [r1 r2]; the sign found at two
+// vertices or more decides. Positive: k increases towards the ridge, a maximum.
+// Blue maximum of k1 = elliptic; red maximum of k2 = hyperbolic (§3.4).
+RidgeType triangle_rule(const MeshView& mesh, std::span<const MongeForm> monge, const index_t* tri,
+                        const double* r1, const double* r2, const ColorView& c) {
+  const double* p0 = &mesh.positions[3 * tri[0]];
+  double e1[3], e2[3], n[3], s[3], w[3];
+  sub(&mesh.positions[3 * tri[1]], p0, e1);
+  sub(&mesh.positions[3 * tri[2]], p0, e2);
+  cross(e1, e2, n);
+  sub(r2, r1, s);
+  cross(n, s, w);  // in the triangle's plane, across the segment
+  int votes = 0;
+  for (int i = 0; i < 3; ++i) {
+    const MongeForm& m = monge[tri[i]];
+    double rel[3];
+    sub(&mesh.positions[3 * tri[i]], r1, rel);
+    const double side = dot(w, rel);           // which side of the segment the vertex is on
+    const double along = dot(c.dir(m), w);     // how its principal vector points across
+    const double toward = c.b(m) * along * -side;  // b for the vector pointing to the segment
+    votes += toward > 0 ? 1 : (toward < 0 ? -1 : 0);
+  }
+  const bool maximum = votes > 0;
+  return (c.color == RidgeColor::blue) == maximum ? RidgeType::elliptic : RidgeType::hyperbolic;
+}
+
+}  // namespace
+
+void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                     std::span<const index_t> patch_of_face, const Crossings& crossings, RidgeColor color, int tag,
+                     std::vector<Piece>& pieces, std::size_t& odd_triangles) {
+  const ColorView c{color};
+  const std::size_t nf = mesh.num_faces();
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<Piece>> local(threads);
+  std::size_t odd = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : odd)
+  {
+    std::vector<Piece>& mine = local[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!patch_of_face.empty() && patch_of_face[f] >= 0) continue;
+      index_t hit[3];
+      int count = 0;
+      for (int i = 0; i < 3; ++i) {
+        const index_t x = crossings.of_edge[topo.face_edges[3 * f + i]];
+        if (x >= 0) hit[count++] = x;
+      }
+      if (count == 0) continue;
+      if (count != 2) {  // not a compliant triangle: a ridge cannot end here (§5.3.2)
+        ++odd;
+        continue;
+      }
+      Piece piece;
+      piece.from = hit[0];
+      piece.to = hit[1];
+      piece.face = static_cast<index_t>(f);
+      const RidgePoint& a = crossings.point[hit[0]];
+      const RidgePoint& b = crossings.point[hit[1]];
+      if (tag == 4 && std::isfinite(a.P) && std::isfinite(b.P)) {
+        // Sign of P1 / P2 at the ends (negative: elliptic); a sign change is a turning point.
+        const RidgeType ta = a.P < 0 ? RidgeType::elliptic : RidgeType::hyperbolic;
+        const RidgeType tb = b.P < 0 ? RidgeType::elliptic : RidgeType::hyperbolic;
+        if (ta == tb) {
+          piece.types = {ta};
+        } else {
+          const double t = a.P / (a.P - b.P);
+          RidgePoint turn;
+          for (int k = 0; k < 3; ++k) turn.x[k] = (1 - t) * a.x[k] + t * b.x[k];
+          turn.face = static_cast<index_t>(f);
+          turn.k1 = (1 - t) * a.k1 + t * b.k1;
+          turn.k2 = (1 - t) * a.k2 + t * b.k2;
+          turn.P = 0;
+          piece.inner = {turn};
+          piece.types = {ta, tb};
+        }
+      } else {
+        piece.types = {triangle_rule(mesh, monge, &mesh.triangles[3 * f], a.x, b.x, c)};
+      }
+      mine.push_back(std::move(piece));
+    }
+  }
+  odd_triangles += odd;
+  for (auto& l : local)  // static schedule: thread blocks are in face order
+    for (auto& p : l) pieces.push_back(std::move(p));
+}
+
+std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, const std::vector<Piece>& blue,
+                                                 const Crossings& blue_crossings, const std::vector<Piece>& red,
+                                                 const Crossings& red_crossings) {
+  // Blue pieces by face, then each red piece checked against the blue one of its face.
+  std::vector<index_t> blue_of_face(mesh.num_faces(), -1);
+  for (std::size_t i = 0; i < blue.size(); ++i)
+    if (blue[i].face >= 0) blue_of_face[blue[i].face] = static_cast<index_t>(i);
+  auto polyline = [](const Piece& p, const Crossings& c) {
+    std::vector<const double*> pts{c.point[p.from].x};
+    for (const RidgePoint& q : p.inner) pts.push_back(q.x);
+    pts.push_back(c.point[p.to].x);
+    return pts;
+  };
+  std::vector<std::array<double, 3>> out;
+  for (const Piece& r : red) {
+    if (r.face < 0 || blue_of_face[r.face] < 0) continue;
+    const Piece& b = blue[blue_of_face[r.face]];
+    // Work in the triangle's plane: coordinates along two of its edges.
+    const index_t* t = &mesh.triangles[3 * r.face];
+    const double* o = &mesh.positions[3 * t[0]];
+    double u[3], v[3];
+    sub(&mesh.positions[3 * t[1]], o, u);
+    sub(&mesh.positions[3 * t[2]], o, v);
+    const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), det = uu * vv - uv * uv;
+    if (!(det > 0)) continue;
+    auto plane = [&](const double* x, double& a, double& c) {
+      double d[3];
+      sub(x, o, d);
+      const double du = dot(d, u), dv = dot(d, v);
+      a = (vv * du - uv * dv) / det;
+      c = (uu * dv - uv * du) / det;
+    };
+    const auto pb = polyline(b, blue_crossings), pr = polyline(r, red_crossings);
+    for (std::size_t i = 0; i + 1 < pb.size(); ++i)
+      for (std::size_t j = 0; j + 1 < pr.size(); ++j) {
+        double a0, c0, a1, c1, a2, c2, a3, c3;
+        plane(pb[i], a0, c0), plane(pb[i + 1], a1, c1), plane(pr[j], a2, c2), plane(pr[j + 1], a3, c3);
+        const double dxb = a1 - a0, dyb = c1 - c0, dxr = a3 - a2, dyr = c3 - c2;
+        const double den = dxb * dyr - dyb * dxr;
+        if (den == 0) continue;
+        const double s = ((a2 - a0) * dyr - (c2 - c0) * dxr) / den;
+        const double q = ((a2 - a0) * dyb - (c2 - c0) * dxb) / den;
+        if (s < 0 || s > 1 || q < 0 || q > 1) continue;
+        std::array<double, 3> x;
+        for (int k = 0; k < 3; ++k) x[k] = pb[i][k] + s * (pb[i + 1][k] - pb[i][k]);
+        out.push_back(x);
+      }
+  }
+  return out;
+}
+
+}  // namespace jetridge::ridge_detail

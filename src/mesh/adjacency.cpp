@@ -25,24 +25,34 @@ Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertice
       csr.indices[fill[a]++] = t[(c + 2) % 3];
     }
   }
-  // Sort and deduplicate each row where it is (in parallel: this is most of
-  // the cost), then compact the rows into the final array.
+  // Deduplicate each row where it is with a per-thread mark array (branch-free:
+  // write, advance if new), then sort the short result; in parallel, as this
+  // is most of the cost. Then compact the rows into the final array.
   std::vector<index_t> kept(num_vertices + 1, 0);
-#pragma omp parallel for schedule(static, 2048)
-  for (std::size_t v = 0; v < num_vertices; ++v) {
-    index_t* row = csr.indices.data() + csr.offsets[v];
-    const index_t n = csr.offsets[v + 1] - csr.offsets[v];
-    for (index_t i = 1; i < n; ++i) {  // rows are short: insertion sort
-      const index_t x = row[i];
-      index_t j = i;
-      for (; j > 0 && row[j - 1] > x; --j) row[j] = row[j - 1];
-      row[j] = x;
+#pragma omp parallel
+  {
+    std::vector<index_t> mark(num_vertices, -1);
+#pragma omp for schedule(static, 2048)
+    for (std::size_t v = 0; v < num_vertices; ++v) {
+      index_t* row = csr.indices.data() + csr.offsets[v];
+      const index_t n = csr.offsets[v + 1] - csr.offsets[v];
+      const index_t self = static_cast<index_t>(v);
+      mark[v] = self;  // no self loops
+      index_t w = 0;
+      for (index_t i = 0; i < n; ++i) {
+        const index_t u = row[i];
+        row[w] = u;
+        w += mark[u] != self;
+        mark[u] = self;
+      }
+      for (index_t i = 1; i < w; ++i) {  // insertion sort: rows are short
+        const index_t x = row[i];
+        index_t j = i;
+        for (; j > 0 && row[j - 1] > x; --j) row[j] = row[j - 1];
+        row[j] = x;
+      }
+      kept[v + 1] = w;
     }
-    index_t w = 0, last = -1;
-    for (index_t i = 0; i < n; ++i)
-      if (row[i] != last && row[i] != static_cast<index_t>(v)) last = row[w++] = row[i];
-      else last = row[i];
-    kept[v + 1] = w;
   }
   for (std::size_t v = 0; v < num_vertices; ++v) kept[v + 1] += kept[v];
   std::vector<index_t> indices(kept[num_vertices]);

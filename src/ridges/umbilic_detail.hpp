@@ -1,0 +1,121 @@
+// Internals of the umbilic detection (§5.4.2): disk-shaped patches, the index
+// of d1 along their contour, and the third-order classification of §3.3.1 and
+// §3.4.4. Private to src/ridges and the tests.
+#pragma once
+
+#include <jetridge/mesh.hpp>
+#include <jetridge/monge_form.hpp>
+#include <jetridge/ridges.hpp>
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace jetridge::detail {
+
+// ---------------------------------------------------------------- per face
+// Triangle quantities shared by all threads: centroid and the arithmetic mean
+// of k1 - k2 over its vertices (NaN when a vertex's Monge form is unusable).
+struct UmbilicFaceData {
+  std::vector<double> centroid;  // 3 per face
+  std::vector<double> gap;       // k1 - k2, NaN: a vertex failed
+};
+
+// A vertex whose Monge form can be used: not failed, finite k1, k2, d1, n.
+bool usable_monge(const MongeForm& m);
+
+UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeForm> monge, int threads);
+
+// ---------------------------------------------------------------- patches
+// Grows the patch of one triangle at a time as a topological disk (§5.4.2).
+// One per thread: its visit stamps (faces, edges, vertices) and queue are
+// sized once, so growing a patch allocates nothing once warm.
+class PatchGrower {
+ public:
+  PatchGrower(const MeshView& mesh, const EdgeTopology& topo, std::span<const double> centroid);
+
+  // The patch of t: triangles incident to the patch by one or two manifold
+  // edges are queued by the distance of their centroid to t's; the nearest is
+  // added when the union stays a disk; growth stops when the nearest is
+  // farther than `size` times the largest distance to t's edge neighbours.
+  // With `gap` given, growth is abandoned (false) as soon as a triangle that
+  // beats t — (gap, index) smaller, or gap NaN — would join: t is then not
+  // the minimum of k1 - k2 of its patch. faces() is the patch, t first, in
+  // order of addition.
+  bool grow(index_t t, double size, const double* gap = nullptr);
+  const std::vector<index_t>& faces() const { return faces_; }
+
+  // The boundary vertices of the last patch in cyclic order (either way
+  // round). False if the boundary is not one simple cycle (never for a patch
+  // grown by grow()).
+  bool contour(std::vector<index_t>& cycle);
+
+ private:
+  bool in_patch(index_t f) const { return face_stamp_[f] == stamp_; }
+  void add(index_t f);
+  bool keeps_disk(index_t f) const;
+
+  MeshView mesh_;
+  const EdgeTopology* topo_;
+  std::span<const double> centroid_;
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> face_stamp_, queued_stamp_, edge_stamp_, vertex_stamp_;
+  std::vector<index_t> link_;  // 2 per vertex: boundary neighbours (contour)
+  std::vector<std::uint32_t> link_stamp_;
+  std::vector<std::pair<double, index_t>> heap_;
+  std::vector<index_t> faces_;
+  index_t centre_ = -1;
+};
+
+// Euler characteristic V - E + F of a set of faces (1 for a disk).
+long euler_characteristic(const MeshView& mesh, std::span<const index_t> faces);
+
+// ---------------------------------------------------------------- index
+// The index of d1 along the closed contour (§5.4.2 step 3): consecutive d1
+// oriented by the acute rule, projected on the plane of normal n, signed angle
+// deviations summed, counter-clockwise around n (the sense of the cycle is
+// read off the signed area of its projection). Returns total / 2pi: a
+// multiple of 1/2 up to rounding. NaN if a vertex is unusable.
+double contour_index(std::span<const double> positions, std::span<const MongeForm> monge,
+                     std::span<const index_t> cycle, const double n[3]);
+
+// ---------------------------------------------------------------- cubics
+// A Monge cubic b0 x^3 + 3 b1 x^2 y + 3 b2 x y^2 + b3 y^3 (eq. 3.1, Def. 1).
+using Cubic = std::array<double, 4>;
+
+// delta(C) = 4 (b1^2 - b0 b2)(b2^2 - b1 b3) - (b0 b3 - b1 b2)^2 (Def. 1): > 0 for 3 real factor lines.
+double cubic_discriminant(const Cubic& b);
+// The Jacobian cubic J_C of eq. 3.8: B0 = b1, B1 = (2 b2 - b0)/3, B2 = -(2 b1 - b3)/3, B3 = -b2.
+Cubic jacobian_cubic(const Cubic& b);
+// S = (b0 - b2) b2 - b1 (b1 - b3) (§3.3.1): < 0 star, > 0 lemon or monstar.
+double cubic_S(const Cubic& b);
+// T = b0^2 + b3^2 + 3 (b0 b2 + b1 b3) (§3.4.4): < 0 symmetric 3-ridge umbilic.
+double cubic_T(const Cubic& b);
+// C(a X + b Y, c X + d Y) as a cubic in (X, Y).
+Cubic substitute(const Cubic& b, double a, double bb, double c, double d);
+
+// The mean Monge cubic of the vertices of face f in the tangent frame (e1, e2)
+// of normal n (e1 x e2 = n): each vertex's cubic rewritten in that frame (so
+// the orientation of its d1 no longer matters: the frames agree as the acute
+// rule would make them, and rotated frames are accounted for), then averaged.
+// NaN entries when a vertex has no third order.
+Cubic mean_cubic(const MeshView& mesh, std::span<const MongeForm> monge, index_t f, const double e1[3],
+                 const double e2[3]);
+
+// Unit mean normal of the vertices of f and a tangent frame (e1, e2, n) direct.
+void face_frame(const MeshView& mesh, std::span<const MongeForm> monge, index_t f, double n[3], double e1[3],
+                double e2[3]);
+
+// The classification of Thm. 3 and 6: kind from the index and U = delta(J_C),
+// 1 or 3 ridges from delta(C), symmetry from T.
+struct UmbilicClass {
+  UmbilicKind kind = UmbilicKind::lemon;
+  int ridges = 1;
+  bool symmetric = false;
+  double D = 0, U = 0, S = 0, T = 0;  // the invariants (NaN without third order)
+};
+UmbilicClass classify_umbilic(const Cubic& b, double index);
+
+}  // namespace jetridge::detail

@@ -1,0 +1,194 @@
+// Umbilic patches (§5.4.2, "Finding patches around triangles"): a topological
+// disk of triangles grown around a triangle by increasing centroid distance.
+#include "ridges/umbilic_detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include <omp.h>
+
+namespace jetridge::detail {
+
+bool usable_monge(const MongeForm& m) {
+  if (m.flags & monge_flag::failed) return false;
+  return std::isfinite(m.k1) && std::isfinite(m.k2) && std::isfinite(m.d1[0]) && std::isfinite(m.d1[1]) &&
+         std::isfinite(m.d1[2]) && std::isfinite(m.n[0]) && std::isfinite(m.n[1]) && std::isfinite(m.n[2]);
+}
+
+UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeForm> monge, int threads) {
+  const std::size_t nf = mesh.num_faces();
+  UmbilicFaceData d;
+  d.centroid.resize(3 * nf);
+  d.gap.resize(nf);
+  const auto& tri = mesh.triangles;
+  const auto& pos = mesh.positions;
+  const long n = static_cast<long>(nf);
+#pragma omp parallel for schedule(static, 4096) num_threads(threads)
+  for (long f = 0; f < n; ++f) {
+    double g = 0;
+    for (int k = 0; k < 3; ++k) d.centroid[3 * f + k] = 0;
+    for (int i = 0; i < 3; ++i) {
+      const index_t v = tri[3 * f + i];
+      for (int k = 0; k < 3; ++k) d.centroid[3 * f + k] += pos[3 * static_cast<std::size_t>(v) + k] / 3;
+      const MongeForm& m = monge[v];
+      g = usable_monge(m) ? g + (m.k1 - m.k2) : std::numeric_limits<double>::quiet_NaN();
+    }
+    d.gap[f] = g / 3;
+  }
+  return d;
+}
+
+PatchGrower::PatchGrower(const MeshView& mesh, const EdgeTopology& topo, std::span<const double> centroid)
+    : mesh_(mesh), topo_(&topo), centroid_(centroid) {
+  const std::size_t nf = mesh.num_faces(), nv = mesh.num_vertices();
+  face_stamp_.assign(nf, 0);
+  queued_stamp_.assign(nf, 0);
+  edge_stamp_.assign(topo.num_edges(), 0);
+  vertex_stamp_.assign(nv, 0);
+  link_.assign(2 * nv, -1);
+  link_stamp_.assign(nv, 0);
+  heap_.reserve(64);
+  faces_.reserve(64);
+}
+
+// P u f is a disk, for P a disk and f outside it, when f meets P
+//  - along exactly one edge, by manifold adjacency, and its third vertex is
+//    not on P (else P u f is pinched there), or
+//  - along exactly two edges, both by manifold adjacency: their common vertex
+//    w then has both its boundary edges of P on f, so its link closes into a
+//    cycle (w becomes interior), and the third edge is not on P (else the two
+//    other vertices would get a second boundary edge between them).
+// An edge of f already on P but non-manifold (f would be a third face on it)
+// is refused: non-manifold edges act as boundary and are never glued.
+bool PatchGrower::keeps_disk(index_t f) const {
+  int shared = 0, side = -1;
+  for (int i = 0; i < 3; ++i) {
+    const index_t e = topo_->face_edges[3 * static_cast<std::size_t>(f) + i];
+    if (edge_stamp_[e] != stamp_) continue;
+    const index_t g = topo_->opposite_face(f, i);
+    if (g < 0 || !in_patch(g)) return false;
+    ++shared;
+    side = i;
+  }
+  if (shared == 2) return true;
+  if (shared != 1) return false;
+  const index_t w = mesh_.triangles[3 * static_cast<std::size_t>(f) + (side + 2) % 3];
+  return vertex_stamp_[w] != stamp_;
+}
+
+void PatchGrower::add(index_t f) {
+  face_stamp_[f] = stamp_;
+  faces_.push_back(f);
+  const std::size_t f3 = 3 * static_cast<std::size_t>(f);
+  for (int i = 0; i < 3; ++i) {
+    edge_stamp_[topo_->face_edges[f3 + i]] = stamp_;
+    vertex_stamp_[mesh_.triangles[f3 + i]] = stamp_;
+  }
+  const double* c = &centroid_[3 * static_cast<std::size_t>(centre_)];
+  for (int i = 0; i < 3; ++i) {
+    const index_t g = topo_->opposite_face(f, i);
+    if (g < 0 || in_patch(g) || queued_stamp_[g] == stamp_) continue;
+    const double* cg = &centroid_[3 * static_cast<std::size_t>(g)];
+    const double grade = std::hypot(cg[0] - c[0], cg[1] - c[1], cg[2] - c[2]);
+    queued_stamp_[g] = stamp_;
+    heap_.emplace_back(grade, g);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  }
+}
+
+bool PatchGrower::grow(index_t t, double size, const double* gap) {
+  if (++stamp_ == 0) {  // wrapped: clear every stamp once
+    for (auto* v : {&face_stamp_, &queued_stamp_, &edge_stamp_, &vertex_stamp_, &link_stamp_})
+      std::fill(v->begin(), v->end(), 0u);
+    stamp_ = 1;
+  }
+  faces_.clear();
+  heap_.clear();
+  centre_ = t;
+  // The largest grade of the 1-ring (t and the triangles across its edges).
+  const double* c = &centroid_[3 * static_cast<std::size_t>(t)];
+  double ring = 0;
+  for (int i = 0; i < 3; ++i) {
+    const index_t g = topo_->opposite_face(t, i);
+    if (g < 0) continue;
+    const double* cg = &centroid_[3 * static_cast<std::size_t>(g)];
+    ring = std::max(ring, std::hypot(cg[0] - c[0], cg[1] - c[1], cg[2] - c[2]));
+  }
+  const double limit = size * ring;
+  add(t);
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [grade, g] = heap_.back();
+    heap_.pop_back();
+    queued_stamp_[g] = stamp_ - 1;  // may be queued again by a later neighbour
+    if (grade > limit) break;
+    if (!keeps_disk(g)) continue;
+    if (gap) {
+      const double a = gap[g], b = gap[t];
+      if (!(a == a) || a < b || (a == b && g < t)) return false;
+    }
+    add(g);
+  }
+  return true;
+}
+
+bool PatchGrower::contour(std::vector<index_t>& cycle) {
+  cycle.clear();
+  std::size_t edges = 0;
+  index_t start = -1;
+  auto link = [&](index_t a, index_t b) {
+    if (link_stamp_[a] != stamp_) {
+      link_stamp_[a] = stamp_;
+      link_[2 * static_cast<std::size_t>(a)] = b;
+      link_[2 * static_cast<std::size_t>(a) + 1] = -1;
+      return true;
+    }
+    if (link_[2 * static_cast<std::size_t>(a) + 1] != -1) return false;  // a third boundary edge
+    link_[2 * static_cast<std::size_t>(a) + 1] = b;
+    return true;
+  };
+  for (const index_t f : faces_) {
+    const std::size_t f3 = 3 * static_cast<std::size_t>(f);
+    for (int i = 0; i < 3; ++i) {
+      const index_t g = topo_->opposite_face(f, i);
+      if (g >= 0 && in_patch(g)) continue;
+      const index_t a = mesh_.triangles[f3 + i], b = mesh_.triangles[f3 + (i + 1) % 3];
+      if (!link(a, b) || !link(b, a)) return false;
+      ++edges;
+      if (start < 0) start = a;
+    }
+  }
+  if (start < 0) return false;  // no boundary: the patch is a closed surface
+  index_t prev = -1, cur = start;
+  do {
+    cycle.push_back(cur);
+    const index_t* l = &link_[2 * static_cast<std::size_t>(cur)];
+    if (l[1] < 0) return false;
+    const index_t next = l[0] != prev ? l[0] : l[1];
+    prev = cur;
+    cur = next;
+    if (cycle.size() > edges) return false;
+  } while (cur != start);
+  return cycle.size() == edges;
+}
+
+long euler_characteristic(const MeshView& mesh, std::span<const index_t> faces) {
+  std::vector<index_t> vertices;
+  std::vector<std::pair<index_t, index_t>> edges;
+  for (const index_t f : faces) {
+    const index_t* v = &mesh.triangles[3 * static_cast<std::size_t>(f)];
+    for (int i = 0; i < 3; ++i) {
+      vertices.push_back(v[i]);
+      edges.emplace_back(std::min(v[i], v[(i + 1) % 3]), std::max(v[i], v[(i + 1) % 3]));
+    }
+  }
+  std::sort(vertices.begin(), vertices.end());
+  std::sort(edges.begin(), edges.end());
+  const long V = std::unique(vertices.begin(), vertices.end()) - vertices.begin();
+  const long E = std::unique(edges.begin(), edges.end()) - edges.begin();
+  return V - E + static_cast<long>(faces.size());
+}
+
+}  // namespace jetridge::detail

@@ -52,8 +52,8 @@ struct Csr {
 };
 
 // Vertex-vertex adjacency of a triangle soup in O(V + F): each undirected
-// edge once per endpoint, duplicates removed, rows sorted.
-Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices);
+// edge once per endpoint, duplicates removed, rows sorted. threads = 0: all cores.
+Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices, int threads = 0);
 
 // Edges and triangle adjacency of a triangle mesh.
 // Edge e joins edge_vertices[2e] < edge_vertices[2e+1]. Side i of face f joins
@@ -81,9 +81,10 @@ EdgeTopology edge_topology(const MeshView& mesh);
 // component, gives neighbours nearby numbers. order[i] is the old number of
 // new vertex i; rank is its inverse (rank[order[i]] = i).
 std::vector<index_t> breadth_first_order(const Csr& adjacency);
-std::vector<index_t> inverse_permutation(std::span<const index_t> order);
+std::vector<index_t> inverse_permutation(std::span<const index_t> order, int threads = 0);
 // Row i of the result is row order[i] of `adjacency`, its entries mapped by rank.
-Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std::span<const index_t> rank);
+Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std::span<const index_t> rank,
+                       int threads = 0);
 // Mean |v - w| over the edges of about `samples` rows: how far apart neighbours are numbered.
 double mean_index_gap(const Csr& adjacency, std::size_t samples = 4096);
 

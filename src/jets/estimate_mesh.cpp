@@ -61,8 +61,8 @@ LocalCopy local_copy(const MeshView& mesh, const Csr& adjacency, const std::vect
                      const std::vector<unsigned char>& boundary, int threads) {
   LocalCopy c;
   c.order = breadth_first_order(adjacency);
-  c.rank = inverse_permutation(c.order);
-  c.adjacency = permuted_adjacency(adjacency, c.order, c.rank);
+  c.rank = inverse_permutation(c.order, threads);
+  c.adjacency = permuted_adjacency(adjacency, c.order, c.rank, threads);
   const std::size_t nv = c.order.size();
   c.positions.resize(3 * nv);
   c.normals.resize(3 * nv);
@@ -159,7 +159,7 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
 }
 
 std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions& options) {
-  const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices());
+  const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), options.threads);
   std::vector<MongeForm> out(mesh.num_vertices());
   estimate_mesh(view(mesh), adjacency, {}, options, out);
   return out;

@@ -1,12 +1,15 @@
 // CSR vertex adjacency and per-vertex normals of a triangle soup.
 #include <jetridge/mesh.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace jetridge {
 
-Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices) {
+Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertices, int threads) {
+  if (threads <= 0) threads = omp_get_max_threads();
   // Counting pass, then fill: two slots per edge per face, duplicates removed
   // per row afterwards (rows are short, so sort + unique is cheap).
   Csr csr;
@@ -29,7 +32,7 @@ Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertice
   // write, advance if new), then sort the short result; in parallel, as this
   // is most of the cost. Then compact the rows into the final array.
   std::vector<index_t> kept(num_vertices + 1, 0);
-#pragma omp parallel
+#pragma omp parallel num_threads(threads)
   {
     std::vector<index_t> mark(num_vertices, -1);
 #pragma omp for schedule(static, 2048)
@@ -56,7 +59,7 @@ Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertice
   }
   for (std::size_t v = 0; v < num_vertices; ++v) kept[v + 1] += kept[v];
   std::vector<index_t> indices(kept[num_vertices]);
-#pragma omp parallel for schedule(static, 2048)
+#pragma omp parallel for schedule(static, 2048) num_threads(threads)
   for (std::size_t v = 0; v < num_vertices; ++v)
     std::copy_n(csr.indices.data() + csr.offsets[v], kept[v + 1] - kept[v], indices.data() + kept[v]);
   csr.offsets.swap(kept);

@@ -30,14 +30,17 @@ std::vector<index_t> breadth_first_order(const Csr& adjacency) {
   return order;
 }
 
-std::vector<index_t> inverse_permutation(std::span<const index_t> order) {
+std::vector<index_t> inverse_permutation(std::span<const index_t> order, int threads) {
+  if (threads <= 0) threads = omp_get_max_threads();
   std::vector<index_t> rank(order.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<index_t>(i);
   return rank;
 }
 
-Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std::span<const index_t> rank) {
+Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std::span<const index_t> rank,
+                       int threads) {
+  if (threads <= 0) threads = omp_get_max_threads();
   const std::size_t nv = order.size();
   Csr out;
   out.offsets.resize(nv + 1);
@@ -47,7 +50,7 @@ Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std
     out.offsets[i + 1] = out.offsets[i] + (adjacency.offsets[v + 1] - adjacency.offsets[v]);
   }
   out.indices.resize(out.offsets[nv]);
-#pragma omp parallel for schedule(static, 1024)
+#pragma omp parallel for schedule(static, 1024) num_threads(threads)
   for (std::size_t i = 0; i < nv; ++i) {
     index_t* dst = out.indices.data() + out.offsets[i];
     const auto row = adjacency.row(order[i]);

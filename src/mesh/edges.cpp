@@ -1,40 +1,77 @@
-// Edges and triangle adjacency of a triangle mesh, by one sort of half-edges.
+// Edges and triangle adjacency of a triangle mesh in O(F): face sides bucketed
+// by their smaller vertex, then grouped by the larger one inside each bucket.
 #include <jetridge/mesh.hpp>
+
+#include <omp.h>
 
 #include <algorithm>
 
 namespace jetridge {
 
 EdgeTopology edge_topology(const MeshView& mesh) {
-  const std::size_t nf = mesh.num_faces();
-  // Key (min, max) << 32 | (face side): sorting groups the sides of an edge.
-  std::vector<std::uint64_t> pair(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (int i = 0; i < 3; ++i) {
-      std::uint64_t a = static_cast<std::uint32_t>(mesh.triangles[3 * f + i]);
-      std::uint64_t b = static_cast<std::uint32_t>(mesh.triangles[3 * f + (i + 1) % 3]);
-      if (a > b) std::swap(a, b);
-      pair[3 * f + i] = (a << 32) | b;
+  const std::size_t nf = mesh.num_faces(), nv = mesh.num_vertices(), ns = 3 * nf;
+  const index_t* tri = mesh.triangles.data();
+  auto lo = [&](std::size_t s) {
+    const index_t a = tri[s], b = tri[s - s % 3 + (s % 3 + 1) % 3];
+    return std::min(a, b);
+  };
+  auto hi = [&](std::size_t s) {
+    const index_t a = tri[s], b = tri[s - s % 3 + (s % 3 + 1) % 3];
+    return std::max(a, b);
+  };
+  // Counting sort of the sides by their smaller vertex (stable: side order kept).
+  std::vector<index_t> start(nv + 1, 0), sides(ns);
+  for (std::size_t s = 0; s < ns; ++s) ++start[lo(s) + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  {
+    std::vector<index_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t s = 0; s < ns; ++s) sides[fill[lo(s)]++] = static_cast<index_t>(s);
+  }
+  // Per bucket: order by the larger vertex (insertion sort, buckets are short),
+  // count the distinct edges; then number them in (min, max) order.
+  std::vector<index_t> edges_in(nv + 1, 0);
+#pragma omp parallel for schedule(static, 2048)
+  for (std::size_t v = 0; v < nv; ++v) {
+    index_t* b = sides.data() + start[v];
+    const index_t n = start[v + 1] - start[v];
+    for (index_t i = 1; i < n; ++i) {
+      const index_t x = b[i];
+      const index_t hx = hi(x);
+      index_t j = i;
+      for (; j > 0 && (hi(b[j - 1]) > hx || (hi(b[j - 1]) == hx && b[j - 1] > x)); --j) b[j] = b[j - 1];
+      b[j] = x;
     }
-  std::vector<std::uint32_t> side(3 * nf);
-  for (std::size_t s = 0; s < side.size(); ++s) side[s] = static_cast<std::uint32_t>(s);
-  std::sort(side.begin(), side.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return pair[x] != pair[y] ? pair[x] < pair[y] : x < y;
-  });
+    index_t distinct = 0;
+    for (index_t i = 0; i < n; ++i) distinct += i == 0 || hi(b[i]) != hi(b[i - 1]);
+    edges_in[v + 1] = distinct;
+  }
+  for (std::size_t v = 0; v < nv; ++v) edges_in[v + 1] += edges_in[v];
+  const std::size_t ne = edges_in[nv];
   EdgeTopology t;
-  t.face_edges.assign(3 * nf, -1);
-  for (std::size_t i = 0; i < side.size();) {
-    std::size_t j = i;
-    while (j < side.size() && pair[side[j]] == pair[side[i]]) ++j;
-    const index_t e = static_cast<index_t>(t.num_edges());
-    const std::uint64_t key = pair[side[i]];
-    t.edge_vertices.push_back(static_cast<index_t>(key >> 32));
-    t.edge_vertices.push_back(static_cast<index_t>(key & 0xffffffffu));
-    t.edge_faces.push_back(static_cast<index_t>(side[i] / 3));
-    t.edge_faces.push_back(j - i >= 2 ? static_cast<index_t>(side[i + 1] / 3) : -1);
-    t.non_manifold.push_back(j - i > 2);
-    for (std::size_t k = i; k < j; ++k) t.face_edges[side[k]] = e;
-    i = j;
+  t.edge_vertices.resize(2 * ne);
+  t.edge_faces.resize(2 * ne);
+  t.non_manifold.assign(ne, 0);
+  t.face_edges.resize(ns);
+#pragma omp parallel for schedule(static, 2048)
+  for (std::size_t v = 0; v < nv; ++v) {
+    const index_t* b = sides.data() + start[v];
+    const index_t n = start[v + 1] - start[v];
+    index_t e = edges_in[v] - 1;
+    for (index_t i = 0; i < n; ++i) {
+      const index_t s = b[i];
+      if (i == 0 || hi(s) != hi(b[i - 1])) {  // a new edge: first side found
+        ++e;
+        t.edge_vertices[2 * e] = static_cast<index_t>(v);
+        t.edge_vertices[2 * e + 1] = hi(s);
+        t.edge_faces[2 * e] = s / 3;
+        t.edge_faces[2 * e + 1] = -1;
+      } else if (t.edge_faces[2 * e + 1] < 0) {
+        t.edge_faces[2 * e + 1] = s / 3;
+      } else {
+        t.non_manifold[e] = 1;
+      }
+      t.face_edges[s] = e;
+    }
   }
   return t;
 }

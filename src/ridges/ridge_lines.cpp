@@ -117,8 +117,9 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
       c.types.insert(c.types.end(), types.begin(), types.end());
       c.points.push_back(node_point(w, c.points.back()));
       v = w;
-      if (v == start) {
-        c.closed = true;
+      if (v == start) {  // back where it began: closed, or an umbilic's loop (Fig. 3.13)
+        if (v >= n) c.umbilics[1] = v - n;
+        else c.closed = true;
         break;
       }
       if (v >= n || degree(v) != 2) {

@@ -10,8 +10,9 @@
 // Singular (Debian package `singular`, used only here): a generated script computes, in the
 // ring 0,(u,v),dp, e f g, N = Phi_u ^ Phi_v, A B C D, det I, p2, X_u X_v Y_u Y_v, a b a' b',
 // P = 2(a'b - ab'), P / det I^k (k = the power jetridge divided out) and cleardenom, R times in
-// one session, timing each repetition with rtimer (microseconds, wall); the process is also
-// timed as a whole (start-up included). Singular's P is checked to be jetridge's: same number
+// each of R Singular processes (interleaved with jetridge's repetitions), timing the second
+// (warm) of two computations with rtimer (microseconds, wall); the process is also timed as a
+// whole, and an empty session (start-up alone). Singular's P is checked to be jetridge's: same number
 // of terms and degrees, and the same value (up to sign) at two rational points.
 // --turning also times Q (Thm. 15) on both sides the same way.
 #include <jetridge/polysurf.hpp>
@@ -190,67 +191,70 @@ int main(int argc, char** argv) {
   std::printf("polysurf_bench: %s (total degree %ld), %d repetitions, load average %s\n", surface_path.c_str(),
               surface.total_degree(), reps, load_average().c_str());
 
-  // jetridge, interleaved: no check, exact check (and Q).
+  // Warm-up, and the exponents of det I that jetridge divides out (the script divides by the same).
   ps::ComputeOptions none, exact;
   none.check = ps::SelfCheck::none;
   exact.check = ps::SelfCheck::exact;
-  std::vector<double> t_none, t_exact, t_q;
-  ps::RidgeCurve r = ps::ridge_curve(surface, none);  // warm-up
+  ps::RidgeCurve r = ps::ridge_curve(surface, none);
   ps::TurningCurve t;
   if (turning) t = ps::turning_curve(r, none);
-  for (int k = 0; k < reps; ++k) {
-    double t0 = now();
-    r = ps::ridge_curve(surface, none);
-    t_none.push_back(now() - t0);
-    t0 = now();
-    ps::RidgeCurve checked = ps::ridge_curve(surface, exact);
-    t_exact.push_back(now() - t0);
-    if (turning) {
-      t0 = now();
-      t = ps::turning_curve(r, none);
-      t_q.push_back(now() - t0);
-    }
-  }
   const ps::PolyStats st = ps::stats(r.P);
 
-  // Singular.
   char dir_template[] = "/tmp/polysurf_bench-XXXXXX";
   if (!::mkdtemp(dir_template)) {
     std::perror("mkdtemp");
     return 1;
   }
+  // Each Singular process computes twice and reports the second (warm) repetition.
   const std::string script_path = std::string(dir_template) + "/ridge.sing";
   {
     std::ofstream f(script_path);
-    f << singular_script(surface, reps, r.detI_power, turning, turning ? t.detI_power : 0);
+    f << singular_script(surface, 2, r.detI_power, turning, turning ? t.detI_power : 0);
   }
-  double process_seconds = 0;
-  std::string out;
-  try {
-    out = run_singular(singular, script_path, &process_seconds);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "polysurf_bench: %s\n(install Singular: apt-get install singular; or pass --singular PATH)\n",
-                 e.what());
-    return 1;
-  }
-  // Start-up alone: an empty session.
   const std::string empty_path = std::string(dir_template) + "/empty.sing";
   {
     std::ofstream f(empty_path);
     f << "quit;\n";
   }
-  double startup_seconds = 0;
-  run_singular(singular, empty_path, &startup_seconds);
+
+  // Interleaved repetitions: jetridge (no check, exact check, Q), then one Singular process.
+  std::vector<double> t_none, t_exact, t_q, s_p, s_q, s_process, s_startup;
+  std::string out;
+  try {
+    for (int k = 0; k < reps; ++k) {
+      double t0 = now();
+      r = ps::ridge_curve(surface, none);
+      t_none.push_back(now() - t0);
+      t0 = now();
+      ps::RidgeCurve checked = ps::ridge_curve(surface, exact);
+      t_exact.push_back(now() - t0);
+      if (turning) {
+        t0 = now();
+        t = ps::turning_curve(r, none);
+        t_q.push_back(now() - t0);
+      }
+      double process = 0, startup = 0;
+      out = run_singular(singular, script_path, &process);
+      run_singular(singular, empty_path, &startup);
+      s_process.push_back(process);
+      s_startup.push_back(startup);
+      const auto lines = parse_lines(out);
+      const std::vector<double> p = times_of(lines, "TIME_P"), q = times_of(lines, "TIME_Q");
+      if (p.empty()) throw std::runtime_error("no timing from Singular:\n" + out);
+      s_p.push_back(p.back());
+      if (!q.empty()) s_q.push_back(q.back());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "polysurf_bench: %s\n(install Singular: apt-get install singular; or pass --singular PATH)\n",
+                 e.what());
+    return 1;
+  }
   std::remove(script_path.c_str());
   std::remove(empty_path.c_str());
   ::rmdir(dir_template);
+  const double process_seconds = median(s_process), startup_seconds = median(s_startup);
 
   const auto lines = parse_lines(out);
-  const std::vector<double> s_p = times_of(lines, "TIME_P"), s_q = times_of(lines, "TIME_Q");
-  if (s_p.empty()) {
-    std::fprintf(stderr, "polysurf_bench: no timing from Singular:\n%s\n", out.c_str());
-    return 1;
-  }
   // Agreement.
   bool agree = false;
   {
@@ -279,7 +283,7 @@ int main(int argc, char** argv) {
   std::printf("%-44s %12.4f\n", "jetridge (FLINT), no self-check", m_none);
   std::printf("%-44s %12.4f\n", "jetridge (FLINT), exact self-check", m_exact);
   std::printf("%-44s %12.4f\n", "Singular, same formulas (rtimer)", m_sing);
-  std::printf("%-44s %12.4f   (%d repetitions + start-up)\n", "Singular process, wall", process_seconds, reps);
+  std::printf("%-44s %12.4f   (2 repetitions + start-up)\n", "Singular process, wall", process_seconds);
   std::printf("%-44s %12.4f\n", "Singular start-up alone", startup_seconds);
   std::printf("ratio Singular / jetridge: %.1fx (no check), %.1fx (exact check)\n", m_sing / m_none, m_sing / m_exact);
   json j = {{"surface", surface_path},

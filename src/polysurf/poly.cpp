@@ -1,6 +1,7 @@
 // Exact rationals and bivariate polynomials (FLINT wrappers), see polysurf_poly.hpp.
 #include <jetridge/polysurf_poly.hpp>
 
+#include <flint/fmpz_poly.h>
 #include <flint/fmpz_vec.h>
 #include <flint/nmod_vec.h>
 
@@ -192,7 +193,9 @@ ZPoly operator-(const ZPoly& a, const ZPoly& b) {
 }
 ZPoly operator*(const ZPoly& a, const ZPoly& b) {
   ZPoly r;
-  fmpz_mpoly_mul(r.p_, a.p_, b.p_, zctx());
+  // Our bivariate polynomials are dense: Kronecker substitution into one fmpz_poly product
+  // (FLINT's mul_dense) beats the default's choice of array multiplication at mid sizes.
+  if (!fmpz_mpoly_mul_dense(r.p_, a.p_, b.p_, zctx())) fmpz_mpoly_mul(r.p_, a.p_, b.p_, zctx());
   return r;
 }
 ZPoly operator*(long c, const ZPoly& a) {
@@ -206,9 +209,56 @@ ZPoly operator*(const fmpz_t c, const ZPoly& a) {
   return r;
 }
 
+namespace {
+
+// Kronecker substitution u -> x, v -> x^n (injective on polynomials of degree < n in u).
+void kronecker(fmpz_poly_t out, const ZPoly& p, unsigned long n) {
+  fmpz_poly_zero(out);
+  for (long i = p.terms() - 1; i >= 0; --i)  // ascending exponents: one allocation
+    fmpz_poly_set_coeff_fmpz(out, static_cast<slong>(p.exp_u(i) + n * p.exp_v(i)), p.coeff(i));
+}
+
+}  // namespace
+
 std::optional<ZPoly> divide_exact(const ZPoly& a, const ZPoly& b) {
   if (b.is_zero()) throw std::domain_error("ZPoly: division by zero");
   ZPoly q;
+  if (a.is_zero()) return q;
+  // Dense case: one univariate exact division after Kronecker substitution with n = deg_u(a) + 1.
+  // If K(b) divides K(a) with quotient k, and the polynomial Q read back from k (degree < n in u)
+  // satisfies deg_u(Q) + deg_u(b) < n, then K(bQ) = K(b) k = K(a) with both sides of degree < n
+  // in u, so bQ = a exactly.
+  const long du = a.degree_u(), dv = a.degree_v();
+  if (a.terms() >= 64 && a.terms() * 4 >= (du + 1) * (dv + 1)) {
+    const unsigned long n = static_cast<unsigned long>(du + 1);
+    fmpz_poly_t ka, kb, kq;
+    fmpz_poly_init(ka);
+    fmpz_poly_init(kb);
+    fmpz_poly_init(kq);
+    kronecker(ka, a, n);
+    kronecker(kb, b, n);
+    const bool divides = fmpz_poly_divides(kq, ka, kb);
+    long qdu = -1;
+    if (divides) {
+      fmpz_mpoly_zero(q.p_, zctx());
+      ulong exps[2];
+      for (slong e = fmpz_poly_length(kq) - 1; e >= 0; --e) {
+        const fmpz* c = kq->coeffs + e;
+        if (fmpz_is_zero(c)) continue;
+        exps[var_u] = static_cast<ulong>(e) % n;
+        exps[var_v] = static_cast<ulong>(e) / n;
+        fmpz_mpoly_push_term_fmpz_ui(q.p_, c, exps, zctx());
+      }
+      fmpz_mpoly_sort_terms(q.p_, zctx());
+      qdu = q.degree_u();
+    }
+    fmpz_poly_clear(ka);
+    fmpz_poly_clear(kb);
+    fmpz_poly_clear(kq);
+    if (!divides) return std::nullopt;  // K(b) does not divide K(a), so b does not divide a
+    if (qdu + b.degree_u() < static_cast<long>(n)) return q;
+    // Not certified by degrees (cannot happen when b divides a): decide by the sparse division.
+  }
   if (!fmpz_mpoly_divides(q.p_, a.p_, b.p_, zctx())) return std::nullopt;
   return q;
 }

@@ -34,12 +34,18 @@ ZPoly power(const ZPoly& p, int k) {
 }
 
 // Divides `p` by `d` as often as it divides exactly (d not constant); returns the count.
+// Tries d^2 first: one division instead of two in the usual case (det I^2 divides P and Q).
 int divide_out(ZPoly& p, const ZPoly& d) {
-  if (d.total_degree() <= 0) return 0;
+  if (d.total_degree() <= 0 || p.is_zero()) return 0;
   int k = 0;
-  while (!p.is_zero()) {
-    std::optional<ZPoly> q = divide_exact(p, d);
+  const ZPoly d2 = d * d;
+  while (true) {
+    std::optional<ZPoly> q = divide_exact(p, d2);
     if (!q) break;
+    p = std::move(*q);
+    k += 2;
+  }
+  if (std::optional<ZPoly> q = divide_exact(p, d)) {
     p = std::move(*q);
     ++k;
   }

@@ -164,3 +164,33 @@ TEST(polysurf_poly, TextFormIsReadableBack) {
 
 }  // namespace
 }  // namespace jetridge::polysurf
+
+namespace jetridge::polysurf {
+namespace {
+
+// Exact division: the dense (Kronecker) path, its degree certificate, and the sparse fallback.
+TEST(polysurf_poly, DivideExact) {
+  const ZPoly u = ZPoly::u(), v = ZPoly::v();
+  ZPoly dense;  // all 81 monomials of bidegree (8, 8)
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j) {
+      ZPoly m(1 + ((3 * i + 5 * j) % 7) - 3);
+      for (int k = 0; k < i; ++k) m = m * u;
+      for (int k = 0; k < j; ++k) m = m * v;
+      dense += m;
+    }
+  const ZPoly b = u * v - 3 * u + ZPoly(2);
+  const std::optional<ZPoly> q = divide_exact(dense * b, b);
+  ASSERT_TRUE(q);
+  EXPECT_EQ(*q, dense);
+  EXPECT_FALSE(divide_exact(dense * b + ZPoly(1), b));
+  // K(b) divides K(a) after Kronecker substitution (v -> x^18) although b does not divide a:
+  // a = D (v - u^9), b = (u - 1) D; the degree certificate rejects the univariate quotient.
+  ZPoly u9(1);
+  for (int k = 0; k < 9; ++k) u9 = u9 * u;
+  EXPECT_FALSE(divide_exact(dense * (v - u9), (u - ZPoly(1)) * dense));
+  EXPECT_TRUE(divide_exact(dense * (v - u9), dense));
+}
+
+}  // namespace
+}  // namespace jetridge::polysurf

@@ -8,6 +8,7 @@ PKGS=(
   nlohmann-json3-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libflint-dev libflint-arb-dev
   libcgal-dev libcgal-demo
+  singular  # polysurf_bench only: Singular computes the ridge polynomial for comparison
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -40,7 +40,8 @@ file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/surfaces/*.cpp
   ${CMAKE_SOURCE_DIR}/src/study/*.cpp
   ${CMAKE_SOURCE_DIR}/src/ridges/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/polysurf/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/polysurf/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
 # CGAL's Surface_mesher meshes the blend of two ellipsoids (`jetridge generate blend`):
 # the library's only CGAL code, one translation unit with CGAL's flags (-frounding-math)
 # kept to itself; it links GMP/MPFR. Without CGAL that generator throws.

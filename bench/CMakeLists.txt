@@ -59,3 +59,30 @@ list(JOIN JETRIDGE_OPT_FLAGS " " opt_flags)
 target_compile_definitions(jet_bench PRIVATE CGAL_EIGEN3_ENABLED
   JET_BENCH_DATA_DIR="${JET_BENCH_DATA}" JET_BENCH_MESHES="${mesh_list}"
   JET_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${opt_flags}")
+
+# ridge_bench: jetridge's and CGAL's whole ridge pipelines (read, degree-4 jets, ridges,
+# umbilics, write) side by side, each run in its own process; plus a scaling series.
+#   cmake --build build --target ridge_bench && build/bench/ridge_bench
+# It reuses jet_bench's meshes (armadillo, bunny00) and adds fandisk from the same tarball.
+set(RIDGE_BENCH_MESHES armadillo bunny00 fandisk)
+if(JET_BENCH_TARBALL AND EXISTS ${JET_BENCH_TARBALL})
+  add_custom_command(OUTPUT ${JET_BENCH_DATA}/fandisk.off
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}
+    COMMAND tar -xzf ${JET_BENCH_TARBALL} -C ${CMAKE_CURRENT_BINARY_DIR} data/meshes/fandisk.off
+    COMMAND ${CMAKE_COMMAND} -E touch ${JET_BENCH_DATA}/fandisk.off
+    DEPENDS ${JET_BENCH_TARBALL}
+    COMMENT "ridge_bench: extracting fandisk.off from ${JET_BENCH_TARBALL}"
+    VERBATIM)
+  add_custom_target(ridge_bench_data DEPENDS ${JET_BENCH_DATA}/fandisk.off)
+  add_dependencies(ridge_bench_data jet_bench_data)
+else()
+  add_custom_target(ridge_bench_data)
+endif()
+add_executable(ridge_bench ridge_bench.cpp)
+target_compile_options(ridge_bench PRIVATE -Wno-maybe-uninitialized)
+add_dependencies(ridge_bench ridge_bench_data)
+target_link_libraries(ridge_bench PRIVATE jetridge CGAL::CGAL nlohmann_json::nlohmann_json)
+list(JOIN RIDGE_BENCH_MESHES "," ridge_mesh_list)
+target_compile_definitions(ridge_bench PRIVATE CGAL_EIGEN3_ENABLED
+  RIDGE_BENCH_DATA_DIR="${JET_BENCH_DATA}" RIDGE_BENCH_MESHES="${ridge_mesh_list}"
+  RIDGE_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${opt_flags}")

@@ -47,6 +47,7 @@ struct RidgeLine {
   std::vector<double> points;               // 3 per point, on the mesh
   std::vector<index_t> point_faces;         // a face containing each point
   std::vector<RidgeType> segment_types;     // one per segment (elliptic/hyperbolic)
+  std::vector<index_t> segment_faces;       // the triangle holding each segment
   std::array<index_t, 2> umbilics{-1, -1};  // umbilic at the first / last point, or -1
   bool closed = false;
   double length = 0;     // sum of segment lengths
@@ -59,7 +60,7 @@ struct RidgeLine {
 struct RidgeReport {
   std::vector<Umbilic> umbilics;
   std::vector<RidgeLine> lines;
-  std::vector<std::array<double, 3>> purple_points;   // blue and red segments crossing in one triangle
+  std::vector<std::array<double, 3>> purple_points;   // segments of a blue and a red reported line crossing in one triangle
   std::vector<std::array<double, 3>> turning_points;  // type changes along a line
   std::size_t odd_triangles = 0;  // triangles outside patches with 1 or 3 crossings of a colour (non-compliant mesh)
   double model_size = 0;          // bounding-box diagonal

@@ -38,11 +38,11 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
     umbilic_pieces(mesh, topo, monge, report.umbilics, patch_of_face, crossings[c], color, pieces[c]);
   }
   lap("segments");
-  report.purple_points = purple_points(mesh, pieces[0], crossings[0], pieces[1], crossings[1]);
   for (int c = 0; c < 2; ++c)
     assemble_lines(crossings[c], report.umbilics, pieces[c], static_cast<RidgeColor>(c), report.model_size, options,
                    report.lines, report.turning_points);
   filter_lines(report.lines, options);
+  report.purple_points = purple_points(mesh, report.lines, patch_of_face);
   lap("lines");
   return report;
 }

@@ -47,6 +47,7 @@ struct Piece {
   index_t face = -1;  // the triangle of a stage (b) piece; -1 inside a patch
   std::vector<RidgePoint> inner;
   std::vector<RidgeType> types;  // one per segment: inner.size() + 1
+  std::vector<index_t> faces;    // the triangle of each segment
 };
 
 // Stage (b): one piece per triangle outside the patches with two crossings,
@@ -70,10 +71,10 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
                     RidgeColor color, double model_size, const RidgeOptions& options, std::vector<RidgeLine>& lines,
                     std::vector<std::array<double, 3>>& turning_points);
 
-// Purple points: a blue and a red stage (b) piece crossing inside one triangle.
-std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, const std::vector<Piece>& blue,
-                                                 const Crossings& blue_crossings, const std::vector<Piece>& red,
-                                                 const Crossings& red_crossings);
+// Purple points: a segment of a blue line and one of a red line crossing inside
+// one triangle outside the umbilic patches (at an umbilic, ridges change colour).
+std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span<const RidgeLine> lines,
+                                                 std::span<const index_t> patch_of_face = {});
 
 // Drops the lines whose strength or sharpness is below the threshold (§5.5).
 void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options);

@@ -11,6 +11,7 @@ namespace {
 struct Chain {
   std::vector<RidgePoint> points;
   std::vector<RidgeType> types;  // one per segment
+  std::vector<index_t> faces;    // one per segment
   std::array<index_t, 2> umbilics{-1, -1};
   bool closed = false;
 };
@@ -39,6 +40,7 @@ RidgeLine make_line(const Chain& c, RidgeColor color, double model_size,
   l.closed = c.closed;
   l.umbilics = c.umbilics;
   l.segment_types = c.types;
+  l.segment_faces = c.faces;
   const std::size_t np = c.points.size();
   l.points.reserve(3 * np);
   l.point_faces.reserve(np);
@@ -106,7 +108,12 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
       const index_t w = forward ? piece.to : piece.from;
       std::vector<RidgePoint> inner = piece.inner;
       std::vector<RidgeType> types = piece.types;
-      if (!forward) std::reverse(inner.begin(), inner.end()), std::reverse(types.begin(), types.end());
+      std::vector<index_t> faces = piece.faces;
+      if (!forward) {
+        std::reverse(inner.begin(), inner.end());
+        std::reverse(types.begin(), types.end());
+        std::reverse(faces.begin(), faces.end());
+      }
       const RidgePoint& after_v = !inner.empty() ? inner.front() : (w < n ? crossings.point[w] : crossings.point[v]);
       if (first_point) {
         c.points.push_back(node_point(v, after_v));
@@ -115,6 +122,7 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
       }
       c.points.insert(c.points.end(), inner.begin(), inner.end());
       c.types.insert(c.types.end(), types.begin(), types.end());
+      c.faces.insert(c.faces.end(), faces.begin(), faces.end());
       c.points.push_back(node_point(w, c.points.back()));
       v = w;
       if (v == start) {  // back where it began: closed, or an umbilic's loop (Fig. 3.13)
@@ -162,6 +170,7 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
         Chain run;
         run.points.assign(c.points.begin() + i, c.points.begin() + j + 1);
         run.types.assign(c.types.begin() + i, c.types.begin() + j);
+        run.faces.assign(c.faces.begin() + i, c.faces.begin() + j);
         run.closed = c.closed && i == 0 && j == ns;
         run.umbilics = {i == 0 ? c.umbilics[0] : -1, j == ns ? c.umbilics[1] : -1};
         lines.push_back(make_line(run, color, model_size, ignored));

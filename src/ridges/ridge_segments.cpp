@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace jetridge::ridge_detail {
@@ -96,6 +97,7 @@ void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<c
       } else {
         piece.types = {triangle_rule(mesh, monge, &mesh.triangles[3 * f], a.x, b.x, c)};
       }
+      piece.faces.assign(piece.types.size(), static_cast<index_t>(f));
       mine.push_back(std::move(piece));
     }
   }
@@ -104,31 +106,32 @@ void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<c
     for (auto& p : l) pieces.push_back(std::move(p));
 }
 
-std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, const std::vector<Piece>& blue,
-                                                 const Crossings& blue_crossings, const std::vector<Piece>& red,
-                                                 const Crossings& red_crossings) {
-  // Blue pieces by face, then each red piece checked against the blue one of its face.
-  std::vector<index_t> blue_of_face(mesh.num_faces(), -1);
-  for (std::size_t i = 0; i < blue.size(); ++i)
-    if (blue[i].face >= 0) blue_of_face[blue[i].face] = static_cast<index_t>(i);
-  auto polyline = [](const Piece& p, const Crossings& c) {
-    std::vector<const double*> pts{c.point[p.from].x};
-    for (const RidgePoint& q : p.inner) pts.push_back(q.x);
-    pts.push_back(c.point[p.to].x);
-    return pts;
+std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span<const RidgeLine> lines,
+                                                 std::span<const index_t> patch_of_face) {
+  // Segments by face (a face holds at most a few), then blue against red in each.
+  struct Seg {
+    const double* a;
+    const double* b;
+    RidgeColor color;
   };
+  std::vector<std::pair<index_t, Seg>> segs;
+  for (const RidgeLine& l : lines)
+    for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
+      if (l.segment_faces[i] >= 0 && (patch_of_face.empty() || patch_of_face[l.segment_faces[i]] < 0))
+        segs.push_back({l.segment_faces[i], {&l.points[3 * i], &l.points[3 * i + 3], l.color}});
+  std::stable_sort(segs.begin(), segs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<std::array<double, 3>> out;
-  for (const Piece& r : red) {
-    if (r.face < 0 || blue_of_face[r.face] < 0) continue;
-    const Piece& b = blue[blue_of_face[r.face]];
+  for (std::size_t i = 0; i < segs.size();) {
+    std::size_t j = i;
+    while (j < segs.size() && segs[j].first == segs[i].first) ++j;
+    const index_t f = segs[i].first;
     // Work in the triangle's plane: coordinates along two of its edges.
-    const index_t* t = &mesh.triangles[3 * r.face];
+    const index_t* t = &mesh.triangles[3 * f];
     const double* o = &mesh.positions[3 * t[0]];
     double u[3], v[3];
     sub(&mesh.positions[3 * t[1]], o, u);
     sub(&mesh.positions[3 * t[2]], o, v);
     const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), det = uu * vv - uv * uv;
-    if (!(det > 0)) continue;
     auto plane = [&](const double* x, double& a, double& c) {
       double d[3];
       sub(x, o, d);
@@ -136,21 +139,23 @@ std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, const std
       a = (vv * du - uv * dv) / det;
       c = (uu * dv - uv * du) / det;
     };
-    const auto pb = polyline(b, blue_crossings), pr = polyline(r, red_crossings);
-    for (std::size_t i = 0; i + 1 < pb.size(); ++i)
-      for (std::size_t j = 0; j + 1 < pr.size(); ++j) {
+    for (std::size_t p = i; p < j && det > 0; ++p)
+      for (std::size_t q = i; q < j; ++q) {
+        const Seg &sb = segs[p].second, &sr = segs[q].second;
+        if (sb.color != RidgeColor::blue || sr.color != RidgeColor::red) continue;
         double a0, c0, a1, c1, a2, c2, a3, c3;
-        plane(pb[i], a0, c0), plane(pb[i + 1], a1, c1), plane(pr[j], a2, c2), plane(pr[j + 1], a3, c3);
+        plane(sb.a, a0, c0), plane(sb.b, a1, c1), plane(sr.a, a2, c2), plane(sr.b, a3, c3);
         const double dxb = a1 - a0, dyb = c1 - c0, dxr = a3 - a2, dyr = c3 - c2;
         const double den = dxb * dyr - dyb * dxr;
         if (den == 0) continue;
         const double s = ((a2 - a0) * dyr - (c2 - c0) * dxr) / den;
-        const double q = ((a2 - a0) * dyb - (c2 - c0) * dxb) / den;
-        if (s < 0 || s > 1 || q < 0 || q > 1) continue;
+        const double w = ((a2 - a0) * dyb - (c2 - c0) * dxb) / den;
+        if (s < 0 || s > 1 || w < 0 || w > 1) continue;
         std::array<double, 3> x;
-        for (int k = 0; k < 3; ++k) x[k] = pb[i][k] + s * (pb[i + 1][k] - pb[i][k]);
+        for (int k = 0; k < 3; ++k) x[k] = sb.a[k] + s * (sb.b[k] - sb.a[k]);
         out.push_back(x);
       }
+    i = j;
   }
   return out;
 }

@@ -70,11 +70,13 @@ void umbilic_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<co
         piece.from = x;
         piece.to = n + id;
         index_t at = f;
+        piece.faces.push_back(f);
         while (at != um.triangle) {
           const int side = best[at].second;
           const index_t e2 = topo.face_edges[3 * at + side];
           piece.inner.push_back(point_on_edge(mesh, topo, monge, color, e2, 0.5, at));
           at = topo.opposite_face(at, side);
+          piece.faces.push_back(at);
         }
         piece.types.assign(piece.inner.size() + 1, RidgeType::hyperbolic);  // Observation 4
         pieces.push_back(std::move(piece));

@@ -29,6 +29,21 @@ std::vector<std::array<int, 2>> ends_per_umbilic(const RidgeReport& r) {
   return ends;
 }
 
+// x lies on triangle f (barycentric coordinates in [0, 1], on its plane).
+bool on_triangle(const TriMesh& m, index_t f, const double* x) {
+  const double* a = &m.positions[3 * m.triangles[3 * f]];
+  const double* b = &m.positions[3 * m.triangles[3 * f + 1]];
+  const double* c = &m.positions[3 * m.triangles[3 * f + 2]];
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], w[k] = x[k] - a[k];
+  auto dot = [](const double* p, const double* q) { return p[0] * q[0] + p[1] * q[1] + p[2] * q[2]; };
+  const double uu = dot(u, u), vv = dot(v, v), uv = dot(u, v), wu = dot(w, u), wv = dot(w, v), det = uu * vv - uv * uv;
+  const double s = (vv * wu - uv * wv) / det, t = (uu * wv - uv * wu) / det, tol = 1e-9;
+  double r = 0;
+  for (int k = 0; k < 3; ++k) r += std::pow(a[k] + s * u[k] + t * v[k] - x[k], 2);
+  return s >= -tol && t >= -tol && s + t <= 1 + tol && std::sqrt(r) < tol;
+}
+
 }  // namespace
 
 TEST(ExtractRidges, EllipsoidFourUmbilicsTwoClosedEllipticFourHyperbolicJoiningThem) {
@@ -80,9 +95,16 @@ TEST(ExtractRidges, BezierUmbilicsAreReachedByOneOrThreeRidgesOfEachColour) {
   }
   EXPECT_EQ(three, 3);
   EXPECT_FALSE(r.turning_points.empty());  // the thesis's Fig. 5.13 shows several
+  // Every polyline lies on the mesh, inside the umbilic patches too: each
+  // segment has both ends on the triangle it is reported in.
   for (const RidgeLine& l : r.lines) {
     EXPECT_GT(l.length, 0);
-    EXPECT_EQ(l.segment_types.size() + 1, l.num_points());
+    ASSERT_EQ(l.segment_types.size() + 1, l.num_points());
+    ASSERT_EQ(l.segment_faces.size() + 1, l.num_points());
+    for (std::size_t i = 0; i + 1 < l.num_points(); ++i) {
+      ASSERT_TRUE(on_triangle(m, l.segment_faces[i], &l.points[3 * i]));
+      ASSERT_TRUE(on_triangle(m, l.segment_faces[i], &l.points[3 * i + 3]));
+    }
   }
 }
 

@@ -158,7 +158,7 @@ TEST(RidgeLines, StrengthIsTheIntegralOfTheCurvature) {
 TEST(RidgeLines, PurplePointsAreTheSixPointsWhereTheEllipsesMeet) {
   const Ellipsoid e(1, 0.8, 0.6);
   const Stages s = run(ellipsoid_mesh(e, ellipsoid_frequency(10000)), 3);
-  const auto purple = purple_points(view(s.mesh), s.pieces[0], s.crossings[0], s.pieces[1], s.crossings[1]);
+  const auto purple = purple_points(view(s.mesh), s.lines);
   const double expect[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 0.8, 0}, {0, -0.8, 0}, {0, 0, 0.6}, {0, 0, -0.6}};
   ASSERT_EQ(purple.size(), 6u);
   for (const auto& x : expect) {
@@ -192,15 +192,13 @@ TEST(RidgeLines, EveryPolylineLiesOnTheMeshAndMovesWithIt) {
   for (const Stages* r : {&s, &t}) {
     for (const RidgeLine& l : r->lines) {
       ASSERT_EQ(l.segment_types.size() + 1, l.num_points());
+      ASSERT_EQ(l.segment_faces.size() + 1, l.num_points());
       for (std::size_t i = 0; i < l.num_points(); ++i)
         ASSERT_TRUE(on_triangle(r->mesh, l.point_faces[i], &l.points[3 * i], tol));
-      // Each segment inside one triangle: some face holds both its ends.
+      // Each segment inside its triangle: the face holds both its ends.
       for (std::size_t i = 0; i + 1 < l.num_points(); ++i) {
-        bool held = false;
-        for (std::size_t f = 0; f < r->mesh.num_faces() && !held; ++f)
-          held = on_triangle(r->mesh, static_cast<index_t>(f), &l.points[3 * i], tol) &&
-                 on_triangle(r->mesh, static_cast<index_t>(f), &l.points[3 * i + 3], tol);
-        ASSERT_TRUE(held) << i;
+        ASSERT_TRUE(on_triangle(r->mesh, l.segment_faces[i], &l.points[3 * i], tol)) << i;
+        ASSERT_TRUE(on_triangle(r->mesh, l.segment_faces[i], &l.points[3 * i + 3], tol)) << i;
       }
     }
   }

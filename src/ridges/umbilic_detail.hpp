@@ -16,17 +16,44 @@
 namespace jetridge::detail {
 
 // ---------------------------------------------------------------- per face
-// Triangle quantities shared by all threads: centroid and the arithmetic mean
-// of k1 - k2 over its vertices (NaN when a vertex's Monge form is unusable).
+// How the triangles are ranked for "k1 - k2 is minimal at t among the patch".
+enum class UmbilicCriterion : std::uint8_t {
+  // §5.4.2: the arithmetic mean of k1 - k2 at the vertices (find_umbilics).
+  mean_gap,
+  // The distance to 0 of the traceless part of the shape operator, linearly
+  // interpolated over the triangle (0 when the triangle holds a zero of that
+  // piecewise-linear field), then the mean. Not in the thesis: the mean is
+  // biased where k1 - k2 grows much faster in one direction than in the other
+  // (its minimum then lies along the valley, up to 3 edges from the umbilic).
+  interpolated_zero,
+};
+
+// Triangle quantities shared by all threads: centroid, the arithmetic mean of
+// k1 - k2 over its vertices and the ranking key of the criterion (both NaN
+// when a vertex's Monge form is unusable). Triangle a beats b when
+// (key, gap, index) of a is lexicographically smaller.
 struct UmbilicFaceData {
   std::vector<double> centroid;  // 3 per face
-  std::vector<double> gap;       // k1 - k2, NaN: a vertex failed
+  std::vector<double> gap;       // mean k1 - k2
+  std::vector<double> key;       // = gap for mean_gap
+  bool beats(index_t a, index_t b) const {
+    const double ka = key[a], kb = key[b];
+    if (!(ka == ka)) return true;
+    if (ka != kb) return ka < kb;
+    return gap[a] < gap[b] || (gap[a] == gap[b] && a < b);
+  }
 };
 
 // A vertex whose Monge form can be used: not failed, finite k1, k2, d1, n.
 bool usable_monge(const MongeForm& m);
 
-UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeForm> monge, int threads);
+UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeForm> monge, int threads,
+                                  UmbilicCriterion criterion = UmbilicCriterion::mean_gap);
+
+// find_umbilics with a choice of criterion (the public one uses mean_gap).
+std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                                   const RidgeOptions& options, UmbilicCriterion criterion,
+                                   std::vector<index_t>& patch_of_face);
 
 // ---------------------------------------------------------------- patches
 // Grows the patch of one triangle at a time as a topological disk (§5.4.2).
@@ -40,11 +67,11 @@ class PatchGrower {
   // edges are queued by the distance of their centroid to t's; the nearest is
   // added when the union stays a disk; growth stops when the nearest is
   // farther than `size` times the largest distance to t's edge neighbours.
-  // With `gap` given, growth is abandoned (false) as soon as a triangle that
-  // beats t — (gap, index) smaller, or gap NaN — would join: t is then not
-  // the minimum of k1 - k2 of its patch. faces() is the patch, t first, in
-  // order of addition.
-  bool grow(index_t t, double size, const double* gap = nullptr);
+  // With `rank` given, growth is abandoned (false) as soon as a triangle that
+  // beats t (UmbilicFaceData::beats; a NaN key beats all) would join: t is
+  // then not the minimum of k1 - k2 of its patch. faces() is the patch, t
+  // first, in order of addition.
+  bool grow(index_t t, double size, const UmbilicFaceData* rank = nullptr);
   const std::vector<index_t>& faces() const { return faces_; }
 
   // The boundary vertices of the last patch in cyclic order (either way

@@ -17,7 +17,6 @@ namespace {
 
 struct Candidate {
   index_t triangle;
-  double gap;
   double index;
   int thread;
   std::size_t begin, count;  // its faces in that thread's list
@@ -27,6 +26,12 @@ struct Candidate {
 
 std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                                    const RidgeOptions& options, std::vector<index_t>& patch_of_face) {
+  return detail::find_umbilics(mesh, topo, monge, options, detail::UmbilicCriterion::mean_gap, patch_of_face);
+}
+
+std::vector<Umbilic> detail::find_umbilics(const MeshView& mesh, const EdgeTopology& topo,
+                                           std::span<const MongeForm> monge, const RidgeOptions& options,
+                                           UmbilicCriterion criterion, std::vector<index_t>& patch_of_face) {
   const std::size_t nf = mesh.num_faces(), nv = mesh.num_vertices();
   if (monge.size() != nv)
     throw std::invalid_argument("find_umbilics: " + std::to_string(monge.size()) + " Monge forms for " +
@@ -38,7 +43,7 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
   if (nf == 0) return {};
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
 
-  const detail::UmbilicFaceData data = detail::umbilic_face_data(mesh, monge, threads);
+  const detail::UmbilicFaceData data = detail::umbilic_face_data(mesh, monge, threads, criterion);
   std::vector<std::vector<Candidate>> found(static_cast<std::size_t>(threads));
   std::vector<std::vector<index_t>> faces(static_cast<std::size_t>(threads));
   const long n = static_cast<long>(nf);
@@ -53,9 +58,9 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
     auto& my_faces = faces[static_cast<std::size_t>(me)];
 #pragma omp for schedule(dynamic, 512)
     for (long t = 0; t < n; ++t) {
-      if (!(data.gap[t] == data.gap[t])) continue;
+      if (!(data.key[t] == data.key[t])) continue;
       // Step 1-2: the patch, abandoned as soon as a triangle of smaller k1 - k2 joins.
-      if (!grower.grow(static_cast<index_t>(t), options.umbilic_patch, data.gap.data())) continue;
+      if (!grower.grow(static_cast<index_t>(t), options.umbilic_patch, &data)) continue;
       // Step 3: the index along the contour, on the tangent plane of the centre.
       if (!grower.contour(cycle)) continue;
       double nrm[3], e1[3], e2[3];
@@ -65,19 +70,19 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
       const double half = std::round(2 * index) / 2;
       if (std::abs(half) != 0.5) continue;
       const auto& pf = grower.faces();
-      mine.push_back({static_cast<index_t>(t), data.gap[t], half, me, my_faces.size(), pf.size()});
+      mine.push_back({static_cast<index_t>(t), half, me, my_faces.size(), pf.size()});
       my_faces.insert(my_faces.end(), pf.begin(), pf.end());
     }
   }
 
-  // D1: patches disjoint. Candidates by increasing k1 - k2 (then triangle):
-  // one is kept when none of its triangles belongs to a patch already kept,
-  // so of overlapping patches the one of smaller k1 - k2 wins.
+  // D1: patches disjoint. Candidates by increasing k1 - k2 (the ranking of
+  // the criterion, then the triangle): one is kept when none of its triangles
+  // belongs to a patch already kept, so of overlapping patches the one of
+  // smaller k1 - k2 wins. The umbilics come in that order.
   std::vector<Candidate> all;
   for (const auto& v : found) all.insert(all.end(), v.begin(), v.end());
-  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
-    return a.gap < b.gap || (a.gap == b.gap && a.triangle < b.triangle);
-  });
+  std::sort(all.begin(), all.end(),
+            [&](const Candidate& a, const Candidate& b) { return data.beats(a.triangle, b.triangle); });
   std::vector<Umbilic> out;
   for (const Candidate& c : all) {
     const index_t* pf = faces[static_cast<std::size_t>(c.thread)].data() + c.begin;
@@ -87,7 +92,7 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
     Umbilic u;
     u.triangle = c.triangle;
     u.index = c.index;
-    u.k1_minus_k2 = c.gap;
+    u.k1_minus_k2 = data.gap[static_cast<std::size_t>(c.triangle)];
     for (int k = 0; k < 3; ++k) u.position[k] = data.centroid[3 * static_cast<std::size_t>(c.triangle) + k];
     u.patch.assign(pf, pf + c.count);
     double nrm[3], e1[3], e2[3];

@@ -17,11 +17,46 @@ bool usable_monge(const MongeForm& m) {
          std::isfinite(m.d1[2]) && std::isfinite(m.n[0]) && std::isfinite(m.n[1]) && std::isfinite(m.n[2]);
 }
 
-UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeForm> monge, int threads) {
+namespace {
+
+// Distance from the origin to the segment [a, b] of the plane.
+double segment_distance(const double a[2], const double b[2]) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], l = dx * dx + dy * dy;
+  const double t = l > 0 ? std::clamp(-(a[0] * dx + a[1] * dy) / l, 0.0, 1.0) : 0.0;
+  return std::hypot(a[0] + t * dx, a[1] + t * dy);
+}
+
+// The traceless part of the shape operator at the vertices of f, in the
+// tangent frame (e1, e2) of the face: (k1 - k2)(cos 2a, sin 2a), a the angle of
+// d1 projected (independent of the orientation of d1); the distance from 0 to
+// the triangle they span, which is the least norm of its linear interpolation.
+double interpolated_zero_distance(const MeshView& mesh, std::span<const MongeForm> monge, index_t f) {
+  double n[3], e1[3], e2[3], w[3][2];
+  face_frame(mesh, monge, f, n, e1, e2);
+  for (int i = 0; i < 3; ++i) {
+    const MongeForm& m = monge[mesh.triangles[3 * static_cast<std::size_t>(f) + i]];
+    const double c = m.d1[0] * e1[0] + m.d1[1] * e1[1] + m.d1[2] * e1[2];
+    const double s = m.d1[0] * e2[0] + m.d1[1] * e2[1] + m.d1[2] * e2[2];
+    const double l = c * c + s * s, g = m.k1 - m.k2;
+    if (!(l > 0)) return std::numeric_limits<double>::quiet_NaN();
+    w[i][0] = g * (c * c - s * s) / l;
+    w[i][1] = g * 2 * c * s / l;
+  }
+  auto cross = [&](int a, int b) { return w[a][0] * w[b][1] - w[a][1] * w[b][0]; };
+  const double s0 = cross(0, 1), s1 = cross(1, 2), s2 = cross(2, 0);
+  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0;
+  return std::min({segment_distance(w[0], w[1]), segment_distance(w[1], w[2]), segment_distance(w[2], w[0])});
+}
+
+}  // namespace
+
+UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeForm> monge, int threads,
+                                  UmbilicCriterion criterion) {
   const std::size_t nf = mesh.num_faces();
   UmbilicFaceData d;
   d.centroid.resize(3 * nf);
   d.gap.resize(nf);
+  d.key.resize(nf);
   const auto& tri = mesh.triangles;
   const auto& pos = mesh.positions;
   const long n = static_cast<long>(nf);
@@ -36,6 +71,9 @@ UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeFor
       g = usable_monge(m) ? g + (m.k1 - m.k2) : std::numeric_limits<double>::quiet_NaN();
     }
     d.gap[f] = g / 3;
+    d.key[f] = d.gap[f];
+    if (criterion == UmbilicCriterion::interpolated_zero && d.gap[f] == d.gap[f])
+      d.key[f] = interpolated_zero_distance(mesh, monge, static_cast<index_t>(f));
   }
   return d;
 }
@@ -98,7 +136,7 @@ void PatchGrower::add(index_t f) {
   }
 }
 
-bool PatchGrower::grow(index_t t, double size, const double* gap) {
+bool PatchGrower::grow(index_t t, double size, const UmbilicFaceData* rank) {
   if (++stamp_ == 0) {  // wrapped: clear every stamp once
     for (auto* v : {&face_stamp_, &queued_stamp_, &edge_stamp_, &vertex_stamp_, &link_stamp_})
       std::fill(v->begin(), v->end(), 0u);
@@ -125,10 +163,7 @@ bool PatchGrower::grow(index_t t, double size, const double* gap) {
     queued_stamp_[g] = stamp_ - 1;  // may be queued again by a later neighbour
     if (grade > limit) break;
     if (!keeps_disk(g)) continue;
-    if (gap) {
-      const double a = gap[g], b = gap[t];
-      if (!(a == a) || a < b || (a == b && g < t)) return false;
-    }
+    if (rank && rank->beats(g, t)) return false;
     add(g);
   }
   return true;

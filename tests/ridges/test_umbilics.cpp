@@ -359,6 +359,25 @@ TEST(FindUmbilics, BlendSixPlusHalfTwoMinusHalfAndRigidMotion) {
   std::printf("[ blend %zu vertices ] %d umbilics +1/2, %d -1/2, worst position error %.3g %% of the size, %.3f s\n",
               r.mesh.num_vertices(), plus, minus, 100 * worst, r.seconds);
 
+  // The alternative ranking (zero of the interpolated traceless shape
+  // operator) finds the same umbilics, nearer: the mean of k1 - k2 is biased
+  // where it grows much faster in one direction than in the other.
+  {
+    std::vector<index_t> pof;
+    const std::vector<Umbilic> u =
+        detail::find_umbilics(view(r.mesh), r.topo, r.monge, RidgeOptions{}, detail::UmbilicCriterion::interpolated_zero, pof);
+    ASSERT_EQ(u.size(), 8u);
+    const auto mi = match(u, exact);
+    double worst_i = 0;
+    for (std::size_t k = 0; k < exact.size(); ++k) {
+      ASSERT_GE(mi[k].second, 0);
+      EXPECT_EQ(u[mi[k].second].index, exact_index[k]);
+      worst_i = std::max(worst_i, mi[k].first / r.size);
+    }
+    EXPECT_LT(worst_i, 0.005);
+    std::printf("[ blend ] interpolated-zero ranking: worst position error %.3g %% of the size\n", 100 * worst_i);
+  }
+
   // A rigid motion of the mesh moves the umbilics with it.
   const Detection s = detect(moved(mesh));
   ASSERT_EQ(s.umbilics.size(), r.umbilics.size());

@@ -29,15 +29,17 @@ enum class UmbilicCriterion : std::uint8_t {
 };
 
 // Triangle quantities shared by all threads: centroid, the arithmetic mean of
-// k1 - k2 over its vertices and the ranking key of the criterion (both NaN
-// when a vertex's Monge form is unusable). Triangle a beats b when
-// (key, gap, index) of a is lexicographically smaller.
+// k1 - k2 over its vertices and, for interpolated_zero, the distance of the
+// interpolated field to 0 (both NaN when a vertex's Monge form is unusable).
+// The ranking key is the gap (mean_gap) or that distance; triangle a beats b
+// when (key, gap, index) of a is lexicographically smaller.
 struct UmbilicFaceData {
   std::vector<double> centroid;  // 3 per face
   std::vector<double> gap;       // mean k1 - k2
-  std::vector<double> key;       // = gap for mean_gap
+  std::vector<double> zero_distance;  // empty for mean_gap
+  double key(index_t f) const { return zero_distance.empty() ? gap[f] : zero_distance[f]; }
   bool beats(index_t a, index_t b) const {
-    const double ka = key[a], kb = key[b];
+    const double ka = key(a), kb = key(b);
     if (!(ka == ka)) return true;
     if (ka != kb) return ka < kb;
     return gap[a] < gap[b] || (gap[a] == gap[b] && a < b);
@@ -80,7 +82,9 @@ class PatchGrower {
   bool contour(std::vector<index_t>& cycle);
 
  private:
-  bool in_patch(index_t f) const { return face_stamp_[f] == stamp_; }
+  // face_state_[f]: 2 stamp + 1 in the patch, 2 stamp queued, anything else neither.
+  bool in_patch(index_t f) const { return face_state_[f] == 2 * stamp_ + 1; }
+  bool queued(index_t f) const { return face_state_[f] == 2 * stamp_; }
   void add(index_t f);
   bool keeps_disk(index_t f) const;
 
@@ -88,11 +92,10 @@ class PatchGrower {
   const EdgeTopology* topo_;
   std::span<const double> centroid_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> face_stamp_, queued_stamp_, edge_stamp_, vertex_stamp_;
-  std::vector<index_t> link_;  // 2 per vertex: boundary neighbours (contour)
-  std::vector<std::uint32_t> link_stamp_;
+  std::vector<std::uint32_t> face_state_, edge_stamp_, vertex_stamp_;
   std::vector<std::pair<double, index_t>> heap_;
   std::vector<index_t> faces_;
+  std::vector<std::array<index_t, 2>> boundary_;  // contour scratch
   index_t centre_ = -1;
 };
 

@@ -58,7 +58,7 @@ std::vector<Umbilic> detail::find_umbilics(const MeshView& mesh, const EdgeTopol
     auto& my_faces = faces[static_cast<std::size_t>(me)];
 #pragma omp for schedule(dynamic, 512)
     for (long t = 0; t < n; ++t) {
-      if (!(data.key[t] == data.key[t])) continue;
+      if (!(data.key(static_cast<index_t>(t)) == data.key(static_cast<index_t>(t)))) continue;
       // Step 1-2: the patch, abandoned as soon as a triangle of smaller k1 - k2 joins.
       if (!grower.grow(static_cast<index_t>(t), options.umbilic_patch, &data)) continue;
       // Step 3: the index along the contour, on the tangent plane of the centre.

@@ -56,7 +56,8 @@ UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeFor
   UmbilicFaceData d;
   d.centroid.resize(3 * nf);
   d.gap.resize(nf);
-  d.key.resize(nf);
+  const bool interpolated = criterion == UmbilicCriterion::interpolated_zero;
+  if (interpolated) d.zero_distance.resize(nf);
   const auto& tri = mesh.triangles;
   const auto& pos = mesh.positions;
   const long n = static_cast<long>(nf);
@@ -71,24 +72,28 @@ UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeFor
       g = usable_monge(m) ? g + (m.k1 - m.k2) : std::numeric_limits<double>::quiet_NaN();
     }
     d.gap[f] = g / 3;
-    d.key[f] = d.gap[f];
-    if (criterion == UmbilicCriterion::interpolated_zero && d.gap[f] == d.gap[f])
-      d.key[f] = interpolated_zero_distance(mesh, monge, static_cast<index_t>(f));
+    if (interpolated)
+      d.zero_distance[f] =
+          d.gap[f] == d.gap[f] ? interpolated_zero_distance(mesh, monge, static_cast<index_t>(f)) : d.gap[f];
   }
   return d;
 }
 
+namespace {
+inline double squared_distance(const double* a, const double* b) {
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return x * x + y * y + z * z;
+}
+}  // namespace
+
 PatchGrower::PatchGrower(const MeshView& mesh, const EdgeTopology& topo, std::span<const double> centroid)
     : mesh_(mesh), topo_(&topo), centroid_(centroid) {
-  const std::size_t nf = mesh.num_faces(), nv = mesh.num_vertices();
-  face_stamp_.assign(nf, 0);
-  queued_stamp_.assign(nf, 0);
+  face_state_.assign(mesh.num_faces(), 0);
   edge_stamp_.assign(topo.num_edges(), 0);
-  vertex_stamp_.assign(nv, 0);
-  link_.assign(2 * nv, -1);
-  link_stamp_.assign(nv, 0);
+  vertex_stamp_.assign(mesh.num_vertices(), 0);
   heap_.reserve(64);
   faces_.reserve(64);
+  boundary_.reserve(64);
 }
 
 // P u f is a disk, for P a disk and f outside it, when f meets P
@@ -117,7 +122,7 @@ bool PatchGrower::keeps_disk(index_t f) const {
 }
 
 void PatchGrower::add(index_t f) {
-  face_stamp_[f] = stamp_;
+  face_state_[f] = 2 * stamp_ + 1;
   faces_.push_back(f);
   const std::size_t f3 = 3 * static_cast<std::size_t>(f);
   for (int i = 0; i < 3; ++i) {
@@ -127,19 +132,18 @@ void PatchGrower::add(index_t f) {
   const double* c = &centroid_[3 * static_cast<std::size_t>(centre_)];
   for (int i = 0; i < 3; ++i) {
     const index_t g = topo_->opposite_face(f, i);
-    if (g < 0 || in_patch(g) || queued_stamp_[g] == stamp_) continue;
+    if (g < 0 || in_patch(g) || queued(g)) continue;
     const double* cg = &centroid_[3 * static_cast<std::size_t>(g)];
-    const double grade = std::hypot(cg[0] - c[0], cg[1] - c[1], cg[2] - c[2]);
-    queued_stamp_[g] = stamp_;
+    const double grade = squared_distance(cg, c);  // the order of the distances
+    face_state_[g] = 2 * stamp_;
     heap_.emplace_back(grade, g);
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
   }
 }
 
 bool PatchGrower::grow(index_t t, double size, const UmbilicFaceData* rank) {
-  if (++stamp_ == 0) {  // wrapped: clear every stamp once
-    for (auto* v : {&face_stamp_, &queued_stamp_, &edge_stamp_, &vertex_stamp_, &link_stamp_})
-      std::fill(v->begin(), v->end(), 0u);
+  if (++stamp_ >= (1u << 31)) {  // 2 stamp + 1 would wrap: clear every stamp once
+    for (auto* v : {&face_state_, &edge_stamp_, &vertex_stamp_}) std::fill(v->begin(), v->end(), 0u);
     stamp_ = 1;
   }
   faces_.clear();
@@ -152,15 +156,38 @@ bool PatchGrower::grow(index_t t, double size, const UmbilicFaceData* rank) {
     const index_t g = topo_->opposite_face(t, i);
     if (g < 0) continue;
     const double* cg = &centroid_[3 * static_cast<std::size_t>(g)];
-    ring = std::max(ring, std::hypot(cg[0] - c[0], cg[1] - c[1], cg[2] - c[2]));
+    ring = std::max(ring, squared_distance(cg, c));
   }
-  const double limit = size * ring;
+  const double limit = size * size * ring;  // grades are squared distances
+  if (rank && size >= 1) {
+    // Shortcut, same outcome: the nearest triangle across an edge of t is the
+    // first to pop, within the limit, and always keeps the disk (one shared
+    // edge, third vertex off t); if it beats t, growth would stop right there.
+    index_t first = -1;
+    double best = 0;
+    for (int i = 0; i < 3; ++i) {
+      const index_t g = topo_->opposite_face(t, i);
+      if (g < 0) continue;
+      const double d = squared_distance(&centroid_[3 * static_cast<std::size_t>(g)], c);
+      if (first < 0 || d < best || (d == best && g < first)) first = g, best = d;
+    }
+    if (first >= 0) {
+      const index_t* a = &mesh_.triangles[3 * static_cast<std::size_t>(t)];
+      const index_t* b = &mesh_.triangles[3 * static_cast<std::size_t>(first)];
+      int off = 0;
+      for (int i = 0; i < 3; ++i) off += b[i] != a[0] && b[i] != a[1] && b[i] != a[2];
+      if (off == 1 && rank->beats(first, t)) {
+        faces_.push_back(t);
+        return false;
+      }
+    }
+  }
   add(t);
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     const auto [grade, g] = heap_.back();
     heap_.pop_back();
-    queued_stamp_[g] = stamp_ - 1;  // may be queued again by a later neighbour
+    face_state_[g] = 2 * stamp_ - 1;  // no longer queued: a later neighbour may queue it again
     if (grade > limit) break;
     if (!keeps_disk(g)) continue;
     if (rank && rank->beats(g, t)) return false;
@@ -169,44 +196,40 @@ bool PatchGrower::grow(index_t t, double size, const UmbilicFaceData* rank) {
   return true;
 }
 
+// The boundary edges (those with one face in the patch) are few: they are
+// chained by search, without per-vertex arrays.
 bool PatchGrower::contour(std::vector<index_t>& cycle) {
   cycle.clear();
-  std::size_t edges = 0;
-  index_t start = -1;
-  auto link = [&](index_t a, index_t b) {
-    if (link_stamp_[a] != stamp_) {
-      link_stamp_[a] = stamp_;
-      link_[2 * static_cast<std::size_t>(a)] = b;
-      link_[2 * static_cast<std::size_t>(a) + 1] = -1;
-      return true;
-    }
-    if (link_[2 * static_cast<std::size_t>(a) + 1] != -1) return false;  // a third boundary edge
-    link_[2 * static_cast<std::size_t>(a) + 1] = b;
-    return true;
-  };
+  boundary_.clear();
   for (const index_t f : faces_) {
     const std::size_t f3 = 3 * static_cast<std::size_t>(f);
     for (int i = 0; i < 3; ++i) {
       const index_t g = topo_->opposite_face(f, i);
       if (g >= 0 && in_patch(g)) continue;
-      const index_t a = mesh_.triangles[f3 + i], b = mesh_.triangles[f3 + (i + 1) % 3];
-      if (!link(a, b) || !link(b, a)) return false;
-      ++edges;
-      if (start < 0) start = a;
+      boundary_.push_back({mesh_.triangles[f3 + i], mesh_.triangles[f3 + (i + 1) % 3]});
     }
   }
-  if (start < 0) return false;  // no boundary: the patch is a closed surface
-  index_t prev = -1, cur = start;
-  do {
+  const std::size_t m = boundary_.size();
+  if (m < 3) return false;
+  // Each boundary vertex on exactly two boundary edges (else pinched).
+  for (std::size_t i = 0; i < m; ++i)
+    for (const index_t v : boundary_[i]) {
+      int count = 0;
+      for (const auto& e : boundary_) count += (e[0] == v) + (e[1] == v);
+      if (count != 2) return false;
+    }
+  // Chain them: swap the edge continuing the walk into place.
+  cycle.push_back(boundary_[0][0]);
+  index_t cur = boundary_[0][1];
+  for (std::size_t i = 1; i < m; ++i) {
+    std::size_t j = i;
+    while (j < m && boundary_[j][0] != cur && boundary_[j][1] != cur) ++j;
+    if (j == m) return false;
+    std::swap(boundary_[i], boundary_[j]);
     cycle.push_back(cur);
-    const index_t* l = &link_[2 * static_cast<std::size_t>(cur)];
-    if (l[1] < 0) return false;
-    const index_t next = l[0] != prev ? l[0] : l[1];
-    prev = cur;
-    cur = next;
-    if (cycle.size() > edges) return false;
-  } while (cur != start);
-  return cycle.size() == edges;
+    cur = boundary_[i][0] == cur ? boundary_[i][1] : boundary_[i][0];
+  }
+  return cur == cycle.front();  // one cycle through all the boundary edges
 }
 
 long euler_characteristic(const MeshView& mesh, std::span<const index_t> faces) {

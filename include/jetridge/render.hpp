@@ -41,7 +41,7 @@ struct RenderOptions {
   bool automatic_view = true;  // default_view(mesh); otherwise `view`
   ViewAngles view;
   bool white_background = false;
-  double line_width = 2.5;     // pixels
+  double line_width = 0;       // pixels; 0: 2.5 at 900 pixels high (scaled with min(width, height)), at least 1.5
   double marker_radius = 0;    // umbilic discs, pixels; 0: min(width, height) / 110
   bool turning_points = true;  // small white discs
   bool purple_points = true;   // small purple discs

@@ -229,7 +229,9 @@ std::optional<ZPoly> divide_exact(const ZPoly& a, const ZPoly& b) {
   // satisfies deg_u(Q) + deg_u(b) < n, then K(bQ) = K(b) k = K(a) with both sides of degree < n
   // in u, so bQ = a exactly.
   const long du = a.degree_u(), dv = a.degree_v();
-  if (a.terms() >= 64 && a.terms() * 4 >= (du + 1) * (dv + 1)) {
+  // (Measured on the thesis's surfaces: twice as fast as the heap division for P, no faster for the
+  // ten times larger numerators of Q, so only up to 10^4 terms.)
+  if (a.terms() >= 64 && a.terms() <= 10000 && a.terms() * 4 >= (du + 1) * (dv + 1)) {
     const unsigned long n = static_cast<unsigned long>(du + 1);
     fmpz_poly_t ka, kb, kq;
     fmpz_poly_init(ka);

@@ -42,7 +42,7 @@ std::string encode_png(const RgbImage& image) {
   png_set_write_fn(png, &out, append_bytes, no_flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  png_set_compression_level(png, 3);
   for (int y = 0; y < image.height; ++y)
     rows[static_cast<std::size_t>(y)] =
         const_cast<png_bytep>(image.pixels.data() + 3 * static_cast<std::size_t>(y) * image.width);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -78,11 +79,21 @@ struct Rgbf {
   float r, g, b;
 };
 
+// Colours of the frame are packed 8-bit r | g << 8 | b << 16: a 2400x1800 frame is then
+// 17 MB of colour instead of 52, and first touching fresh pages is much of the cost.
+using Packed = std::uint32_t;
+inline std::uint32_t channel(float v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+inline Packed pack(Rgbf c) { return channel(c.r) | channel(c.g) << 8 | channel(c.b) << 16; }
+inline Rgbf unpack(Packed p) {
+  return {(p & 255) / 255.0f, ((p >> 8) & 255) / 255.0f, ((p >> 16) & 255) / 255.0f};
+}
+
 // The frame being drawn, at the supersampled size: a colour and a depth per sample.
+// Left uninitialized by the allocation, filled in parallel (pages are touched by the threads).
 struct Canvas {
   int width = 0, height = 0;
-  std::vector<float> depth;  // +inf where no triangle
-  std::vector<Rgbf> color;
+  std::unique_ptr<float[]> depth;  // +inf where no triangle
+  std::unique_ptr<Packed[]> color;
   std::size_t at(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
@@ -102,18 +113,51 @@ struct Projected {
   float x, y, depth, shade;
 };
 
-void rasterize_mesh(const MeshView& mesh, const std::vector<Projected>& pv, Canvas& cv, std::vector<float>& shade,
-                    int threads) {
+// Writes the shaded surface colour where a triangle is nearest. Triangles are first binned
+// by the bands of rows they reach (in face order, so that ties of depth go the same way
+// whatever the number of threads), then each band draws its own.
+void rasterize_mesh(const MeshView& mesh, const std::vector<Projected>& pv, Canvas& cv, Rgbf surface, int threads) {
   const std::size_t nf = mesh.num_faces();
   const index_t* tri = mesh.triangles.data();
-  for_bands(cv.height, threads, [&](int y0, int y1) {
-    const float fy0 = static_cast<float>(y0), fy1 = static_cast<float>(y1);
-    for (std::size_t f = 0; f < nf; ++f) {
+  const int bands = std::min(cv.height, 8 * threads);
+  std::vector<int> start(bands + 1);
+  for (int b = 0; b <= bands; ++b) start[b] = static_cast<int>(static_cast<long long>(cv.height) * b / bands);
+  auto band_of = [&](int row) {
+    return static_cast<int>(std::upper_bound(start.begin(), start.end(), row) - start.begin()) - 1;
+  };
+  // First and last band of each face (first > last: off the picture).
+  std::vector<std::array<std::int16_t, 2>> reach(nf);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t f = 0; f < nf; ++f) {
+    const float y0 = pv[tri[3 * f]].y, y1 = pv[tri[3 * f + 1]].y, y2 = pv[tri[3 * f + 2]].y;
+    const float ymin = std::min({y0, y1, y2}), ymax = std::max({y0, y1, y2});
+    // Sample rows whose centre (row + 0.5) lies in [ymin, ymax].
+    const float lo = std::max(std::ceil(ymin - 0.5f), 0.0f), hi = std::min(std::floor(ymax - 0.5f), cv.height - 1.0f);
+    if (!(lo <= hi)) {
+      reach[f] = {1, 0};
+      continue;
+    }
+    reach[f] = {static_cast<std::int16_t>(band_of(static_cast<int>(lo))), static_cast<std::int16_t>(band_of(static_cast<int>(hi)))};
+  }
+  std::vector<std::size_t> offset(bands + 1, 0);
+  for (const auto& r : reach)
+    for (int b = r[0]; b <= r[1]; ++b) ++offset[b + 1];
+  for (int b = 0; b < bands; ++b) offset[b + 1] += offset[b];
+  std::vector<index_t> faces(offset[bands]);
+  {
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int b = reach[f][0]; b <= reach[f][1]; ++b) faces[fill[b]++] = static_cast<index_t>(f);
+  }
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int band = 0; band < bands; ++band) {
+    const int y0 = start[band], y1 = start[band + 1];
+    for (std::size_t k = offset[band]; k < offset[band + 1]; ++k) {
+      const std::size_t f = static_cast<std::size_t>(faces[k]);
       const Projected& a = pv[tri[3 * f]];
       const Projected& b = pv[tri[3 * f + 1]];
       const Projected& c = pv[tri[3 * f + 2]];
       const float ymin = std::min({a.y, b.y, c.y}), ymax = std::max({a.y, b.y, c.y});
-      if (ymax < fy0 - 0.5f || ymin > fy1 - 0.5f) continue;  // sample centres are at +0.5
       const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
       if (!(std::abs(area) > 1e-12f)) continue;  // degenerate (or NaN)
       const float xmin = std::min({a.x, b.x, c.x}), xmax = std::max({a.x, b.x, c.x});
@@ -127,31 +171,49 @@ void rasterize_mesh(const MeshView& mesh, const std::vector<Projected>& pv, Canv
       // p - a = wb (b - a) + wc (c - a): wb = (p - a) x (c - a) / area, wc = (b - a) x (p - a) / area.
       const float wbx = (c.y - a.y) * inv, wby = -(c.x - a.x) * inv;
       const float wcx = -(b.y - a.y) * inv, wcy = (b.x - a.x) * inv;
-      const float eps = -1e-5f;
+      // Per row, the span where the three weights are >= 0 (each is affine in x), so that
+      // only covered samples are visited. A slack of 1e-5 closes cracks between triangles.
+      const float eps = 1e-5f;
+      const float wax = -wbx - wcx;
       for (int py = py0; py <= py1; ++py) {
         const float sy = py + 0.5f - a.y;
-        float sx = px0 + 0.5f - a.x;
-        float wb = wbx * sx + wby * sy, wc = wcx * sx + wcy * sy;
-        for (int px = px0; px <= px1; ++px, wb += wbx, wc += wcx) {
-          const float wa = 1 - wb - wc;
-          if (wa < eps || wb < eps || wc < eps) continue;
-          const float z = a.depth + wb * (b.depth - a.depth) + wc * (c.depth - a.depth);
-          const std::size_t i = cv.at(px, py);
-          if (z < cv.depth[i]) {
-            cv.depth[i] = z;
-            shade[i] = a.shade + wb * (b.shade - a.shade) + wc * (c.shade - a.shade);
+        const float sx0 = px0 + 0.5f - a.x;
+        // Weights at sample px0 of this row.
+        const float wb0 = wbx * sx0 + wby * sy, wc0 = wcx * sx0 + wcy * sy, wa0 = 1 - wb0 - wc0;
+        float lo = 0, hi = static_cast<float>(px1 - px0);
+        bool empty = false;
+        for (auto [w0, wx] : {std::pair{wa0, wax}, std::pair{wb0, wbx}, std::pair{wc0, wcx}}) {
+          // w0 + wx * k >= -eps
+          if (wx > 0) lo = std::max(lo, (-eps - w0) / wx);
+          else if (wx < 0) hi = std::min(hi, (-eps - w0) / wx);
+          else if (w0 < -eps) empty = true;
+        }
+        if (empty || lo > hi) continue;
+        const int k0 = static_cast<int>(std::ceil(lo)), k1 = static_cast<int>(std::floor(hi));
+        const float z0 = a.depth + wb0 * (b.depth - a.depth) + wc0 * (c.depth - a.depth);
+        const float zx = wbx * (b.depth - a.depth) + wcx * (c.depth - a.depth);
+        const float s0 = a.shade + wb0 * (b.shade - a.shade) + wc0 * (c.shade - a.shade);
+        const float shx = wbx * (b.shade - a.shade) + wcx * (c.shade - a.shade);
+        float* depth = &cv.depth[cv.at(px0, py)];
+        Packed* color = &cv.color[cv.at(px0, py)];
+        for (int k = k0; k <= k1; ++k) {
+          const float z = z0 + zx * k;
+          if (z < depth[k]) {
+            depth[k] = z;
+            const float sh = s0 + shx * k;
+            color[k] = pack({surface.r * sh, surface.g * sh, surface.b * sh});
           }
         }
       }
     }
-  });
+  }
 }
 
 // A segment of a thick line: samples within half the width of [a, b], where the line's
 // depth (at the nearest point) is not behind the surface by more than `bias`.
 struct Segment {
   float ax, ay, az, bx, by, bz;
-  Rgbf color;
+  Packed color;
 };
 
 void draw_segments(const std::vector<Segment>& segments, float half_width, float bias, Canvas& cv, int threads) {
@@ -188,8 +250,8 @@ void draw_disc(Canvas& cv, float x, float y, float r, float ring, Rgbf fill, Rgb
   for (int py = py0; py <= py1; ++py)
     for (int px = px0; px <= px1; ++px) {
       const float dx = px + 0.5f - x, dy = py + 0.5f - y, d2 = dx * dx + dy * dy;
-      if (d2 <= r * r) cv.color[cv.at(px, py)] = fill;
-      else if (d2 <= R * R) cv.color[cv.at(px, py)] = outline;
+      if (d2 <= r * r) cv.color[cv.at(px, py)] = pack(fill);
+      else if (d2 <= R * R) cv.color[cv.at(px, py)] = pack(outline);
     }
 }
 
@@ -197,8 +259,8 @@ void fill_rect(Canvas& cv, int x0, int y0, int x1, int y1, Rgbf c, float alpha) 
   x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, cv.width), y1 = std::min(y1, cv.height);
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      Rgbf& p = cv.color[cv.at(x, y)];
-      p = {p.r + alpha * (c.r - p.r), p.g + alpha * (c.g - p.g), p.b + alpha * (c.b - p.b)};
+      const Rgbf p = unpack(cv.color[cv.at(x, y)]);
+      cv.color[cv.at(x, y)] = pack({p.r + alpha * (c.r - p.r), p.g + alpha * (c.g - p.g), p.b + alpha * (c.b - p.b)});
     }
 }
 
@@ -207,7 +269,7 @@ int draw_text(Canvas& cv, int x, int y, const std::string& text, int px, Rgbf c)
   int cx = x;
   for (char ch : text) {
     if (const render_detail::Glyph* g = render_detail::find_glyph(ch))
-      for (int row = 0; row < 7; ++row)
+      for (int row = 0; row < 9; ++row)
         for (int col = 0; col < 5; ++col)
           if (g->rows[row] & (0x10 >> col)) fill_rect(cv, cx + col * px, y + row * px, cx + (col + 1) * px, y + (row + 1) * px, c, 1);
     cx += 6 * px;
@@ -261,9 +323,13 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
   cv.width = o.width * ss;
   cv.height = o.height * ss;
   const std::size_t samples = static_cast<std::size_t>(cv.width) * cv.height;
-  cv.depth.assign(samples, std::numeric_limits<float>::infinity());
-  cv.color.resize(samples);
-  std::vector<float> shade(samples, 0.0f);
+  cv.depth.reset(new float[samples]);
+  cv.color.reset(new Packed[samples]);
+  {
+    float* depth = cv.depth.get();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < samples; ++i) depth[i] = std::numeric_limits<float>::infinity();
+  }
 
   // Vertices: position on screen and Lambert shading of the vertex normal, two-sided
   // (open surfaces show both sides); the key light comes from the upper left of the viewer.
@@ -279,10 +345,10 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
     const double diffuse = std::abs(dot(n, key)), facing = std::abs(dot(n, cam.eye));
     p.shade = static_cast<float>(0.22 + 0.62 * diffuse + 0.16 * facing);
   }
-  rasterize_mesh(mesh, pv, cv, shade, threads);
-
-  // Background and surface colours.
   const Rgbf surface = {0.80f, 0.80f, 0.78f};
+  rasterize_mesh(mesh, pv, cv, surface, threads);
+
+  // The background where no triangle is.
   const Rgbf bg_top = o.white_background ? Rgbf{1, 1, 1} : Rgbf{0.16f, 0.17f, 0.20f};
   const Rgbf bg_bottom = o.white_background ? Rgbf{1, 1, 1} : Rgbf{0.04f, 0.04f, 0.05f};
 #pragma omp parallel for num_threads(threads) schedule(static)
@@ -290,16 +356,16 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
     const float t = static_cast<float>(y) / cv.height;
     const Rgbf bg = {bg_top.r + t * (bg_bottom.r - bg_top.r), bg_top.g + t * (bg_bottom.g - bg_top.g),
                      bg_top.b + t * (bg_bottom.b - bg_top.b)};
+    const Packed packed = pack(bg);
     for (int x = 0; x < cv.width; ++x) {
       const std::size_t i = cv.at(x, y);
-      const float s = shade[i];
-      cv.color[i] = std::isinf(cv.depth[i]) ? bg : Rgbf{surface.r * s, surface.g * s, surface.b * s};
+      if (std::isinf(cv.depth[i])) cv.color[i] = packed;
     }
   }
-  std::vector<float>().swap(shade);
 
   // Ridge segments, over a dark outline so that light colours read on the light surface.
-  const float half = static_cast<float>(0.5 * o.line_width * ss);
+  const double line_width = o.line_width > 0 ? o.line_width : std::max(1.5, 2.5 * std::min(o.width, o.height) / 900.0);
+  const float half = static_cast<float>(0.5 * line_width * ss);
   const float outline = std::max(1.0f, 0.6f * ss);
   // Depth bias toward the viewer, in samples: a few line widths, plus 0.5% of the model.
   const float bias = static_cast<float>(4 * half + 0.005 * report.model_size * cam.scale);
@@ -310,12 +376,12 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
       Segment g;
       cam.project(&line.points[3 * s], g.ax, g.ay, g.az);
       cam.project(&line.points[3 * ((s + 1) % n)], g.bx, g.by, g.bz);
-      g.color = to_rgbf(ridge_class_rgb(ridge_class(line.color, ridge_segment_type(line, s))));
+      g.color = pack(to_rgbf(ridge_class_rgb(ridge_class(line.color, ridge_segment_type(line, s)))));
       segments.push_back(g);
     }
   }
   outlines = segments;
-  for (Segment& g : outlines) g.color = {0.08f, 0.08f, 0.08f};
+  for (Segment& g : outlines) g.color = pack({0.08f, 0.08f, 0.08f});
   draw_segments(outlines, half + outline, bias, cv, threads);
   draw_segments(segments, half, bias, cv, threads);
 
@@ -336,26 +402,27 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
       }
     return z <= front + marker_bias;
   };
-  const Rgbf white = {1, 1, 1}, dark = {0.08f, 0.08f, 0.08f};
+  const Rgbf white = {1, 1, 1}, dark = {0.08f, 0.08f, 0.08f}, purple = {0.55f, 0.1f, 0.85f};
   float x, y;
   if (o.turning_points)
     for (const auto& p : report.turning_points)
       if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, white, dark);
   if (o.purple_points)
     for (const auto& p : report.purple_points)
-      if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, Rgbf{0.55f, 0.1f, 0.85f}, white);
+      if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, purple, white);
   for (const Umbilic& u : report.umbilics)
     if (visible(u.position.data(), x, y)) {
       draw_disc(cv, x, y, marker + 0.35f * marker, outline, white, dark);
       draw_disc(cv, x, y, marker, 0, to_rgbf(umbilic_rgb(u.kind)), white);
     }
 
-  // Legend: the classes present, with counts.
+  // Legend: the classes present; counts of umbilics and points (a mixed line has several classes).
   if (o.legend) {
     struct Entry {
       std::string text;
       Rgbf color;
       bool line;
+      Rgbf ring, rim;  // markers: as drawn in the picture
     };
     std::vector<Entry> entries;
     std::size_t lines_of[4] = {}, kinds[3] = {};
@@ -366,24 +433,29 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
     }
     for (const Umbilic& u : report.umbilics) ++kinds[static_cast<int>(u.kind) % 3];
     for (int c = 0; c < 4; ++c)
-      if (lines_of[c]) entries.push_back({std::string(ridge_class_name(c)) + " " + std::to_string(lines_of[c]),
-                                          to_rgbf(ridge_class_rgb(c)), true});
+      if (lines_of[c]) entries.push_back({ridge_class_name(c), to_rgbf(ridge_class_rgb(c)), true, dark, dark});
     for (UmbilicKind k : {UmbilicKind::lemon, UmbilicKind::monstar, UmbilicKind::star})
       if (kinds[static_cast<int>(k)])
         entries.push_back({std::string(to_string(k)) + " " + std::to_string(kinds[static_cast<int>(k)]),
-                           to_rgbf(umbilic_rgb(k)), false});
+                           to_rgbf(umbilic_rgb(k)), false, white, dark});
     if (o.turning_points && !report.turning_points.empty())
-      entries.push_back({"turning points " + std::to_string(report.turning_points.size()), white, false});
+      entries.push_back({"turning points " + std::to_string(report.turning_points.size()), white, false, dark, dark});
     if (o.purple_points && !report.purple_points.empty())
-      entries.push_back({"purple points " + std::to_string(report.purple_points.size()), Rgbf{0.55f, 0.1f, 0.85f}, false});
+      entries.push_back({"purple points " + std::to_string(report.purple_points.size()), purple, false, white, white});
     if (!entries.empty()) {
-      const int px = std::max(1, static_cast<int>(std::lround(std::min(o.width, o.height) / 450.0))) * ss;
+      // Font pixels in samples: 2 picture pixels at 900, at least 1.
+      const int px = std::max(ss, static_cast<int>(std::lround(ss * std::min(o.width, o.height) / 450.0)));
       const int line_h = 11 * px, pad = 4 * px, swatch = 14 * px;
       std::size_t longest = 0;
       for (const Entry& e : entries) longest = std::max(longest, e.text.size());
       const int w = pad * 3 + swatch + static_cast<int>(longest) * 6 * px, h = pad * 2 + line_h * static_cast<int>(entries.size());
       const int x0 = 3 * pad, y0 = 3 * pad;
-      fill_rect(cv, x0, y0, x0 + w, y0 + h, o.white_background ? Rgbf{1, 1, 1} : Rgbf{0, 0, 0}, 0.6f);
+      if (o.white_background) {
+        fill_rect(cv, x0, y0, x0 + w, y0 + h, Rgbf{0.55f, 0.55f, 0.55f}, 0.8f);
+        fill_rect(cv, x0 + px / 2, y0 + px / 2, x0 + w - px / 2, y0 + h - px / 2, Rgbf{0.97f, 0.97f, 0.97f}, 0.85f);
+      } else {
+        fill_rect(cv, x0, y0, x0 + w, y0 + h, Rgbf{0, 0, 0}, 0.6f);
+      }
       const Rgbf ink = o.white_background ? Rgbf{0.05f, 0.05f, 0.05f} : Rgbf{0.95f, 0.95f, 0.95f};
       for (std::size_t i = 0; i < entries.size(); ++i) {
         const int ty = y0 + pad + static_cast<int>(i) * line_h + 2 * px, cy = ty + 3 * px + px / 2;
@@ -392,7 +464,8 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
           fill_rect(cv, x0 + pad, cy - 2 * px, x0 + pad + swatch, cy + 2 * px, dark, 1);
           fill_rect(cv, x0 + pad, cy - px, x0 + pad + swatch, cy + px, e.color, 1);
         } else {
-          draw_disc(cv, x0 + pad + swatch * 0.5f, static_cast<float>(cy), 3.5f * px, 0.8f * px, e.color, white);
+          draw_disc(cv, x0 + pad + swatch * 0.5f, static_cast<float>(cy), 4.3f * px, 0.5f * px, e.ring, e.rim);
+          draw_disc(cv, x0 + pad + swatch * 0.5f, static_cast<float>(cy), 3.2f * px, 0, e.color, e.color);
         }
         draw_text(cv, x0 + 2 * pad + swatch, ty, e.text, px, ink);
       }
@@ -404,20 +477,20 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
   img.width = o.width;
   img.height = o.height;
   img.pixels.resize(3 * static_cast<std::size_t>(o.width) * o.height);
-  const float norm = 255.0f / (ss * ss);
+  const float norm = 1.0f / (ss * ss);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int y = 0; y < o.height; ++y)
     for (int x = 0; x < o.width; ++x) {
-      float r = 0, g = 0, b = 0;
+      std::uint32_t r = 0, g = 0, b = 0;
       for (int dy = 0; dy < ss; ++dy)
         for (int dx = 0; dx < ss; ++dx) {
-          const Rgbf& c = cv.color[cv.at(x * ss + dx, y * ss + dy)];
-          r += c.r, g += c.g, b += c.b;
+          const Packed c = cv.color[cv.at(x * ss + dx, y * ss + dy)];
+          r += c & 255, g += (c >> 8) & 255, b += (c >> 16) & 255;
         }
       std::uint8_t* out = &img.pixels[3 * (static_cast<std::size_t>(y) * o.width + x)];
-      out[0] = static_cast<std::uint8_t>(std::clamp(r * norm + 0.5f, 0.0f, 255.0f));
-      out[1] = static_cast<std::uint8_t>(std::clamp(g * norm + 0.5f, 0.0f, 255.0f));
-      out[2] = static_cast<std::uint8_t>(std::clamp(b * norm + 0.5f, 0.0f, 255.0f));
+      out[0] = static_cast<std::uint8_t>(r * norm + 0.5f);
+      out[1] = static_cast<std::uint8_t>(g * norm + 0.5f);
+      out[2] = static_cast<std::uint8_t>(b * norm + 0.5f);
     }
   return img;
 }

@@ -25,6 +25,7 @@ RenderOptions top_view() {
   o.automatic_view = false;
   o.view = {0, 90};
   o.legend = false;
+  o.line_width = 2.5;
   return o;
 }
 

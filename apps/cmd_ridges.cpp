@@ -1,0 +1,333 @@
+// jetridge ridges INPUT -o RIDGES.{vtk,obj,ply} --report REPORT.json [--png PICTURE.png]: ridges and
+// umbilics of a triangle mesh (thesis ch. 5), from degree-4 jets by default.
+#include "commands.hpp"
+#include "fit_options.hpp"
+#include "progress.hpp"
+
+#include <jetridge/differential_quantities.hpp>
+#include <jetridge/io.hpp>
+#include <jetridge/render.hpp>
+#include <jetridge/ridge_io.hpp>
+#include <jetridge/ridges.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct RidgesArgs {
+  std::string input, output, report, png;
+  std::string view, size = "1200x900";
+  FitCliOptions fit;
+  int tag = 3;
+  double umbilic_patch = 3;
+  std::string filter = "none";
+  double threshold = 0;
+  bool crest = false, binary = false, white = false, no_legend = false, lenient = false, quiet = false;
+};
+
+// "jetridge ridges: <stage> ..." on stderr when a stage without its own progress bar runs
+// for more than 2 s, then every 10 s.
+class StageTicker {
+ public:
+  StageTicker(std::string stage, bool enabled) : stage_(std::move(stage)) {
+    if (enabled) watcher_ = std::thread([this] { watch(); });
+  }
+  ~StageTicker() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    if (watcher_.joinable()) watcher_.join();
+  }
+
+ private:
+  void watch() {
+    const auto start = Clock::now();
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (double next = 2; !done_;) {
+      wake_.wait_for(lock, std::chrono::milliseconds(100));
+      const double s = std::chrono::duration<double>(Clock::now() - start).count();
+      if (done_ || s < next) continue;
+      std::fprintf(stderr, "jetridge ridges: %s ... (%.0f s)\n", stage_.c_str(), s);
+      std::fflush(stderr);
+      next = next < 10 ? 10 : next + 10;
+    }
+  }
+  std::string stage_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread watcher_;
+};
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// An output path whose directory exists, checked before the long stages.
+void check_output(const std::string& path, const char* option) {
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw std::invalid_argument(std::string(option) + " " + path + ": no directory " + dir.string());
+  if (std::filesystem::is_directory(p, ec)) throw std::invalid_argument(std::string(option) + " " + path + ": is a directory");
+}
+
+double parse_number(const std::string& s, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size() || !std::isfinite(v)) throw std::invalid_argument(what);
+  return v;
+}
+
+jetridge::ViewAngles parse_view(const std::string& s) {
+  const std::string what = "--view " + s + ": expected AZ,EL in degrees (elevation -90..90), e.g. 30,35";
+  const auto comma = s.find(',');
+  if (comma == std::string::npos) throw std::invalid_argument(what);
+  jetridge::ViewAngles v;
+  v.azimuth = parse_number(s.substr(0, comma), what);
+  v.elevation = parse_number(s.substr(comma + 1), what);
+  if (v.elevation < -90 || v.elevation > 90) throw std::invalid_argument(what);
+  return v;
+}
+
+void parse_size(const std::string& s, int& w, int& h) {
+  const std::string what = "--size " + s + ": expected WxH, each 16..16384 pixels, e.g. 1200x900";
+  const auto x = s.find_first_of("xX");
+  if (x == std::string::npos) throw std::invalid_argument(what);
+  const double a = parse_number(s.substr(0, x), what), b = parse_number(s.substr(x + 1), what);
+  if (a != std::floor(a) || b != std::floor(b) || a < 16 || b < 16 || a > 16384 || b > 16384)
+    throw std::invalid_argument(what);
+  w = static_cast<int>(a), h = static_cast<int>(b);
+}
+
+void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jetridge::EstimateOptions& fit,
+                   const jetridge::RidgeReport& r, const std::vector<std::pair<std::string, double>>& timings) {
+  using namespace jetridge;
+  std::printf("input      %s: %zu vertices, %zu faces\n", a.input.c_str(), mesh.num_vertices(), mesh.num_faces());
+  std::printf("jets       degree %d, Monge order %d, %s; tag %d, umbilic patch %g", fit.jet.degree,
+              fit.jet.monge_degree, fit.jet.scheme == FitScheme::interpolation ? "interpolation" : "approximation",
+              a.tag, a.umbilic_patch);
+  if (a.filter != "none") std::printf(", %s >= %g", a.filter.c_str(), a.threshold);
+  std::printf("%s\n", a.crest ? ", crest lines only" : "");
+  std::size_t kinds[3] = {}, three = 0;
+  double index_sum = 0;
+  for (const Umbilic& u : r.umbilics) {
+    ++kinds[static_cast<int>(u.kind) % 3];
+    three += u.ridges == 3;
+    index_sum += u.index;
+  }
+  std::printf("umbilics   %zu: %zu lemon, %zu monstar, %zu star (index sum %+g); %zu 1-ridge, %zu 3-ridge\n",
+              r.umbilics.size(), kinds[0], kinds[1], kinds[2], index_sum, r.umbilics.size() - three, three);
+  std::size_t count[2][3] = {}, closed = 0, crest = 0, points = 0;
+  for (const RidgeLine& l : r.lines) {
+    ++count[static_cast<int>(l.color) & 1][std::min(static_cast<int>(l.type), 2)];
+    closed += l.closed;
+    crest += l.crest;
+    points += l.num_points();
+  }
+  std::printf("lines      %zu: blue %zu elliptic, %zu hyperbolic, %zu mixed; red %zu elliptic, %zu hyperbolic, %zu mixed; "
+              "%zu closed, %zu crest; %zu points\n",
+              r.lines.size(), count[0][0], count[0][1], count[0][2], count[1][0], count[1][1], count[1][2], closed, crest,
+              points);
+  std::printf("points     %zu turning, %zu purple", r.turning_points.size(), r.purple_points.size());
+  if (r.odd_triangles) std::printf("; %zu triangles with an odd number of crossings (mesh not compliant)", r.odd_triangles);
+  std::printf("\ntime      ");
+  double total = 0;
+  for (const auto& [stage, s] : timings) {
+    std::printf(" %s %.3fs,", stage.c_str(), s);
+    total += s;
+  }
+  std::printf(" total %.3fs\n", total);
+  std::string outs;
+  for (const std::string* p : {&a.output, &a.report, &a.png})
+    if (!p->empty()) outs += (outs.empty() ? "" : ", ") + *p;
+  std::printf("output     %s\n", outs.c_str());
+}
+
+void run_ridges(const RidgesArgs& a) {
+  using namespace jetridge;
+  // Everything that can be refused is refused before the long stages.
+  if (a.output.empty() && a.report.empty() && a.png.empty())
+    throw std::invalid_argument("nothing to write: give -o RIDGES.{vtk,obj,ply}, --report REPORT.json or --png PICTURE.png");
+  if (!a.output.empty()) {
+    ridge_format_of(a.output);
+    check_output(a.output, "-o");
+  }
+  if (!a.report.empty()) {
+    if (lower_extension(a.report) != ".json") throw std::invalid_argument("--report " + a.report + ": must end in .json");
+    check_output(a.report, "--report");
+  }
+  RenderOptions render;
+  if (!a.png.empty()) {
+    if (lower_extension(a.png) != ".png") throw std::invalid_argument("--png " + a.png + ": must end in .png");
+    check_output(a.png, "--png");
+    parse_size(a.size, render.width, render.height);
+    if (!a.view.empty()) {
+      render.automatic_view = false;
+      render.view = parse_view(a.view);
+    }
+    render.white_background = a.white;
+    render.legend = !a.no_legend;
+    render.threads = a.fit.threads;
+  }
+  {
+    std::error_code ec;
+    const std::string* outs[] = {&a.output, &a.report, &a.png};
+    for (int i = 0; i < 3; ++i) {
+      if (outs[i]->empty()) continue;
+      if (std::filesystem::equivalent(*outs[i], a.input, ec))
+        throw std::invalid_argument(*outs[i] + ": would overwrite the input");
+      for (int j = 0; j < i; ++j)
+        if (*outs[i] == *outs[j]) throw std::invalid_argument(*outs[i] + ": given for two outputs");
+    }
+  }
+  EstimateOptions fit = a.fit.resolve();
+  if (fit.jet.monge_degree < 3)
+    throw std::invalid_argument("ridges need the third-order Monge coefficients b0, b3: --degree and --monge-degree >= 3");
+  if (a.tag == 4 && fit.jet.monge_degree < 4)
+    throw std::invalid_argument("--tag 4 needs P1, P2 (fourth order): --degree 4 or more and --monge-degree 4");
+  if (a.filter == "sharpness" && fit.jet.monge_degree < 4)
+    throw std::invalid_argument("--filter sharpness needs P1, P2 (fourth order): --degree 4 or more and --monge-degree 4");
+  RidgeOptions ro;
+  ro.tag = a.tag;
+  ro.umbilic_patch = a.umbilic_patch;
+  ro.filter = a.filter == "strength" ? RidgeFilter::strength : a.filter == "sharpness" ? RidgeFilter::sharpness : RidgeFilter::none;
+  ro.threshold = ro.filter == RidgeFilter::none ? 0 : a.threshold;
+  ro.crest = a.crest;
+  ro.threads = a.fit.threads;
+
+  std::vector<std::pair<std::string, double>> before, after;
+  auto t = Clock::now();
+  ReadOptions read;
+  read.lenient = a.lenient;
+  TriMesh mesh;
+  {
+    StageTicker ticker("reading " + a.input, !a.quiet);
+    mesh = read_mesh(a.input, read);
+  }
+  before.emplace_back("read", seconds_since(t));
+
+  t = Clock::now();
+  std::vector<MongeForm> monge;
+  {
+    ProgressBar bar("jets", !a.quiet);
+    fit.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
+    monge = estimate_mesh(mesh, fit);
+  }
+  fit.progress = nullptr;
+  before.emplace_back("jets", seconds_since(t));
+
+  RidgeReport report;
+  {
+    StageTicker ticker("umbilics and ridges", !a.quiet);
+    report = extract_ridges(view(mesh), monge, ro);
+  }
+  std::vector<MongeForm>().swap(monge);
+
+  if (!a.output.empty()) {
+    t = Clock::now();
+    RidgeFileOptions fo;
+    fo.binary = a.binary;
+    write_ridges(a.output, report, fo);
+    after.emplace_back("write", seconds_since(t));
+  }
+  if (!a.png.empty()) {
+    t = Clock::now();
+    StageTicker ticker("rendering " + a.png, !a.quiet);
+    write_png(a.png, render_ridges(view(mesh), report, render));
+    after.emplace_back("render", seconds_since(t));
+  }
+  if (!a.report.empty()) {
+    RidgeRunInfo info;
+    info.input = a.input;
+    info.vertices = mesh.num_vertices();
+    info.faces = mesh.num_faces();
+    info.fit = fit;
+    info.ridges = ro;
+    info.timings_s_before = before;
+    info.timings_s_after = after;
+    write_ridge_report(a.report, report, info);
+  }
+  if (!a.quiet) {
+    std::vector<std::pair<std::string, double>> all = before;
+    all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());
+    all.insert(all.end(), after.begin(), after.end());
+    print_summary(a, mesh, fit, report, all);
+  }
+}
+
+}  // namespace
+
+void register_ridges_command(CLI::App& app) {
+  auto args = std::make_shared<RidgesArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "ridges",
+      "Ridges and umbilics of a triangle mesh (thesis ch. 5): umbilics with their index and type, blue (k1) and "
+      "red (k2) ridge lines tagged elliptic/hyperbolic, turning and purple points, strength and sharpness; as "
+      "polylines, a JSON report and a picture");
+  cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Ridge polylines by extension: .vtk (VTK legacy polydata, ParaView), .obj (v/l lines with vertex "
+                  "colours, MeshLab), .ply (vertices and edges with colours)");
+  cmd->add_option("--report", args->report,
+                  "JSON report: umbilics, ridge lines with their points, turning and purple points, timings, options");
+  auto* png = cmd->add_option("--png", args->png, "Picture of the shaded mesh with the ridges and umbilics (PNG)");
+  cmd->add_option("--view", args->view,
+                  "Viewing direction AZ,EL in degrees (azimuth around +z from +x, elevation above the xy plane). "
+                  "Default: 30,35; a height field is seen from above (-60,55)")
+      ->needs(png);
+  cmd->add_option("--size", args->size, "Picture size WxH in pixels")->needs(png)->capture_default_str();
+  cmd->add_flag("--white", args->white, "White background in the picture (default dark)")->needs(png);
+  cmd->add_flag("--no-legend", args->no_legend, "No legend in the picture")->needs(png);
+  args->fit.add_to(*cmd);
+  cmd->add_option("--tag", args->tag,
+                  "Elliptic/hyperbolic tag: 3, the third-order rule on each triangle (§5.4.4); 4, the sign of P1 "
+                  "(blue) or P2 (red), which needs degree 4")
+      ->check(CLI::IsMember({3, 4}))
+      ->capture_default_str();
+  cmd->add_option("--umbilic-patch", args->umbilic_patch,
+                  "Umbilic patch size, a multiple of the largest 1-ring grade (§5.4.2)")
+      ->check(CLI::Range(0.5, 100.0))
+      ->capture_default_str();
+  auto* filter = cmd->add_option("--filter", args->filter,
+                                 "Drop ridge lines below --threshold of: strength (integral of |k|), sharpness "
+                                 "(integral of |P/(k1-k2)| times the squared model size, needs degree 4) (§5.5)")
+                     ->check(CLI::IsMember({"none", "strength", "sharpness"}))
+                     ->capture_default_str();
+  auto* threshold = cmd->add_option("--threshold", args->threshold, "Threshold of --filter (scale independent)")
+                        ->check(CLI::NonNegativeNumber)
+                        ->needs(filter);
+  filter->needs(threshold);
+  cmd->add_flag("--crest", args->crest, "Keep crest lines only (elliptic ridges of max(|k1|, |k2|))");
+  cmd->add_flag("--binary", args->binary, "Binary VTK or PLY (default ASCII)");
+  cmd->add_flag("--lenient", args->lenient, "Accept isolated vertices and non-manifold edges instead of refusing the file");
+  cmd->add_flag("--quiet,-q", args->quiet, "No summary and no progress on stderr");
+  cmd->footer(
+      "Colours: blue elliptic = blue, blue hyperbolic = green, red elliptic = red, red hyperbolic = yellow; a mixed\n"
+      "line is coloured segment by segment. Umbilics: lemon = orange, monstar = magenta, star = cyan.\n"
+      "Blue ridges are those of k1 (zeros of b0), red those of k2 (b3), k1 >= k2, normal outward on a closed mesh\n"
+      "(docs/conventions.md). At least one of -o, --report, --png; every file appears only when complete.");
+  cmd->callback([args] { run_ridges(*args); });
+}

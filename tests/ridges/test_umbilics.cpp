@@ -108,6 +108,14 @@ void expect_disjoint_disks(const Detection& r) {
   for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) EXPECT_EQ(r.patch_of_face[f], owner[f]);
 }
 
+// S = (b0 - b2) b2 - b1 (b1 - b3) of the centre's mean Monge cubic: its sign
+// is a third-order reading of the index (§3.3.1, §5.4.2: < 0 for -1/2).
+double centre_S(const Detection& r, const Umbilic& u) {
+  double n[3], e1[3], e2[3];
+  detail::face_frame(view(r.mesh), r.monge, u.triangle, n, e1, e2);
+  return detail::cubic_S(detail::mean_cubic(view(r.mesh), r.monge, u.triangle, e1, e2));
+}
+
 // For each exact umbilic, the distance to the nearest detected one; each
 // detected one serves one exact umbilic at most (-1 when none is left).
 std::vector<std::pair<double, index_t>> match(const std::vector<Umbilic>& found,
@@ -299,6 +307,8 @@ TEST(FindUmbilics, BezierEightUmbilicsThreeOfThemThreeRidge) {
     const detail::Cubic b = exact_cubic(f, exact[k][0], exact[k][1], gap);
     const double b2 = b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3];
     if (c.ridges == 3 && std::abs(c.T) > 0.05 * b2) EXPECT_EQ(u.symmetric, c.symmetric);
+    EXPECT_EQ(c.S < 0, reference[k].index < 0);  // S and the index agree, exactly
+    EXPECT_EQ(centre_S(r, u) < 0, u.index < 0);  // and on the mesh
     three += u.ridges == 3;
     exact_three += c.ridges == 3;
     exact_symmetric += c.symmetric;
@@ -352,8 +362,13 @@ TEST(FindUmbilics, BlendSixPlusHalfTwoMinusHalfAndRigidMotion) {
   for (std::size_t k = 0; k < exact.size(); ++k) {
     ASSERT_GE(m[k].second, 0);
     EXPECT_LT(m[k].first, 0.01 * r.size);
-    EXPECT_EQ(r.umbilics[m[k].second].index, exact_index[k]);
+    const Umbilic& u = r.umbilics[m[k].second];
+    EXPECT_EQ(u.index, exact_index[k]);
+    EXPECT_EQ(centre_S(r, u) < 0, u.index < 0);
     worst = std::max(worst, m[k].first / r.size);
+    std::printf("[ blend ] exact (%.4f, %.4f, %.4f) index %+.1f | found: error %.2g %% of the size, %s %d-ridge, S %.3g\n",
+                exact[k][0], exact[k][1], exact[k][2], exact_index[k], 100 * m[k].first / r.size, to_string(u.kind),
+                u.ridges, centre_S(r, u));
   }
   expect_disjoint_disks(r);
   std::printf("[ blend %zu vertices ] %d umbilics +1/2, %d -1/2, worst position error %.3g %% of the size, %.3f s\n",

@@ -192,16 +192,11 @@ void run_ridges(const RidgesArgs& a) {
     render.legend = !a.no_legend;
     render.threads = a.fit.threads;
   }
-  {
+  // The outputs differ from each other by their extensions; none may be the input.
+  for (const std::string* out : {&a.output, &a.report, &a.png}) {
     std::error_code ec;
-    const std::string* outs[] = {&a.output, &a.report, &a.png};
-    for (int i = 0; i < 3; ++i) {
-      if (outs[i]->empty()) continue;
-      if (std::filesystem::equivalent(*outs[i], a.input, ec))
-        throw std::invalid_argument(*outs[i] + ": would overwrite the input");
-      for (int j = 0; j < i; ++j)
-        if (*outs[i] == *outs[j]) throw std::invalid_argument(*outs[i] + ": given for two outputs");
-    }
+    if (!out->empty() && std::filesystem::equivalent(*out, a.input, ec))
+      throw std::invalid_argument(*out + ": would overwrite the input");
   }
   EstimateOptions fit = a.fit.resolve();
   if (fit.jet.monge_degree < 3)

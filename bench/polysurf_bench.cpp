@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <time.h>
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -38,6 +39,11 @@ using json = nlohmann::json;
 namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double cpu_now() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -61,9 +67,9 @@ std::string singular_script(const ps::Surface& s, int reps, int detI_power_P, bo
        "poly e, f, g, n1, n2, n3, l, m, nn, A, B, C, D, J, S, T, p2, Ju, Jv, p2u, p2v, Xu, Xv, Yu, Yv;\n"
        "poly a, b, ap, bp, P;\n"
        "poly Uuu, Uuv, Uvv, Vuu, Vuv, Vvv, pp, q, rr, q2p2, alpha, beta, Q;\n"
-       "int k; int t0; int t1;\n";
+       "int k; int t0; int t1; int c0; int c1;\n";
   o << "for (k = 1; k <= " << reps << "; k++) {\n"
-       "  t0 = rtimer;\n"
+       "  t0 = rtimer; c0 = timer;\n"
        "  xu = diff(X,u); yu = diff(Y,u); zu = diff(Z,u); xv = diff(X,v); yv = diff(Y,v); zv = diff(Z,v);\n"
        "  xuu = diff(xu,u); yuu = diff(yu,u); zuu = diff(zu,u);\n"
        "  xuv = diff(xu,v); yuv = diff(yu,v); zuv = diff(zu,v);\n"
@@ -81,10 +87,11 @@ std::string singular_script(const ps::Surface& s, int reps, int detI_power_P, bo
        "  P = 2*(ap*b - a*bp);\n";
   if (detI_power_P > 0) o << "  P = P / (J^" << detI_power_P << ");\n";
   o << "  P = cleardenom(P);\n"
-       "  t1 = rtimer;\n"
-       "  print(\"TIME_P \" + string(t1 - t0));\n";
+       "  t1 = rtimer; c1 = timer;\n"
+       "  print(\"TIME_P \" + string(t1 - t0));\n"
+       "  print(\"CPU_P \" + string(c1 - c0));\n";
   if (turning) {
-    o << "  t0 = rtimer;\n"
+    o << "  t0 = rtimer; c0 = timer;\n"
          "  Uuu = 2*J*diff(Xu,u) - 5*Ju*Xu; Uuv = 2*J*diff(Xu,v) - 5*Jv*Xu; Uvv = 2*J*diff(Xv,v) - 5*Jv*Xv;\n"
          "  Vuu = 2*p2*J*diff(Yu,u) - (J*p2u + 5*p2*Ju)*Yu;\n"
          "  Vuv = 2*p2*J*diff(Yu,v) - (J*p2v + 5*p2*Jv)*Yu;\n"
@@ -95,8 +102,9 @@ std::string singular_script(const ps::Surface& s, int reps, int detI_power_P, bo
          "  Q = (alpha*alpha*p2 - beta*beta) / (B*B);\n";
     if (detI_power_Q > 0) o << "  Q = Q / (J^" << detI_power_Q << ");\n";
     o << "  Q = cleardenom(Q);\n"
-         "  t1 = rtimer;\n"
-         "  print(\"TIME_Q \" + string(t1 - t0));\n";
+         "  t1 = rtimer; c1 = timer;\n"
+         "  print(\"TIME_Q \" + string(t1 - t0));\n"
+         "  print(\"CPU_Q \" + string(c1 - c0));\n";
   }
   o << "}\n"
        "print(\"SIZE_P \" + string(size(P)) + \" \" + string(deg(P)) + \" \" + string(deg(P, intvec(1,0))) + \" \" + "
@@ -218,20 +226,23 @@ int main(int argc, char** argv) {
   }
 
   // Interleaved repetitions: jetridge (no check, exact check, Q), then one Singular process.
-  std::vector<double> t_none, t_exact, t_q, s_p, s_q, s_process, s_startup;
+  std::vector<double> t_none, t_exact, t_q, s_p, s_q, s_process, s_startup, c_none, c_q, sc_p, sc_q;
   std::string out;
   try {
     for (int k = 0; k < reps; ++k) {
-      double t0 = now();
+      double t0 = now(), c0 = cpu_now();
       r = ps::ridge_curve(surface, none);
       t_none.push_back(now() - t0);
+      c_none.push_back(cpu_now() - c0);
       t0 = now();
       ps::RidgeCurve checked = ps::ridge_curve(surface, exact);
       t_exact.push_back(now() - t0);
       if (turning) {
         t0 = now();
+        c0 = cpu_now();
         t = ps::turning_curve(r, none);
         t_q.push_back(now() - t0);
+        c_q.push_back(cpu_now() - c0);
       }
       double process = 0, startup = 0;
       out = run_singular(singular, script_path, &process);
@@ -243,6 +254,9 @@ int main(int argc, char** argv) {
       if (p.empty()) throw std::runtime_error("no timing from Singular:\n" + out);
       s_p.push_back(p.back());
       if (!q.empty()) s_q.push_back(q.back());
+      const std::vector<double> cp = times_of(lines, "CPU_P"), cq = times_of(lines, "CPU_Q");
+      if (!cp.empty()) sc_p.push_back(cp.back());
+      if (!cq.empty()) sc_q.push_back(cq.back());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "polysurf_bench: %s\n(install Singular: apt-get install singular; or pass --singular PATH)\n",
@@ -286,6 +300,8 @@ int main(int argc, char** argv) {
   std::printf("%-44s %12.4f   (2 repetitions + start-up)\n", "Singular process, wall", process_seconds);
   std::printf("%-44s %12.4f\n", "Singular start-up alone", startup_seconds);
   std::printf("ratio Singular / jetridge: %.1fx (no check), %.1fx (exact check)\n", m_sing / m_none, m_sing / m_exact);
+  const double mc_none = median(c_none), mc_sing = sc_p.empty() ? 0 : median(sc_p);
+  std::printf("CPU time: jetridge %.4f s, Singular %.4f s (timer), ratio %.1fx\n", mc_none, mc_sing, mc_sing / mc_none);
   json j = {{"surface", surface_path},
             {"reps", reps},
             {"load_average", load_average()},
@@ -297,7 +313,9 @@ int main(int argc, char** argv) {
             {"singular_seconds", m_sing},
             {"singular_process_seconds", process_seconds},
             {"singular_startup_seconds", startup_seconds},
-            {"ratio", m_sing / m_none}};
+            {"ratio", m_sing / m_none},
+            {"jetridge_cpu_seconds", mc_none},
+            {"singular_cpu_seconds", mc_sing}};
   if (turning && !s_q.empty()) {
     const ps::PolyStats sq = ps::stats(t.Q);
     const double mq = median(t_q), msq = median(s_q);
@@ -306,8 +324,11 @@ int main(int argc, char** argv) {
     std::printf("%-44s %12.4f\n", "Q from P's data: jetridge, no self-check", mq);
     std::printf("%-44s %12.4f\n", "Q from P's data: Singular (rtimer)", msq);
     std::printf("ratio Singular / jetridge for Q: %.1fx\n", msq / mq);
+    const double mcq = median(c_q), mcsq = sc_q.empty() ? 0 : median(sc_q);
+    std::printf("CPU time for Q: jetridge %.4f s, Singular %.4f s, ratio %.1fx\n", mcq, mcsq, mcsq / mcq);
     j["Q"] = {{"terms", sq.terms}, {"total_degree", sq.total_degree}, {"jetridge_seconds", mq},
-              {"singular_seconds", msq}, {"singular_agrees", agree_q}};
+              {"singular_seconds", msq}, {"singular_agrees", agree_q}, {"jetridge_cpu_seconds", mcq},
+              {"singular_cpu_seconds", mcsq}};
   }
   if (!json_path.empty()) std::ofstream(json_path) << j.dump(2) << "\n";
   return agree && agree_q ? 0 : 1;

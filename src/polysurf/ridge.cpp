@@ -200,7 +200,14 @@ RidgeCurve ridge_curve(const Surface& surface, const ComputeOptions& options) {
 
   if (options.check != SelfCheck::none) {
     step(options, "checking P B = a^2 p2 - b^2 and P C = -(a'^2 p2 - b'^2)");
-    const std::string failure = check_ridge_identities(r, options.check);
+    std::string failure;
+    if (options.check == SelfCheck::exact) {
+      // raw = factor detI^k P holds by construction (exact divisions), so the identities are checked on raw.
+      if (!(raw * w.B == r.a * r.a * o.p2 - r.b * r.b)) failure = "P B != a^2 p2 - b^2";
+      else if (!(raw * w.C == r.bp * r.bp - r.ap * r.ap * o.p2)) failure = "P C != -(a'^2 p2 - b'^2)";
+    } else {
+      failure = check_ridge_identities(r, options.check);
+    }
     if (!failure.empty()) throw std::logic_error("polysurf self-check failed: " + failure);
   }
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -276,14 +283,24 @@ TurningCurve turning_curve(const RidgeCurve& r, const ComputeOptions& options) {
                        "parameterization");
   std::optional<ZPoly> quotient = divide_exact(num, w.B * w.B);
   if (!quotient) throw std::logic_error("polysurf: B^2 does not divide alpha^2 p2 - beta^2");
-  t.Q = std::move(*quotient);
+  const ZPoly scaled = std::move(*quotient);  // factor detI^k Q
+  t.Q = scaled;
   step(options, "Q: dividing out det I and the content");
   t.detI_power = divide_out(t.Q, o.J);
   t.Q.make_primitive(t.factor.get());
 
   if (options.check != SelfCheck::none) {
     step(options, "checking Q B^2 = alpha^2 p2 - beta^2, Q C^2 = alpha'^2 p2 - beta'^2, Q (D - A) = 2(alpha' beta - alpha beta')");
-    const std::string failure = check_turning_identities(r, t, options.check);
+    std::string failure;
+    if (options.check == SelfCheck::exact) {
+      // scaled B^2 = alpha^2 p2 - beta^2 holds by construction (exact division).
+      if (!(scaled * (w.C * w.C) == t.alphap * t.alphap * o.p2 - t.betap * t.betap))
+        failure = "Q C^2 != alpha'^2 p2 - beta'^2";
+      else if (!(scaled * (w.D - w.A) == 2 * (t.alphap * t.beta - t.alpha * t.betap)))
+        failure = "Q (D - A) != 2(alpha' beta - alpha beta')";
+    } else {
+      failure = check_turning_identities(r, t, options.check);
+    }
     if (!failure.empty()) throw std::logic_error("polysurf self-check failed: " + failure);
   }
   t.seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -45,6 +45,7 @@ struct RenderOptions {
   double marker_radius = 0;    // umbilic discs, pixels; 0: min(width, height) / 110
   bool turning_points = true;  // small white discs
   bool purple_points = true;   // small purple discs
+  std::size_t max_points = 500;  // more turning (purple) points than this are listed, not drawn
   bool legend = true;          // classes present, with counts, top left
   int supersample = 2;         // 1..4
   int threads = 0;             // 0: all cores

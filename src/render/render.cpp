@@ -404,10 +404,13 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
   };
   const Rgbf white = {1, 1, 1}, dark = {0.08f, 0.08f, 0.08f}, purple = {0.55f, 0.1f, 0.85f};
   float x, y;
-  if (o.turning_points)
+  // Many turning or purple points (noisy tags on a fine mesh) would hide the lines.
+  const bool draw_turning = o.turning_points && report.turning_points.size() <= o.max_points;
+  const bool draw_purple = o.purple_points && report.purple_points.size() <= o.max_points;
+  if (draw_turning)
     for (const auto& p : report.turning_points)
       if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, white, dark);
-  if (o.purple_points)
+  if (draw_purple)
     for (const auto& p : report.purple_points)
       if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, purple, white);
   for (const Umbilic& u : report.umbilics)
@@ -439,9 +442,11 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
         entries.push_back({std::string(to_string(k)) + " " + std::to_string(kinds[static_cast<int>(k)]),
                            to_rgbf(umbilic_rgb(k)), false, white, dark});
     if (o.turning_points && !report.turning_points.empty())
-      entries.push_back({"turning points " + std::to_string(report.turning_points.size()), white, false, dark, dark});
+      entries.push_back({"turning points " + std::to_string(report.turning_points.size()) + (draw_turning ? "" : " (not drawn)"),
+                         white, false, dark, dark});
     if (o.purple_points && !report.purple_points.empty())
-      entries.push_back({"purple points " + std::to_string(report.purple_points.size()), purple, false, white, white});
+      entries.push_back({"purple points " + std::to_string(report.purple_points.size()) + (draw_purple ? "" : " (not drawn)"),
+                         purple, false, white, white});
     if (!entries.empty()) {
       // Font pixels in samples: 2 picture pixels at 900, at least 1.
       const int px = std::max(ss, static_cast<int>(std::lround(ss * std::min(o.width, o.height) / 450.0)));

@@ -135,6 +135,26 @@ TEST(Render, UmbilicMarkersByKindOnTheVisibleSide) {
   EXPECT_NEAR(beyond[0], 255 * 0.8 * (0.22 + 0.62 * 0.8 / std::sqrt(1.0125) + 0.16), 2);
 }
 
+TEST(Render, TurningAndPurplePointsUnlessTooMany) {
+  const TriMesh m = corner_triangle();
+  RidgeReport r;
+  r.model_size = std::sqrt(2.0);
+  r.turning_points = {{0.2, 0.4, 0}, {0.5, 0.2, 0}};
+  r.purple_points = {{0.3, 0.3, 0}};
+  RenderOptions o = top_view();
+  o.marker_radius = 10;  // turning and purple discs: 4.2 px
+  const RgbImage img = render_ridges(view(m), r, o);
+  expect_rgb(img, px(0.2), py(0.4), {{255, 255, 255}}, 2, "turning point");
+  expect_rgb(img, px(0.5), py(0.2), {{255, 255, 255}}, 2, "turning point");
+  expect_rgb(img, px(0.3), py(0.3), {{140, 26, 217}}, 2, "purple point");
+  o.max_points = 1;  // two turning points are too many; one purple point is not
+  const RgbImage few = render_ridges(view(m), r, o);
+  const std::uint8_t* t = few.at(px(0.2), py(0.4));
+  EXPECT_LT(t[0], 235) << "turning points not drawn";
+  EXPECT_NEAR(t[0], t[2], 6);
+  expect_rgb(few, px(0.3), py(0.3), {{140, 26, 217}}, 2, "purple point still drawn");
+}
+
 TEST(Render, SameImageWhateverTheThreadsAndAViewMovesIt) {
   // A bumpy grid, more triangles than bands.
   TriMesh m;

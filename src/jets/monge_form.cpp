@@ -95,8 +95,21 @@ void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_no
   for (double& x : T1) x /= l1;
   cross(N, T1, T2);
   const Form q = quadratic_height(A, T1, T2, s);  // g2 = q0 X^2 + q1 XY + q2 Y^2
-  const double theta = 0.5 * std::atan2(q.c[1], q.c[0] - q.c[2]);
-  double cs = std::cos(theta), sn = std::sin(theta);
+  // The angle theta = atan2(q1, q0 - q2) / 2 by half-angle formulas (no
+  // trigonometric calls), each branch taking the well-conditioned root.
+  double cs = 1, sn = 0;
+  {
+    const double a = q.c[0] - q.c[2], b = q.c[1], r = std::sqrt(a * a + b * b);
+    if (r > 0) {
+      if (a >= 0) {
+        cs = std::sqrt(0.5 * (1 + a / r));
+        sn = b / (2 * r * cs);
+      } else {
+        sn = std::copysign(std::sqrt(0.5 * (1 - a / r)), b);
+        cs = b / (2 * r * sn);
+      }
+    }
+  }
   double D1[3], D2[3], d1w[3];
   for (int k = 0; k < 3; ++k) D1[k] = cs * T1[k] + sn * T2[k];
   to_world(jet.frame, D1, d1w);

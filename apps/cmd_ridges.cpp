@@ -113,11 +113,12 @@ jetridge::ViewAngles parse_view(const std::string& s) {
 }
 
 void parse_size(const std::string& s, int& w, int& h) {
-  const std::string what = "--size " + s + ": expected WxH, each 16..16384 pixels, e.g. 1200x900";
+  const std::string what = "--size " + s + ": expected WxH, each 16..16384 pixels, at most 64 megapixels, e.g. 1200x900";
   const auto x = s.find_first_of("xX");
   if (x == std::string::npos) throw std::invalid_argument(what);
   const double a = parse_number(s.substr(0, x), what), b = parse_number(s.substr(x + 1), what);
-  if (a != std::floor(a) || b != std::floor(b) || a < 16 || b < 16 || a > 16384 || b > 16384)
+  if (a != std::floor(a) || b != std::floor(b) || a < 16 || b < 16 || a > 16384 || b > 16384 ||
+      a * b > static_cast<double>(jetridge::max_picture_pixels))
     throw std::invalid_argument(what);
   w = static_cast<int>(a), h = static_cast<int>(b);
 }

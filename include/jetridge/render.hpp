@@ -36,6 +36,9 @@ struct ViewAngles {
 // faces one way (a height field) is seen from above that way, tilted (elevation 55 over +z).
 ViewAngles default_view(const MeshView& mesh);
 
+// Largest picture, and largest supersampled frame (width x height x supersample^2).
+inline constexpr long long max_picture_pixels = 1LL << 26;
+
 struct RenderOptions {
   int width = 1200, height = 900;
   bool automatic_view = true;  // default_view(mesh); otherwise `view`
@@ -47,7 +50,7 @@ struct RenderOptions {
   bool purple_points = true;   // small purple discs
   std::size_t max_points = 500;  // more turning (purple) points than this are listed, not drawn
   bool legend = true;          // classes present, with counts, top left
-  int supersample = 2;         // 1..4
+  int supersample = 2;         // 1..4, lowered for pictures above 16 megapixels
   int threads = 0;             // 0: all cores
 };
 

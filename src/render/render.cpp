@@ -310,11 +310,14 @@ ViewAngles default_view(const MeshView& mesh) {
 }
 
 RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const RenderOptions& o) {
-  if (o.width < 16 || o.height < 16 || o.width > 16384 || o.height > 16384)
+  if (o.width < 16 || o.height < 16 || o.width > 16384 || o.height > 16384 ||
+      static_cast<long long>(o.width) * o.height > max_picture_pixels)
     throw std::invalid_argument("picture size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                                ": each side must be 16..16384 pixels");
+                                ": each side must be 16..16384 pixels, at most 64 megapixels");
   if (mesh.num_faces() == 0) throw std::invalid_argument("picture: the mesh has no faces");
-  const int ss = std::clamp(o.supersample, 1, 4);
+  // Supersampling within 64M samples (8 bytes each).
+  int ss = std::clamp(o.supersample, 1, 4);
+  while (ss > 1 && static_cast<long long>(o.width) * o.height * ss * ss > max_picture_pixels) --ss;
   const int threads = thread_count(o.threads);
   const ViewAngles view = o.automatic_view ? default_view(mesh) : o.view;
   const Camera cam = make_camera(mesh, view, o.width * ss, o.height * ss, threads);

@@ -77,13 +77,16 @@ void face_frame(const MeshView& mesh, std::span<const MongeForm> monge, index_t 
 Cubic mean_cubic(const MeshView& mesh, std::span<const MongeForm> monge, index_t f, const double e1[3],
                  const double e2[3]) {
   Cubic sum{0, 0, 0, 0};
+  const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
   const index_t* v = &mesh.triangles[3 * static_cast<std::size_t>(f)];
   for (int j = 0; j < 3; ++j) {
     const MongeForm& m = monge[v[j]];
-    // Coordinates in the vertex's Monge frame of the tangent vector X e1 + Y e2.
+    // Coordinates in the vertex's Monge frame of the tangent vector X e1 + Y e2;
+    // heights along a normal opposite to the face's count negatively.
     const Cubic c = substitute({m.b[0], m.b[1], m.b[2], m.b[3]}, dot3(e1, m.d1), dot3(e2, m.d1), dot3(e1, m.d2),
                                dot3(e2, m.d2));
-    for (int i = 0; i < 4; ++i) sum[i] += c[i] / 3;
+    const double sign = dot3(m.n, n) < 0 ? -1.0 : 1.0;
+    for (int i = 0; i < 4; ++i) sum[i] += sign * c[i] / 3;
   }
   return sum;
 }

@@ -63,7 +63,9 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
 // sized once, so growing a patch allocates nothing once warm.
 class PatchGrower {
  public:
+  // `centroid` (3 per face, e.g. UmbilicFaceData::centroid) must outlive the grower.
   PatchGrower(const MeshView& mesh, const EdgeTopology& topo, std::span<const double> centroid);
+  PatchGrower(const MeshView&, const EdgeTopology&, std::vector<double>&&) = delete;  // would dangle
 
   // The patch of t: triangles incident to the patch by one or two manifold
   // edges are queued by the distance of their centroid to t's; the nearest is

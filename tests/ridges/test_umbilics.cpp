@@ -428,7 +428,8 @@ TEST(FindUmbilics, PatchesAreDisksAndUnusableVerticesDisqualify) {
   Detection r = detect(ellipsoid_mesh(e, 12));
   ASSERT_EQ(r.umbilics.size(), 4u);
   // Every triangle's patch is a disk, whatever the size.
-  detail::PatchGrower grower(view(r.mesh), r.topo, detail::umbilic_face_data(view(r.mesh), r.monge, 1).centroid);
+  const detail::UmbilicFaceData data = detail::umbilic_face_data(view(r.mesh), r.monge, 1);
+  detail::PatchGrower grower(view(r.mesh), r.topo, data.centroid);
   std::vector<index_t> cycle;
   for (const double size : {1.0, 3.0, 6.0})
     for (std::size_t t = 0; t < r.mesh.num_faces(); t += 7) {
@@ -447,4 +448,69 @@ TEST(FindUmbilics, PatchesAreDisksAndUnusableVerticesDisqualify) {
       for (int k = 0; k < 3; ++k) EXPECT_NE(r.mesh.triangles[3 * f + k], v);
   EXPECT_THROW(find_umbilics(view(r.mesh), r.topo, std::span<const MongeForm>(r.monge).first(3), RidgeOptions{}, pof),
                std::invalid_argument);
+}
+
+TEST(FindUmbilics, NonManifoldEdgesActAsBoundary) {
+  // Fins (a third triangle on an edge) on every 40th face away from the
+  // umbilics; the Monge forms are those of the clean mesh, the apex copying
+  // one of its base vertices. A fin's base edge is non-manifold: the two
+  // surface triangles on it are no longer glued. The patches stay disks, never
+  // glue across such an edge, and the umbilics are still found.
+  const Ellipsoid e(1, 0.8, 0.6);
+  Detection r;
+  r.mesh = ellipsoid_mesh(e, ellipsoid_frequency(10000));
+  r.monge = estimate_mesh(r.mesh, EstimateOptions{});
+  const auto exact = e.umbilics();
+  r.size = bounding_box_diagonal(r.mesh.positions);
+  const std::size_t nf = r.mesh.num_faces();
+  for (std::size_t f = 0; f < nf; f += 40) {
+    const index_t a = r.mesh.triangles[3 * f], b = r.mesh.triangles[3 * f + 1];
+    double c[3];
+    for (int k = 0; k < 3; ++k) c[k] = (r.mesh.positions[3 * a + k] + r.mesh.positions[3 * b + k]) / 2;
+    bool near = false;
+    for (const auto& p : exact) near |= distance(c, p.data()) < 0.05 * r.size;
+    if (near) continue;
+    for (int k = 0; k < 3; ++k) r.mesh.positions.push_back(1.05 * c[k]);
+    r.monge.push_back(r.monge[a]);
+    r.mesh.triangles.insert(r.mesh.triangles.end(), {b, a, static_cast<index_t>(r.mesh.num_vertices() - 1)});
+  }
+  r.topo = edge_topology(view(r.mesh));
+  r.umbilics = find_umbilics(view(r.mesh), r.topo, r.monge, RidgeOptions{}, r.patch_of_face);
+  std::size_t fins = 0;
+  for (const unsigned char x : r.topo.non_manifold) fins += x;
+  EXPECT_GT(fins, 100u);
+  expect_disjoint_disks(r);
+  for (const Umbilic& u : r.umbilics) {
+    std::map<index_t, int> on;  // patch faces per non-manifold edge
+    for (const index_t f : u.patch)
+      for (int k = 0; k < 3; ++k)
+        if (const index_t x = r.topo.face_edges[3 * f + k]; r.topo.non_manifold[x]) ++on[x];
+    for (const auto& [x, count] : on) EXPECT_EQ(count, 1) << "a patch glued across a non-manifold edge";
+  }
+  ASSERT_EQ(r.umbilics.size(), 4u);
+  const auto mt = match(r.umbilics, exact);
+  for (const auto& [d, i] : mt) {
+    ASSERT_GE(i, 0);
+    EXPECT_LT(d, 0.01 * r.size);
+    EXPECT_EQ(r.umbilics[i].index, 0.5);
+  }
+  // The patch of every triangle (fins included), of several sizes.
+  const detail::UmbilicFaceData data = detail::umbilic_face_data(view(r.mesh), r.monge, 1);
+  detail::PatchGrower grower(view(r.mesh), r.topo, data.centroid);
+  std::vector<index_t> cycle;
+  std::size_t crossing = 0;
+  for (const double size : {3.0, 6.0})
+    for (std::size_t t = 0; t < r.mesh.num_faces(); t += 5) {
+      ASSERT_TRUE(grower.grow(static_cast<index_t>(t), size));
+      const auto& pf = grower.faces();
+      ASSERT_EQ(detail::euler_characteristic(view(r.mesh), pf), 1);
+      ASSERT_TRUE(grower.contour(cycle));
+      std::map<index_t, int> on;
+      for (const index_t f : pf)
+        for (int k = 0; k < 3; ++k)
+          if (const index_t x = r.topo.face_edges[3 * f + k]; r.topo.non_manifold[x]) ++on[x];
+      for (const auto& [x, count] : on) ASSERT_EQ(count, 1);
+      crossing += !on.empty();
+    }
+  EXPECT_GT(crossing, 1000u);  // many patches reach a fin's edge
 }

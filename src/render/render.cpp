@@ -9,7 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdlib>
 #include <memory>
+#include <new>
+
+#include <sys/mman.h>
 #include <stdexcept>
 #include <string>
 
@@ -88,12 +92,38 @@ inline Rgbf unpack(Packed p) {
   return {(p & 255) / 255.0f, ((p >> 8) & 255) / 255.0f, ((p >> 16) & 255) / 255.0f};
 }
 
+// A large uninitialized array on 2 MB boundaries, in huge pages where the kernel grants
+// them: a frame is tens of MB, and faulting it in 4 kB pages costs as much as drawing it.
+template <class T>
+class FrameBuffer {
+ public:
+  explicit FrameBuffer(std::size_t n) {
+    constexpr std::size_t huge = std::size_t{1} << 21;
+    const std::size_t bytes = (n * sizeof(T) + huge - 1) / huge * huge;
+    data_ = static_cast<T*>(std::aligned_alloc(huge, bytes));
+    if (!data_) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    ::madvise(data_, bytes, MADV_HUGEPAGE);
+#endif
+  }
+  ~FrameBuffer() { std::free(data_); }
+  FrameBuffer(const FrameBuffer&) = delete;
+  FrameBuffer& operator=(const FrameBuffer&) = delete;
+  T& operator[](std::size_t i) { return data_[i]; }
+  const T& operator[](std::size_t i) const { return data_[i]; }
+  T* get() { return data_; }
+
+ private:
+  T* data_ = nullptr;
+};
+
 // The frame being drawn, at the supersampled size: a colour and a depth per sample.
 // Left uninitialized by the allocation, filled in parallel (pages are touched by the threads).
 struct Canvas {
-  int width = 0, height = 0;
-  std::unique_ptr<float[]> depth;  // +inf where no triangle
-  std::unique_ptr<Packed[]> color;
+  Canvas(int w, int h) : width(w), height(h), depth(std::size_t(w) * h), color(std::size_t(w) * h) {}
+  int width, height;
+  FrameBuffer<float> depth;  // +inf where no triangle
+  FrameBuffer<Packed> color;
   std::size_t at(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
@@ -322,12 +352,8 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
   const ViewAngles view = o.automatic_view ? default_view(mesh) : o.view;
   const Camera cam = make_camera(mesh, view, o.width * ss, o.height * ss, threads);
 
-  Canvas cv;
-  cv.width = o.width * ss;
-  cv.height = o.height * ss;
+  Canvas cv(o.width * ss, o.height * ss);
   const std::size_t samples = static_cast<std::size_t>(cv.width) * cv.height;
-  cv.depth.reset(new float[samples]);
-  cv.color.reset(new Packed[samples]);
   {
     float* depth = cv.depth.get();
 #pragma omp parallel for num_threads(threads) schedule(static)

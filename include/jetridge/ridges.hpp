@@ -86,7 +86,13 @@ inline double acute_rule(const double* d1p, const double* d1q) {
 }
 
 // Umbilics (§5.4.2). `patch_of_face` gets, per face, the umbilic whose patch
-// holds it or -1. Patches are disjoint (D1).
+// holds it or -1. Patches are disjoint (D1): of overlapping selected patches,
+// the one whose centre has the smaller k1 - k2 is kept (ties: the smaller
+// triangle index) and the others dropped; umbilics come in that order.
+// Triangles whose vertices have an unusable Monge form (failed or NaN) never
+// belong to a patch. kind: index -1/2 is a star; +1/2 a monstar when the
+// Jacobian cubic has three real factor lines (U > 0), else a lemon. Results do
+// not depend on the number of threads.
 std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                                    const RidgeOptions& options, std::vector<index_t>& patch_of_face);
 

@@ -360,19 +360,22 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
     for (std::size_t i = 0; i < samples; ++i) depth[i] = std::numeric_limits<float>::infinity();
   }
 
-  // Vertices: position on screen and Lambert shading of the vertex normal, two-sided
-  // (open surfaces show both sides); the key light comes from the upper left of the viewer.
+  // Vertices: position on screen and Lambert shading of the vertex normal turned toward the
+  // viewer (open surfaces show both sides): ambient 0.25, a key light from the upper left of
+  // the viewer (0.6) and a fill light from the right (0.3).
   const std::vector<double> normals = vertex_normals(mesh);
   const Vec3 key = normalized(0.8 * cam.eye + 0.5 * cam.up + -0.35 * cam.right);
+  const Vec3 fill = normalized(0.5 * cam.eye + -0.2 * cam.up + 0.8 * cam.right);
   const std::size_t nv = mesh.num_vertices();
   std::vector<Projected> pv(nv);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t v = 0; v < nv; ++v) {
     Projected& p = pv[v];
     cam.project(&mesh.positions[3 * v], p.x, p.y, p.depth);
-    const Vec3 n = normalized(load(&normals[3 * v]));
-    const double diffuse = std::abs(dot(n, key)), facing = std::abs(dot(n, cam.eye));
-    p.shade = static_cast<float>(0.22 + 0.62 * diffuse + 0.16 * facing);
+    Vec3 n = normalized(load(&normals[3 * v]));
+    if (dot(n, cam.eye) < 0) n = -1 * n;
+    const double s = 0.25 + 0.6 * std::max(0.0, dot(n, key)) + 0.3 * std::max(0.0, dot(n, fill));
+    p.shade = static_cast<float>(std::min(1.0, s));
   }
   const Rgbf surface = {0.80f, 0.80f, 0.78f};
   rasterize_mesh(mesh, pv, cv, surface, threads);

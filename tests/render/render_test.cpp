@@ -29,6 +29,8 @@ RenderOptions top_view() {
   return o;
 }
 
+double facing_shade() { return 0.25 + 0.6 * 0.8 / std::sqrt(0.64 + 0.25 + 0.1225) + 0.3 * 0.5 / std::sqrt(0.25 + 0.04 + 0.64); }
+
 int px(double x) { return static_cast<int>(std::floor(100 + 180 * (x - 0.5))); }
 int py(double y) { return static_cast<int>(std::floor(100 - 180 * (y - 0.5))); }
 
@@ -53,8 +55,9 @@ TEST(Render, TriangleIsLitInsideAndBackgroundOutside) {
   ASSERT_EQ(img.height, 200);
   ASSERT_EQ(img.pixels.size(), 3u * 200 * 200);
   // Inside: light grey, every channel alike. Facing the viewer, the shading is
-  // 0.22 + 0.62 (n . key) + 0.16 with n . key = 0.8 / |(0.8, 0.5, -0.35)|.
-  const double shade = 0.22 + 0.62 * 0.8 / std::sqrt(0.64 + 0.25 + 0.1225) + 0.16;
+  // 0.25 + 0.6 (n . key) + 0.3 (n . fill), key (0.8, 0.5, -0.35) and fill (0.5, -0.2, 0.8)
+  // in the frame (eye, up, right), normalized.
+  const double shade = facing_shade();
   const std::uint8_t* in = img.at(px(0.25), py(0.25));
   EXPECT_NEAR(in[0], 255 * 0.80 * shade, 2);
   EXPECT_NEAR(in[1], 255 * 0.80 * shade, 2);
@@ -132,7 +135,7 @@ TEST(Render, UmbilicMarkersByKindOnTheVisibleSide) {
   expect_rgb(img, px(0.2), 111, {{255, 255, 255}}, 2, "white ring");
   // Beyond the ring and its dark outline, the surface again.
   const std::uint8_t* beyond = img.at(px(0.2), 107);
-  EXPECT_NEAR(beyond[0], 255 * 0.8 * (0.22 + 0.62 * 0.8 / std::sqrt(1.0125) + 0.16), 2);
+  EXPECT_NEAR(beyond[0], 255 * 0.8 * facing_shade(), 2);
 }
 
 TEST(Render, TurningAndPurplePointsUnlessTooMany) {

@@ -2,7 +2,10 @@
 // recursive-descent parser of polynomial expressions with exact rational coefficients.
 #include <jetridge/polysurf_parse.hpp>
 
+#include <flint/fmpz_vec.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -24,6 +27,16 @@ long Surface::total_degree() const { return std::max({x.total_degree(), y.total_
 namespace {
 
 constexpr std::size_t max_number_length = 1000;  // characters of one numeric literal
+constexpr int max_nesting = 200;                 // parentheses and unary signs, against stack exhaustion
+constexpr long max_coefficient_bits = 10000;     // about 3000 digits, numerator and denominator
+
+// Bits of the largest numerator or denominator among the coefficients of p.
+long coefficient_bits(const QPoly& p) {
+  if (p.is_zero()) return 0;
+  const fmpq_mpoly_struct* q = p.get();
+  const long z = std::labs(_fmpz_vec_max_bits(q->zpoly->coeffs, q->zpoly->length));
+  return z + static_cast<long>(std::max(fmpz_bits(fmpq_numref(q->content)), fmpz_bits(fmpq_denref(q->content))));
+}
 
 enum class Tok { number, ident, op, end };
 
@@ -79,6 +92,11 @@ class Lexer {
         t.text = std::string(s_.substr(i, j - i));
         if (t.text.size() > max_number_length)
           fail(t.column, "number with more than " + std::to_string(max_number_length) + " characters");
+        const std::size_t e = t.text.find_first_of("eE");
+        if (e != std::string::npos && t.text.find_first_not_of("+-0", e + 1) != std::string::npos &&
+            t.text.size() - t.text.find_first_not_of("+-0", e + 1) > 3 &&
+            std::atol(t.text.c_str() + t.text.find_first_not_of("+-0", e + 1)) > 1000)
+          fail(t.column, "exponent of '" + t.text + "' out of range (at most 1000)");
         std::optional<Rational> r = Rational::parse(t.text);
         if (!r) fail(t.column, "malformed number '" + t.text + "'");
         t.value = std::move(*r);
@@ -142,7 +160,17 @@ class ExprParser {
     if (p.total_degree() > max_degree_)
       fail(column, "degree " + std::to_string(p.total_degree()) + " exceeds the maximum total degree " +
                        std::to_string(max_degree_) + " of a surface component");
+    if (coefficient_bits(p) > max_coefficient_bits)
+      fail(column, "coefficients too large (more than " + std::to_string(max_coefficient_bits) + " bits)");
   }
+  struct Nest {
+    ExprParser& p;
+    Nest(ExprParser& parser, int column) : p(parser) {
+      if (++p.depth_ > max_nesting)
+        p.fail(column, "nested too deeply (more than " + std::to_string(max_nesting) + " parentheses or signs)");
+    }
+    ~Nest() { --p.depth_; }
+  };
 
   QPoly expr() {
     QPoly p = term();
@@ -170,6 +198,7 @@ class ExprParser {
                            " exceeds the maximum total degree " + std::to_string(max_degree_) +
                            " of a surface component");
         p = p * q;
+        check_degree(p, column);
       } else {
         if (!q.is_constant()) fail(operand_column, "division by a polynomial in u, v (only constant divisors are allowed)");
         const Rational c = q.constant();
@@ -181,6 +210,7 @@ class ExprParser {
   }
 
   QPoly unary() {
+    const Nest nest(*this, peek().column);
     if (is_op("-")) {
       ++i_;
       return -unary();
@@ -205,6 +235,8 @@ class ExprParser {
     const long n = fmpz_get_si(e.value.num());
     ++i_;
     if (is_op("^")) fail(peek().column, "ambiguous power a^b^c: use parentheses");
+    if (base.is_constant() && n > 1 && coefficient_bits(base) * n > max_coefficient_bits)
+      fail(column, "coefficients too large (more than " + std::to_string(max_coefficient_bits) + " bits)");
     if (base.total_degree() * n > max_degree_)
       fail(column, "degree " + std::to_string(base.total_degree() * n) + " exceeds the maximum total degree " +
                        std::to_string(max_degree_) + " of a surface component");
@@ -265,6 +297,7 @@ class ExprParser {
   int line_;
   const std::string& source_;
   int max_degree_;
+  int depth_ = 0;
 };
 
 struct Statement {

@@ -81,7 +81,7 @@ std::optional<Rational> Rational::parse(std::string_view text) {
       if (i < s.size() && (s[i] == '+' || s[i] == '-')) eneg = s[i++] == '-';
       if (i == s.size()) return false;
       for (; i < s.size(); ++i) {
-        if (!std::isdigit(static_cast<unsigned char>(s[i])) || exponent > 100000) return false;
+        if (!std::isdigit(static_cast<unsigned char>(s[i])) || exponent > 1000) return false;
         exponent = exponent * 10 + (s[i] - '0');
       }
       if (eneg) exponent = -exponent;

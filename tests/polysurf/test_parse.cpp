@@ -129,6 +129,9 @@ const BadCase bad_cases[] = {
     {"HugeDegree", "domain 0 1 0 1\nheight u^40\n", 2, 9, "maximum total degree 30"},
     {"HugeProduct", "domain 0 1 0 1\nheight (u+v)^20 * (u-v)^20\n", 2, 17, "maximum total degree 30"},
     {"HugeExponent", "domain 0 1 0 1\nheight 2^100000\n", 2, 10, "too large"},
+    {"HugeCoefficient", "domain 0 1 0 1\nheight (10^999)^20*u\n", 2, 16, "coefficients too large"},
+    {"HugeCoefficientProduct", "domain 0 1 0 1\nheight 1e999*1e999*1e999*1e999*u\n", 2, 25, "coefficients too large"},
+    {"ExponentRange", "domain 0 1 0 1\nheight 1e5000*u\n", 2, 8, "out of range"},
     {"UnknownStatement", "domain 0 1 0 1\nheigth u\n", 2, 1, "unknown statement 'heigth'"},
     {"NotAStatement", "domain 0 1 0 1\n3*u\n", 2, 1, "expected a statement"},
     {"EmptyDomainU", "domain 1 0 0 1\nheight u\n", 1, 10, "empty domain"},
@@ -155,6 +158,20 @@ const BadCase bad_cases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, polysurf_parse_error, ::testing::ValuesIn(bad_cases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(polysurf_parse, DeepNestingIsRefusedNotACrash) {
+  const std::string deep = "domain 0 1 0 1\nheight " + std::string(100000, '(') + "u" + std::string(100000, ')') + "\n";
+  try {
+    parse_surface(deep);
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_NE(e.message.find("nested too deeply"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_surface("domain 0 1 0 1\nheight " + std::string(50000, '-') + "u\n"), ParseError);
+  // Moderate nesting is fine.
+  EXPECT_EQ(parse_surface("domain 0 1 0 1\nheight " + std::string(50, '(') + "u" + std::string(50, ')') + "\n").z,
+            QPoly::u());
+}
 
 TEST(polysurf_parse, UnreadableFile) {
   EXPECT_THROW(read_surface_file("/nonexistent/surface.surf"), std::runtime_error);

@@ -20,6 +20,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <unistd.h>
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -228,7 +230,8 @@ void run_ridges(const RidgesArgs& a) {
   t = Clock::now();
   std::vector<MongeForm> monge;
   {
-    ProgressBar bar("jets", !a.quiet);
+    ProgressBar bar("jets", !a.quiet);  // on a terminal; elsewhere a line now and then
+    StageTicker ticker("jets", !a.quiet && !isatty(STDERR_FILENO));
     fit.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
     monge = estimate_mesh(mesh, fit);
   }

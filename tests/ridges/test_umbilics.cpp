@@ -340,6 +340,24 @@ TEST(FindUmbilics, BezierEightUmbilicsThreeOfThemThreeRidge) {
     EXPECT_EQ(pof, r.patch_of_face);
   }
   std::printf("[ bezier ] worst position error %.3g %% of the size\n", 100 * worst);
+
+  // A coarser grid, its points moved at random by up to 0.9 of a step (§4.7.1).
+  const Detection p = detect(height_field_grid(f, 0, 1, 0, 1, 120, 120, 0.9, 7));
+  ASSERT_EQ(p.umbilics.size(), 8u);
+  const auto mp = match(p.umbilics, exact);
+  double worst_p = 0;
+  int three_p = 0;
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    ASSERT_GE(mp[k].second, 0);
+    EXPECT_LT(mp[k].first, 0.01 * p.size);
+    EXPECT_EQ(p.umbilics[mp[k].second].index, reference[k].index);
+    worst_p = std::max(worst_p, mp[k].first / p.size);
+    three_p += p.umbilics[mp[k].second].ridges == 3;
+  }
+  EXPECT_EQ(three_p, 3);
+  expect_disjoint_disks(p);
+  std::printf("[ bezier perturbed %zu vertices ] 8 umbilics, worst position error %.3g %% of the size\n",
+              p.mesh.num_vertices(), 100 * worst_p);
 }
 
 // ------------------------------------------------------------------ blend

@@ -12,6 +12,9 @@
 // Polynomials: + - * / ^ (also **) and parentheses, integers, decimals, fractions a/b, 1.5e-3,
 // variables u and v, unary minus. '/' divides by a nonzero constant only; exponents are
 // non-negative integers. Every error names the line and column (ParseError).
+// Limits (ParseError beyond them): total degree ParseOptions::max_degree (30) for every component and
+// intermediate result, coefficients of 10^4 bits, 200 nested parentheses or signs, number literals of
+// 1000 characters with decimal exponents up to 1000.
 #pragma once
 
 #include <jetridge/polysurf_poly.hpp>

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 namespace jetridge::polysurf {
@@ -171,6 +172,32 @@ TEST(polysurf_parse, DeepNestingIsRefusedNotACrash) {
   // Moderate nesting is fine.
   EXPECT_EQ(parse_surface("domain 0 1 0 1\nheight " + std::string(50, '(') + "u" + std::string(50, ')') + "\n").z,
             QPoly::u());
+}
+
+// Random token soup: every input is either a surface or a ParseError, never a crash.
+TEST(polysurf_parse, RandomInputIsParsedOrRefused) {
+  const char* pieces[] = {"u", "v", "+", "-", "*", "/", "^", "(", ")", "2", "0.5", "1/3", " ", "domain", "height",
+                          "x", "y", "z", "bezier", "\n", "#", "[", ",", "]", "1e3", "**", "0", "7", "w", "\t"};
+  std::uint64_t state = 12345;
+  int parsed = 0, refused = 0;
+  for (int k = 0; k < 2000; ++k) {
+    std::string text = k % 2 ? "domain 0 1 0 1\nheight " : "";
+    const int n = 1 + static_cast<int>(state % 40);
+    for (int i = 0; i < n; ++i) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      text += pieces[(state >> 33) % (sizeof pieces / sizeof *pieces)];
+    }
+    try {
+      parse_surface(text);
+      ++parsed;
+    } catch (const ParseError& e) {
+      ++refused;
+      EXPECT_GE(e.line, 1);
+      EXPECT_GE(e.column, 1);
+    }
+  }
+  EXPECT_GT(parsed, 0);
+  EXPECT_GT(refused, 0);
 }
 
 TEST(polysurf_parse, UnreadableFile) {

@@ -33,8 +33,9 @@ void add_common_options(CLI::App* cmd, CurveArgs& a, const char* what) {
                   "Surface file: 'domain u0 u1 v0 v1' and 'height <poly>', or 'x/y/z <poly>', or 'bezier M N' "
                   "and its control points (examples/*.surf)")
       ->required();
-  cmd->add_option("-o,--output", a.output,
-                  std::string(what) + " as one line 'c*u^i*v^j + ...' (readable by Singular, Maple, PARI/GP); - for stdout")
+  cmd->add_option(
+         "-o,--output", a.output,
+         std::string(what) + " as one line 'c*u^i*v^j + ...' (readable by Singular, Maple, PARI/GP); - for stdout")
       ->required();
   cmd->add_option("--stats", a.stats, "JSON: terms, total_degree, degree_u, degree_v, max_coeff_digits, seconds");
   cmd->add_option("--check", a.check,
@@ -110,7 +111,8 @@ void run_turning(const CurveArgs& a) {
 
 CLI::App* register_polysurf_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "polysurf", "Exact ridges of polynomial parametric surfaces (thesis ch. 6-7): the ridge polynomial P, turning points");
+      "polysurf",
+      "Exact ridges of polynomial parametric surfaces (thesis ch. 6-7): the ridge polynomial P, turning points");
   cmd->require_subcommand(1);
 
   auto curve = std::make_shared<CurveArgs>();

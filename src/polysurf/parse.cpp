@@ -65,7 +65,8 @@ class Lexer {
         return out;
       }
       const char c = s_[i];
-      if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && i + 1 < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i + 1])))) {
+      if (std::isdigit(static_cast<unsigned char>(c)) ||
+          (c == '.' && i + 1 < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i + 1])))) {
         std::size_t j = i;
         while (j < s_.size() && std::isdigit(static_cast<unsigned char>(s_[j]))) ++j;
         if (j < s_.size() && s_[j] == '.') {
@@ -200,7 +201,8 @@ class ExprParser {
         p = p * q;
         check_degree(p, column);
       } else {
-        if (!q.is_constant()) fail(operand_column, "division by a polynomial in u, v (only constant divisors are allowed)");
+        if (!q.is_constant())
+          fail(operand_column, "division by a polynomial in u, v (only constant divisors are allowed)");
         const Rational c = q.constant();
         if (c.is_zero()) fail(operand_column, "division by zero");
         p = (Rational(1) / c) * p;
@@ -425,7 +427,8 @@ class SurfaceParser {
         fail(n, toks[i].column, std::string("expected ") + names[k] + ": 'domain u0 u1 v0 v1' takes four numbers");
       *out[k] = constant(toks, i, n, std::string("a number for ") + names[k]);
     }
-    if (toks[i].kind != Tok::end) fail(n, toks[i].column, "'domain u0 u1 v0 v1' takes four numbers; unexpected '" + toks[i].text + "'");
+    if (toks[i].kind != Tok::end)
+      fail(n, toks[i].column, "'domain u0 u1 v0 v1' takes four numbers; unexpected '" + toks[i].text + "'");
     const Domain& d = surface_.domain;
     if (!(d.u0 < d.u1))
       fail(n, columns[1], "empty domain: u1 = " + d.u1.str() + " must be greater than u0 = " + d.u0.str());
@@ -439,7 +442,8 @@ class SurfaceParser {
     int degrees[2];
     for (int k = 0; k < 2; ++k) {
       const Token& t = toks[i];
-      if (t.kind != Tok::number || !fmpz_is_one(t.value.den()) || t.text.find_first_not_of("0123456789") != std::string::npos)
+      if (t.kind != Tok::number || !fmpz_is_one(t.value.den()) ||
+          t.text.find_first_not_of("0123456789") != std::string::npos)
         fail(n, t.column, std::string("'bezier M N' takes two positive integer degrees; expected ") +
                               (k == 0 ? "M" : "N") + (t.kind == Tok::end ? "" : ", found '" + t.text + "'"));
       if (fmpz_sgn(t.value.num()) <= 0 || fmpz_cmp_si(t.value.num(), limit) > 0)
@@ -480,8 +484,9 @@ class SurfaceParser {
       values.push_back(constant(toks, i, n, "a coordinate"));
     }
     if (values.size() % 3 != 0)
-      fail(n, columns[values.size() / 3 * 3],
-           "a control point needs three coordinates X Y Z; this line has " + std::to_string(values.size()) + " numbers");
+      fail(
+          n, columns[values.size() / 3 * 3],
+          "a control point needs three coordinates X Y Z; this line has " + std::to_string(values.size()) + " numbers");
     const std::size_t points = values.size() / 3;
     if (points > points_missing())
       fail(n, columns[3 * points_missing()],

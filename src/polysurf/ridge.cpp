@@ -290,7 +290,9 @@ TurningCurve turning_curve(const RidgeCurve& r, const ComputeOptions& options) {
   t.Q.make_primitive(t.factor.get());
 
   if (options.check != SelfCheck::none) {
-    step(options, "checking Q B^2 = alpha^2 p2 - beta^2, Q C^2 = alpha'^2 p2 - beta'^2, Q (D - A) = 2(alpha' beta - alpha beta')");
+    step(options,
+         "checking Q B^2 = alpha^2 p2 - beta^2, Q C^2 = alpha'^2 p2 - beta'^2, Q (D - A) = 2(alpha' beta - alpha "
+         "beta')");
     std::string failure;
     if (options.check == SelfCheck::exact) {
       // scaled B^2 = alpha^2 p2 - beta^2 holds by construction (exact division).
@@ -311,7 +313,8 @@ std::string check_turning_identities(const RidgeCurve& r, const TurningCurve& t,
   if (mode == SelfCheck::none) return "";
   if (mode == SelfCheck::exact) {
     const ZPoly scaled = t.factor.get() * (power(r.w.detI, t.detI_power) * t.Q);
-    if (!(scaled * (r.w.B * r.w.B) == t.alpha * t.alpha * r.p2 - t.beta * t.beta)) return "Q B^2 != alpha^2 p2 - beta^2";
+    if (!(scaled * (r.w.B * r.w.B) == t.alpha * t.alpha * r.p2 - t.beta * t.beta))
+      return "Q B^2 != alpha^2 p2 - beta^2";
     if (!(scaled * (r.w.C * r.w.C) == t.alphap * t.alphap * r.p2 - t.betap * t.betap))
       return "Q C^2 != alpha'^2 p2 - beta'^2";
     if (!(scaled * (r.w.D - r.w.A) == 2 * (t.alphap * t.beta - t.alpha * t.betap)))

@@ -44,7 +44,8 @@ TEST(polysurf_turning, IdentitiesOfEq67) {
   ASSERT_FALSE(t.Q.is_zero());
   expect_eq67(r, t);
   EXPECT_GE(t.detI_power, 1);  // the thesis divides Q by det I for height functions
-  const RidgeCurve g = ridge_curve(parse_surface("domain -1 1 -1 1\nx u + v^2/3\ny v - u*v/4\nz u^2 - v^2/2 + u^3/5\n"));
+  const RidgeCurve g =
+      ridge_curve(parse_surface("domain -1 1 -1 1\nx u + v^2/3\ny v - u*v/4\nz u^2 - v^2/2 + u^3/5\n"));
   const TurningCurve tg = turning_curve(g);
   expect_eq67(g, tg);
   EXPECT_EQ(check_turning_identities(g, tg, SelfCheck::modular), "");
@@ -54,7 +55,8 @@ TEST(polysurf_turning, IdentitiesOfEq67) {
 TEST(polysurf_turning, Bezier44) {
   ComputeOptions o;
   o.check = SelfCheck::modular;
-  const RidgeCurve r = ridge_curve(read_surface_file(std::string(JETRIDGE_SOURCE_DIR) + "/examples/bezier44_height.surf"), o);
+  const RidgeCurve r =
+      ridge_curve(read_surface_file(std::string(JETRIDGE_SOURCE_DIR) + "/examples/bezier44_height.surf"), o);
   const TurningCurve t = turning_curve(r, o);
   EXPECT_LE(t.Q.total_degree(), 42 * 8 - 56);
   EXPECT_GE(t.detI_power, 1);

@@ -397,7 +397,6 @@ class SurfaceParser {
   // A constant: [sign] number [/ number], from toks[i]; advances i.
   Rational constant(const std::vector<Token>& toks, std::size_t& i, int n, const std::string& what) {
     bool negative = false;
-    const int column = toks[i].column;
     while (toks[i].kind == Tok::op && (toks[i].text == "-" || toks[i].text == "+")) {
       if (toks[i].text == "-") negative = !negative;
       ++i;
@@ -412,7 +411,6 @@ class SurfaceParser {
       if (toks[i].value.is_zero()) fail(n, toks[i].column, "division by zero");
       r = r / toks[i++].value;
     }
-    (void)column;
     return negative ? -r : r;
   }
 

@@ -24,7 +24,11 @@ struct CliRun {
 
 CliRun run(const TempDir& dir, const std::string& args) {
   const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  const std::string command = "'" + std::string(JETRIDGE_CLI) + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  std::string command = "'";
+  command += JETRIDGE_CLI;
+  command += "' ";
+  command += args;
+  command += " >'" + out + "' 2>'" + err + "'";
   const int status = std::system(command.c_str());
   CliRun r;
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -117,15 +117,21 @@ constexpr int kMorePoints = 15;
 constexpr double kUmbilicPatch = 3;
 
 // Stage timer: wall seconds per named stage, in order.
+// Also the process's peak resident memory (VmHWM, kB) at the end of each stage.
 struct Stages {
   std::vector<std::pair<std::string, double>> s;
+  json hwm = json::object();
   double t0 = now();
   void lap(const char* name) {
     const double t1 = now();
     s.emplace_back(name, t1 - t0);
+    hwm[name] = status_kb("VmHWM:");
     t0 = t1;
   }
-  void add(const std::string& name, double seconds) { s.emplace_back(name, seconds); }
+  void add(const std::string& name, double seconds) {
+    s.emplace_back(name, seconds);
+    hwm[name] = status_kb("VmHWM:");
+  }
   json to_json() const {
     json j = json::object();
     for (const auto& [k, v] : s) j[k] = v;
@@ -335,6 +341,7 @@ json run_cgal(const std::string& input, const std::string& output) {
   r["vertices"] = m.number_of_vertices();
   r["faces"] = m.number_of_faces();
   r["stages"] = st.to_json();
+  r["hwm_kb_after"] = st.hwm;
   r["ridge_substages"] = {{"max", t_max}, {"min", t_min}, {"crest", t_crest}};
   r["found"] = found;
   return r;
@@ -428,6 +435,7 @@ json run_jetridge(const std::string& input, const std::string& output, int threa
   r["vertices"] = mesh.num_vertices();
   r["faces"] = mesh.num_faces();
   r["stages"] = st.to_json();
+  r["hwm_kb_after"] = st.hwm;
   r["ridge_substages"] = sub;
   r["found"] = found;
   r["writer"] = writer;
@@ -784,6 +792,8 @@ int main(int argc, char** argv) {
       std::printf("  %-9s", "cpu s");
       for (const std::string& k : keys) std::printf(" %20.3f", med_cpu(r, k));
       for (std::size_t i = 1; i < keys.size(); ++i) std::printf(" %9.1fx", med_cpu(r, "cgal") / med_cpu(r, keys[i]));
+      std::printf("\n  %-9s", "cores");
+      for (const std::string& k : keys) std::printf(" %20.2f", med_cpu(r, k) / med_stage(r, k, "total"));
       std::printf("\n  %-9s", "peak MiB");
       for (const std::string& k : keys) std::printf(" %20s", (fmt("%9.1f", med_peak_mib(r, k)) +
                                                              fmt(" (%5.0f B/v)", med_peak_mib(r, k) * 1048576 / V)).c_str());
@@ -811,15 +821,18 @@ int main(int argc, char** argv) {
         const double t = med_stage(r, k, "total"), m = med_peak_mib(r, k);
         std::printf(" | %-9s %10.1f %8.3f %6.0f", "", 1e3 * t, us * t / V, m * 1048576 / V);
       }
-      std::printf("\n");
+      std::printf(" | cgal/%s %6.1fx\n", j1.c_str(), med_stage(r, "cgal", "total") / med_stage(r, j1, "total"));
     }
-    std::printf("\nScaling per stage, us/vertex (%s):\n%-16s", j1.c_str(), "grid");
-    for (const std::string& s : stage_names) std::printf(" %9s", s.c_str());
-    std::printf("\n");
-    for (const Row& r : srows) {
-      std::printf("%-16s", r.name.c_str());
-      for (const std::string& s : stage_names) std::printf(" %9.3f", us * med_stage(r, j1, s) / static_cast<double>(r.vertices));
+    for (const std::string& k : keys) {
+      std::printf("\nScaling per stage, us/vertex (%s):\n%-16s", k.c_str(), "grid");
+      for (const std::string& s : stage_names) std::printf(" %9s", s.c_str());
       std::printf("\n");
+      for (const Row& r : srows) {
+        if (!r.runs.count(k)) continue;
+        std::printf("%-16s", r.name.c_str());
+        for (const std::string& s : stage_names) std::printf(" %9.3f", us * med_stage(r, k, s) / static_cast<double>(r.vertices));
+        std::printf("\n");
+      }
     }
   }
   for (const Row& r : rows) J["meshes"].push_back(row_json(r));

@@ -8,6 +8,7 @@
 
 #include <jetridge/mesh.hpp>
 
+#include <cstring>
 #include <memory>
 #include <span>
 #include <vector>
@@ -26,6 +27,15 @@ struct NeighborhoodRule {
   int rings = 0;
 };
 
+// The order of the last ring's points under the `exactly` rule: the squared
+// distance to the centre in single precision (non-negative floats order like
+// their bits), then the label.
+inline std::uint64_t ring_key(float squared_distance, index_t label) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &squared_distance, sizeof bits);
+  return (static_cast<std::uint64_t>(bits) << 32) | static_cast<std::uint32_t>(label);
+}
+
 // Per-thread scratch for ring collection: a visit stamp per vertex, so that
 // no array is cleared or allocated per vertex.
 class RingCollector {
@@ -43,13 +53,8 @@ class RingCollector {
   std::uint32_t current_ = 0;
   std::vector<index_t> queue_;  // the rings found so far, one after another
   std::span<const index_t> labels_;
-  struct Candidate {
-    double d;      // squared distance to the centre
-    double label;  // tie-break
-    index_t w;
-  };
-  std::vector<Candidate> by_distance_;  // long rings
-  std::vector<double> cand_;             // short rings: distances, labels
+  std::vector<std::pair<std::uint64_t, index_t>> by_distance_;  // long rings: (key, vertex)
+  std::vector<std::uint64_t> cand_;                             // short rings: keys
 };
 
 // The k nearest neighbours (the point itself first) of every query point of a cloud.

@@ -51,36 +51,38 @@ int RingCollector::collect(const Csr& adjacency, std::span<const double> positio
     ++rings;
     if (rule.kind == NeighborhoodRule::Kind::exactly && next > want) {
       // Complement from the k-th ring: its points nearest to v, so the patch
-      // stays round; ties go to the smaller label.
+      // stays round. One 64-bit key per point: the squared distance rounded to
+      // single precision (the precision meshes are read at) above the label,
+      // so ties, and distances equal to 7 digits, go to the smaller label.
       const double* p = &positions[3 * v];
       const std::size_t n = next - end, take = want - end;
-      cand_.resize(2 * n);
-      double* const d = cand_.data();  // squared distances, then labels (exact as doubles)
+      cand_.resize(n);
+      std::uint64_t* const key = cand_.data();
       for (std::size_t i = 0; i < n; ++i) {
         const index_t w = q[end + i];
         const double* r = &positions[3 * w];
-        d[i] = (r[0] - p[0]) * (r[0] - p[0]) + (r[1] - p[1]) * (r[1] - p[1]) + (r[2] - p[2]) * (r[2] - p[2]);
-        d[n + i] = labels_.empty() ? w : labels_[w];
+        const float d = static_cast<float>((r[0] - p[0]) * (r[0] - p[0]) + (r[1] - p[1]) * (r[1] - p[1]) +
+                                           (r[2] - p[2]) * (r[2] - p[2]));
+        key[i] = ring_key(d, labels_.empty() ? w : labels_[w]);
       }
       if (n <= 64) {
-        // Rank by counting, branch-free (the ring is short): candidate i is
-        // kept when fewer than `take` candidates come before it.
+        // Rank by counting, branch-free and vectorized (the ring is short):
+        // candidate i is kept when fewer than `take` keys are below its own.
         index_t* const keep = q + next;  // scratch past the queue's end
         std::size_t kept = 0;
         for (std::size_t i = 0; i < n; ++i) {
-          const double di = d[i], li = d[n + i];
+          const std::uint64_t ki = key[i];
           std::size_t rank = 0;
-          for (std::size_t j = 0; j < n; ++j) rank += (d[j] < di) | ((d[j] == di) & (d[n + j] < li));
+          for (std::size_t j = 0; j < n; ++j) rank += key[j] < ki;
           keep[kept] = q[end + i];
           kept += rank < take;
         }
         std::copy_n(keep, take, q + end);
       } else {
         by_distance_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) by_distance_[i] = {d[i], d[n + i], q[end + i]};
-        std::nth_element(by_distance_.begin(), by_distance_.begin() + (take - 1), by_distance_.end(),
-                         [](const Candidate& x, const Candidate& y) { return x.d != y.d ? x.d < y.d : x.label < y.label; });
-        for (std::size_t i = 0; i < take; ++i) q[end + i] = by_distance_[i].w;
+        for (std::size_t i = 0; i < n; ++i) by_distance_[i] = {key[i], q[end + i]};
+        std::nth_element(by_distance_.begin(), by_distance_.begin() + (take - 1), by_distance_.end());
+        for (std::size_t i = 0; i < take; ++i) q[end + i] = by_distance_[i].second;
       }
       next = want;
       end = next;

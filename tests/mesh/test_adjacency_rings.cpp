@@ -212,18 +212,18 @@ TEST(Rings, ExactlyRuleTakesTheNearestOfTheLastRingWithTiesToTheSmallerLabel) {
         whole.collect(a, m.positions, v, {NeighborhoodRule::Kind::rings, 0, rings - 1}, two);
         whole.collect(a, m.positions, v, {NeighborhoodRule::Kind::rings, 0, rings}, three);
         const std::set<index_t> inner(two.begin(), two.end());
-        std::vector<std::pair<double, index_t>> last;
+        std::vector<std::pair<std::uint64_t, index_t>> last;  // (key, vertex)
         const double* p = &m.positions[3 * v];
         for (index_t w : three)
           if (!inner.count(w)) {
             const double* q = &m.positions[3 * w];
             const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
-            last.push_back({d, with_labels ? labels[w] : w});
+            last.push_back({ring_key(static_cast<float>(d), with_labels ? labels[w] : w), w});
           }
         std::sort(last.begin(), last.end());
         std::set<index_t> expect = inner;
         for (std::size_t i = 0; expect.size() < static_cast<std::size_t>(count); ++i)
-          expect.insert(with_labels ? labels[last[i].second] : last[i].second);  // labels are an involution here
+          expect.insert(last[i].second);
         ASSERT_EQ(std::set<index_t>(out.begin(), out.end()), expect) << v << " " << count;
       }
     }

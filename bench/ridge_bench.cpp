@@ -568,7 +568,9 @@ double med_stage(const Row& row, const std::string& key, const std::string& stag
 double med_cpu(const Row& row, const std::string& key) {
   auto it = row.runs.find(key);
   if (it == row.runs.end()) return NAN;
-  return median(values(it->second, [](const json& r) { return r["child_user_s"].get<double>() + r["child_sys_s"].get<double>(); }));
+  // The pipeline's own CPU time (all threads), measured inside the child: without the
+  // process's start and exit (about 13 ms here), which rusage would add.
+  return median(values(it->second, [](const json& r) { return r["total_cpu"].get<double>(); }));
 }
 // Peak memory of the pipeline: VmHWM - VmRSS before reading, MiB; median over repetitions.
 double med_peak_mib(const Row& row, const std::string& key) {
@@ -793,7 +795,12 @@ int main(int argc, char** argv) {
       for (const std::string& k : keys) std::printf(" %20.3f", med_cpu(r, k));
       for (std::size_t i = 1; i < keys.size(); ++i) std::printf(" %9.1fx", med_cpu(r, "cgal") / med_cpu(r, keys[i]));
       std::printf("\n  %-9s", "cores");
-      for (const std::string& k : keys) std::printf(" %20.2f", med_cpu(r, k) / med_stage(r, k, "total"));
+      for (const std::string& k : keys) {
+        auto it = r.runs.find(k);
+        std::printf(" %20.2f", it == r.runs.end() ? NAN : median(values(it->second, [](const json& x) {
+          return x["total_cpu"].get<double>() / x["total_wall"].get<double>();
+        })));
+      }
       std::printf("\n  %-9s", "peak MiB");
       for (const std::string& k : keys) std::printf(" %20s", (fmt("%9.1f", med_peak_mib(r, k)) +
                                                              fmt(" (%5.0f B/v)", med_peak_mib(r, k) * 1048576 / V)).c_str());

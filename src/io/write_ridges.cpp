@@ -2,6 +2,8 @@
 #include <jetridge/io.hpp>
 #include <jetridge/ridge_io.hpp>
 
+#include "number_text.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -89,25 +91,13 @@ namespace {
 
 // ---------------------------------------------------------------- formatting
 
-void put_number(std::string& out, double v) {
-  if (std::isnan(v)) {
-    out += "nan";
-    return;
-  }
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  out.append(buf, end);
-}
+using io_detail::append_integer;
+using io_detail::append_number;
+
 
 void put_short(std::string& out, double v) {  // 6 digits: colours and comments
   char buf[32];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  out.append(buf, end);
-}
-
-void put_int(std::string& out, long long v) {
-  char buf[24];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, end);
 }
 
@@ -195,7 +185,7 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
         put_binary(b, p[k], big);
       } else {
         if (k) b += ' ';
-        put_number(b, p[k]);
+        append_number(b, p[k]);
       }
     }
     if (!binary) b += '\n';
@@ -206,7 +196,7 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
     if (binary) {
       put_binary(b, static_cast<std::int32_t>(v), big);
     } else {
-      put_int(b, v);
+      append_integer(b, v);
       b += last ? '\n' : ' ';
     }
   };
@@ -276,7 +266,7 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
         if (binary) {
           put_binary(b, static_cast<double>(get(c[i])), big);
         } else {
-          put_number(b, get(c[i]));
+          append_number(b, get(c[i]));
           b += i + 1 == cells || i % 8 == 7 ? '\n' : ' ';
         }
       }
@@ -308,7 +298,7 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
   auto put_vertex = [&](const std::array<double, 3>& p, const Rgb8& rgb) {
     b += "v ";
     for (int k = 0; k < 3; ++k) {
-      put_number(b, p[k]);
+      append_number(b, p[k]);
       b += ' ';
     }
     for (int k = 0; k < 3; ++k) {
@@ -322,7 +312,7 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
     const RidgeLine& line = r.lines[run.line];
     const int cls = ridge_class(line.color, run.type);
     b += "# line ";
-    put_int(b, static_cast<long long>(run.line));
+    append_integer(b, static_cast<long long>(run.line));
     b += std::string(" ") + ridge_class_name(cls) + " (line " + to_string(line.color) + " " + to_string(line.type) +
          (line.closed ? ", closed" : "") + (line.crest ? ", crest" : "") + "), " + std::to_string(run.count - 1) +
          " segments, length ";
@@ -337,7 +327,7 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
     b += 'l';
     for (index_t id : lay.run_ids[k]) {
       b += ' ';
-      put_int(b, id + 1);
+      append_integer(b, id + 1);
     }
     b += '\n';
   }
@@ -348,7 +338,7 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
          (um.ridges == 3 ? (um.symmetric ? ", symmetric" : ", unsymmetric") : "") + "\n";
     put_vertex(um.position, umbilic_rgb(um.kind));
     b += "p ";
-    put_int(b, static_cast<long long>(lay.ridge_points + u + 1));
+    append_integer(b, static_cast<long long>(lay.ridge_points + u + 1));
     b += '\n';
   }
   write_file_atomic(path, b);
@@ -380,7 +370,7 @@ void write_ridges_ply(const std::string& path, const RidgeReport& r, bool binary
         b += static_cast<char>(rgb[k]);
       } else {
         b += ' ';
-        put_int(b, rgb[k]);
+        append_integer(b, rgb[k]);
       }
     }
   };
@@ -398,11 +388,11 @@ void write_ridges_ply(const std::string& path, const RidgeReport& r, bool binary
     } else {
       for (int k = 0; k < 3; ++k) {
         if (k) b += ' ';
-        put_number(b, lay.points[i][k]);
+        append_number(b, lay.points[i][k]);
       }
       put_rgb(rgb);
       b += ' ';
-      put_int(b, kind);
+      append_integer(b, kind);
       b += ' ';
       put_short(b, index);
       b += '\n';
@@ -426,19 +416,19 @@ void write_ridges_ply(const std::string& path, const RidgeReport& r, bool binary
         put_binary(b, line.strength, little);
         put_binary(b, line.sharpness, little);
       } else {
-        put_int(b, ids[i]);
+        append_integer(b, ids[i]);
         b += ' ';
-        put_int(b, ids[i + 1]);
+        append_integer(b, ids[i + 1]);
         put_rgb(rgb);
         for (long long v : {static_cast<long long>(run.line), static_cast<long long>(cls),
                             static_cast<long long>(line.color), static_cast<long long>(run.type)}) {
           b += ' ';
-          put_int(b, v);
+          append_integer(b, v);
         }
         b += ' ';
-        put_number(b, line.strength);
+        append_number(b, line.strength);
         b += ' ';
-        put_number(b, line.sharpness);
+        append_number(b, line.sharpness);
         b += '\n';
       }
     }

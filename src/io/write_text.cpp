@@ -2,6 +2,7 @@
 #include <jetridge/io.hpp>
 
 #include "atomic_file.hpp"
+#include "number_text.hpp"
 #include "quantity_row.hpp"
 
 #include <charconv>
@@ -12,22 +13,8 @@ namespace jetridge {
 
 namespace {
 
-// Appends a double like printf("%.17g") (round-trips exactly), NaN as "nan".
-void append_number(std::string& out, double v) {
-  if (std::isnan(v)) {
-    out += "nan";
-    return;
-  }
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  out.append(buf, end);
-}
-
-void append_integer(std::string& out, long long v) {
-  char buf[24];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, end);
-}
+using io_detail::append_integer;
+using io_detail::append_number;
 
 // Buffered writes in chunks, so output of any size costs little memory.
 class ChunkedWriter {

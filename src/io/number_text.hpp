@@ -1,0 +1,26 @@
+// Numbers as text for the writers: doubles that round-trip (like "%.17g"), NaN as "nan".
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace jetridge::io_detail {
+
+inline void append_number(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  out.append(buf, end);
+}
+
+inline void append_integer(std::string& out, long long v) {
+  char buf[24];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, end);
+}
+
+}  // namespace jetridge::io_detail

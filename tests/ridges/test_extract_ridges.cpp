@@ -6,12 +6,15 @@
 #include <jetridge/ridges.hpp>
 #include <jetridge/surfaces.hpp>
 
+#include "ridges/on_mesh.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
 using namespace jetridge;
+using jetridge::testing_detail::on_triangle;
 
 namespace {
 
@@ -27,21 +30,6 @@ std::vector<std::array<int, 2>> ends_per_umbilic(const RidgeReport& r) {
     for (index_t u : l.umbilics)
       if (u >= 0) ++ends[u][static_cast<int>(l.color)];
   return ends;
-}
-
-// x lies on triangle f (barycentric coordinates in [0, 1], on its plane).
-bool on_triangle(const TriMesh& m, index_t f, const double* x) {
-  const double* a = &m.positions[3 * m.triangles[3 * f]];
-  const double* b = &m.positions[3 * m.triangles[3 * f + 1]];
-  const double* c = &m.positions[3 * m.triangles[3 * f + 2]];
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], w[k] = x[k] - a[k];
-  auto dot = [](const double* p, const double* q) { return p[0] * q[0] + p[1] * q[1] + p[2] * q[2]; };
-  const double uu = dot(u, u), vv = dot(v, v), uv = dot(u, v), wu = dot(w, u), wv = dot(w, v), det = uu * vv - uv * uv;
-  const double s = (vv * wu - uv * wv) / det, t = (uu * wv - uv * wu) / det, tol = 1e-9;
-  double r = 0;
-  for (int k = 0; k < 3; ++k) r += std::pow(a[k] + s * u[k] + t * v[k] - x[k], 2);
-  return s >= -tol && t >= -tol && s + t <= 1 + tol && std::sqrt(r) < tol;
 }
 
 }  // namespace
@@ -102,8 +90,8 @@ TEST(ExtractRidges, BezierUmbilicsAreReachedByOneOrThreeRidgesOfEachColour) {
     ASSERT_EQ(l.segment_types.size() + 1, l.num_points());
     ASSERT_EQ(l.segment_faces.size() + 1, l.num_points());
     for (std::size_t i = 0; i + 1 < l.num_points(); ++i) {
-      ASSERT_TRUE(on_triangle(m, l.segment_faces[i], &l.points[3 * i]));
-      ASSERT_TRUE(on_triangle(m, l.segment_faces[i], &l.points[3 * i + 3]));
+      ASSERT_TRUE(on_triangle(m, l.segment_faces[i], &l.points[3 * i], 1e-9));
+      ASSERT_TRUE(on_triangle(m, l.segment_faces[i], &l.points[3 * i + 3], 1e-9));
     }
   }
 }

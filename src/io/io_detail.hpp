@@ -46,11 +46,14 @@ struct ExpectedCounts {
 
 // Structure checks run before OpenMesh sees the file, because OpenMesh's
 // readers hang, read uninitialised memory or drop elements on bad input.
-// They look at the layout only (counts, token shapes, sizes); OpenMesh parses.
-ExpectedCounts check_off(std::string_view bytes);
+// They look at the layout only (counts, token shapes, sizes); OpenMesh parses PLY, OBJ, STL.
 ExpectedCounts check_ply(std::string_view bytes);
 ExpectedCounts check_obj(std::string_view bytes);
 ExpectedCounts check_stl(std::string_view bytes);
+
+// jetridge's own OFF reader (double coordinates, every line checked); `expected`
+// receives the header's counts.
+PolygonSoup read_off(std::string_view bytes, ExpectedCounts& expected);
 
 // Runs OpenMesh's reader for the file's extension into a soup, silencing its
 // console output. Throws Problem when OpenMesh refuses the file.

@@ -8,8 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <cstdio>
 
 namespace jetridge {
 
@@ -39,16 +38,26 @@ std::string load_file(const std::string& path) {
   if (!is_mesh_format(ext) && !is_cloud_format(ext))
     throw Problem((ext.empty() ? std::string("no file extension") : "unknown file extension '." + io_detail::excerpt(ext) + "'") +
                   " (expected .off .obj .ply .stl .xyz .pts .txt)");
-  std::ifstream in(path, std::ios::binary);
+  std::FILE* in = std::fopen(path.c_str(), "rb");
   if (!in) throw Problem(std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Problem(std::string("read error: ") + std::strerror(errno));
+  // In blocks: the size in the directory entry may be stale (a file being written).
+  std::string bytes;
+  std::size_t got = 0;
+  bytes.resize(std::max<std::size_t>(fs::file_size(path, ec) + 1, 1 << 16));
+  while (true) {
+    got += std::fread(bytes.data() + got, 1, bytes.size() - got, in);
+    if (got < bytes.size()) break;
+    bytes.resize(2 * bytes.size());
+  }
+  const bool failed = std::ferror(in);
+  std::fclose(in);
+  if (failed) throw Problem(std::string("read error: ") + std::strerror(errno));
+  bytes.resize(got);
   if (bytes.empty()) throw Problem("empty file");
   return bytes;
 }
 
 io_detail::ExpectedCounts check_structure(const std::string& ext, std::string_view bytes) {
-  if (ext == "off") return io_detail::check_off(bytes);
   if (ext == "ply") return io_detail::check_ply(bytes);
   if (ext == "obj") return io_detail::check_obj(bytes);
   return io_detail::check_stl(bytes);
@@ -62,9 +71,15 @@ SurfaceSample read_checked(const std::string& path, const ReadOptions& options) 
     sample.cloud = io_detail::parse_xyz(bytes);
     return sample;
   }
-  io_detail::ExpectedCounts expected = check_structure(ext, bytes);
-  io_detail::PolygonSoup soup = io_detail::read_with_openmesh(path, ext, expected.cleaned_text);
-  expected.cleaned_text.reset();
+  io_detail::ExpectedCounts expected;
+  io_detail::PolygonSoup soup;
+  if (ext == "off") {
+    soup = io_detail::read_off(bytes, expected);
+  } else {
+    expected = check_structure(ext, bytes);
+    soup = io_detail::read_with_openmesh(path, ext, expected.cleaned_text);
+    expected.cleaned_text.reset();
+  }
   return io_detail::build_sample(std::move(soup), expected, options);
 }
 

@@ -36,6 +36,12 @@ bool LineScanner::next_nonblank(std::string_view& line) {
 
 std::vector<std::string_view> tokens(std::string_view line) {
   std::vector<std::string_view> out;
+  tokens(line, out);
+  return out;
+}
+
+void tokens(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && is_space(line[i])) ++i;
@@ -44,7 +50,6 @@ std::vector<std::string_view> tokens(std::string_view line) {
     if (j > i) out.push_back(line.substr(i, j - i));
     i = j;
   }
-  return out;
 }
 
 bool to_double(std::string_view token, double& value) {
@@ -70,12 +75,17 @@ bool to_integer(std::string_view token, long long& value) {
   return !token.empty() && ptr == end && ec == std::errc();
 }
 
-void require_float_token(std::string_view token, std::size_t line) {
+double require_finite_token(std::string_view token, std::size_t line) {
   double v;
   if (!to_double(token, v))
     throw Problem("line " + std::to_string(line) + ": '" + excerpt(token) + "' is not a number");
   if (!std::isfinite(v))
     throw Problem("line " + std::to_string(line) + ": non-finite value '" + excerpt(token) + "'");
+  return v;
+}
+
+void require_float_token(std::string_view token, std::size_t line) {
+  const double v = require_finite_token(token, line);
   if (std::abs(v) > std::numeric_limits<float>::max())
     throw Problem("line " + std::to_string(line) + ": value '" + excerpt(token) +
                   "' overflows single precision, which the reader uses");

@@ -31,6 +31,8 @@ class LineScanner {
 
 // Whitespace-separated tokens of a line.
 std::vector<std::string_view> tokens(std::string_view line);
+// The same into `out` (cleared first), which keeps its capacity from line to line.
+void tokens(std::string_view line, std::vector<std::string_view>& out);
 
 // A token as a double: false if it is not entirely a number. Infinite or
 // NaN spellings parse (the caller decides); overflow yields +-inf.
@@ -40,6 +42,8 @@ bool to_integer(std::string_view token, long long& value);
 // A token as a finite number representable in single precision, which is
 // what OpenMesh's readers store; otherwise throws Problem naming the line.
 void require_float_token(std::string_view token, std::size_t line);
+// A token as a finite double; otherwise throws Problem naming the line.
+double require_finite_token(std::string_view token, std::size_t line);
 // A token as an integer; otherwise throws Problem naming the line.
 long long require_integer_token(std::string_view token, std::size_t line, const char* what);
 

@@ -117,7 +117,7 @@ inline std::vector<BadInput> bad_inputs() {
       // Non-finite coordinates.
       {"OffNan", "nan.off", BadInput::file, "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
       {"OffInf", "inf.off", BadInput::file, "OFF\n3 1 0\n0 0 0\n1 -inf 0\n0 1 0\n3 0 1 2\n", "non-finite"},
-      {"OffFloatOverflow", "big.off", BadInput::file, "OFF\n3 1 0\n0 0 0\n1e39 0 0\n0 1 0\n3 0 1 2\n", "single precision"},
+      {"OffDoubleOverflow", "big.off", BadInput::file, "OFF\n3 1 0\n0 0 0\n1e400 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
       {"OffWord", "word.off", BadInput::file, "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n", "not a number"},
       {"PlyAsciiNan", "nan.ply", BadInput::file, ply_ascii_header(3, 1) + "0 0 0\nNaN 0 0\n0 1 0\n3 0 1 2\n", "non-finite"},
       {"PlyBinaryNan", "nanbin.ply", BadInput::file,

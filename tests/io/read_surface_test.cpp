@@ -11,7 +11,7 @@ namespace {
 
 using testing::TempDir;
 
-// OpenMesh's readers store coordinates in single precision.
+// OpenMesh's readers (PLY, OBJ, STL) store coordinates in single precision.
 double as_float(double x) { return static_cast<float>(x); }
 
 std::vector<index_t> tri(std::initializer_list<index_t> v) { return v; }
@@ -169,11 +169,19 @@ TEST(io_read, XyzThreeAndSixColumnsInFullPrecision) {
   EXPECT_EQ(read_surface(dir.write("c.TXT", "5 2 3\n")).cloud.num_points(), 1u);
 }
 
-TEST(io_read, MeshFormatsDeliverSinglePrecision) {
-  // A known limitation of OpenMesh's readers (BaseImporter takes Vec3f):
-  // meshes are exact only to float precision; use .xyz for exact points.
+TEST(io_read, OffIsReadInDoublePrecision) {
+  // jetridge's own OFF reader keeps every digit (a decimal reads as the nearest double).
   TempDir dir;
-  const SurfaceSample s = read_surface(dir.write("p.off", "OFF\n3 1 0\n0.1 0.2 0.3\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  const SurfaceSample s = read_surface(dir.write(
+      "p.off", "OFF\n3 1 0\n0.1 0.2 0.30000000000000004\n1e-300 +2 0\n0.123456789012345678 1 0\n3 0 1 2\n"));
+  EXPECT_EQ(s.mesh.positions, (std::vector<double>{0.1, 0.2, 0.30000000000000004, 1e-300, 2, 0, 0.123456789012345678, 1, 0}));
+}
+
+TEST(io_read, OtherMeshFormatsDeliverSinglePrecision) {
+  // A known limitation of OpenMesh's readers (BaseImporter takes Vec3f), used for PLY, OBJ and STL:
+  // those meshes are exact only to float precision; use OFF or .xyz for exact points.
+  TempDir dir;
+  const SurfaceSample s = read_surface(dir.write("p.obj", "v 0.1 0.2 0.3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   EXPECT_EQ(s.mesh.positions[0], as_float(0.1));
   EXPECT_NE(s.mesh.positions[0], 0.1);
 }

@@ -1,8 +1,8 @@
-// Structure check of OFF files. OpenMesh's OFF reader reads uninitialised
-// memory on a short or malformed body, cannot skip comments or blank lines,
-// and reads faces token by token (so a face colour shifts every later face).
-// Every line is checked here, and OpenMesh is handed a cleaned copy holding
-// only what jetridge uses: positions, normals and polygon indices.
+// The OFF reader: jetridge's own, in one pass over the bytes, with double
+// coordinates. (OpenMesh's OFF reader stores floats, reads uninitialised memory
+// on a short or malformed body, cannot skip comments or blank lines, and reads
+// faces token by token, so that a face colour shifts every later face.)
+// Every line is checked; errors name the line.
 #include "io_detail.hpp"
 #include "text_scan.hpp"
 
@@ -29,31 +29,24 @@ OffHeader parse_magic(std::string_view word) {
 // A colour is 1 (colour map index), 3 or 4 values.
 bool colour_size(std::size_t n) { return n == 0 || n == 1 || n == 3 || n == 4; }
 
-void append_line(std::string& out, const std::vector<std::string_view>& toks, std::size_t count) {
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i) out += ' ';
-    out += toks[i];
-  }
-  out += '\n';
-}
-
 std::string at(std::size_t line) { return "line " + std::to_string(line) + ": "; }
 
 }  // namespace
 
-ExpectedCounts check_off(std::string_view bytes) {
+PolygonSoup read_off(std::string_view bytes, ExpectedCounts& expected) {
   LineScanner lines(bytes);
   std::string_view line;
   if (!lines.next_nonblank(line)) throw Problem("empty file (no OFF header)");
-  auto toks = tokens(line);
+  std::vector<std::string_view> toks;
+  tokens(line, toks);
   const OffHeader header = parse_magic(toks[0]);
   if (toks.size() > 1 && toks[1] == "BINARY") throw Problem("binary OFF is not supported (convert it to PLY)");
 
-  // The counts may follow the magic word on its line; OpenMesh wants them on the next.
+  // The counts may follow the magic word on its line, or be on the next.
   std::vector<std::string_view> counts(toks.begin() + 1, toks.end());
   if (counts.empty()) {
     if (!lines.next_nonblank(line)) throw Problem("malformed OFF header: no element counts");
-    counts = tokens(line);
+    tokens(line, counts);
   }
   long long nv = -1, nf = -1, ne = 0;
   const bool counts_ok = counts.size() == 3 && to_integer(counts[0], nv) && to_integer(counts[1], nf) &&
@@ -61,11 +54,19 @@ ExpectedCounts check_off(std::string_view bytes) {
   if (!counts_ok)
     throw Problem("malformed OFF header: line " + std::to_string(lines.line_number()) +
                   " should hold 'vertices faces edges' counts, not '" + excerpt(line) + "'");
+  // A header cannot promise more elements than the bytes can hold (a vertex line
+  // takes at least 6 bytes, a face line 4), so a lying header cannot exhaust memory.
+  if (static_cast<unsigned long long>(nv) > bytes.size() / 6)
+    throw Problem("file ends before the " + std::to_string(nv) + " vertices the header promises");
+  if (static_cast<unsigned long long>(nf) > bytes.size() / 4)
+    throw Problem("file ends before the " + std::to_string(nf) + " faces the header promises");
 
-  std::string cleaned;
-  cleaned.reserve(bytes.size());
-  cleaned += header.normals ? "NOFF\n" : "OFF\n";
-  append_line(cleaned, counts, 3);
+  PolygonSoup soup;
+  soup.positions.resize(3 * static_cast<std::size_t>(nv));
+  soup.normals.assign(header.normals ? 3 * static_cast<std::size_t>(nv) : 0, 0.0);
+  soup.normal_set.assign(static_cast<std::size_t>(nv), header.normals ? 1 : 0);
+  soup.corners.reserve(3 * static_cast<std::size_t>(nf));
+  soup.polygon_end.reserve(static_cast<std::size_t>(nf));
 
   // A vertex line: x y z [nx ny nz] [colour] [u v].
   const std::size_t used = header.normals ? 6 : 3;
@@ -75,15 +76,18 @@ ExpectedCounts check_off(std::string_view bytes) {
       throw Problem("file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
                     " vertices the header promises");
     const std::size_t n = lines.line_number();
-    toks = tokens(line);
+    tokens(line, toks);
     if (toks.size() < required)
       throw Problem(at(n) + "vertex " + std::to_string(v) + " has " + std::to_string(toks.size()) +
                     " values, expected at least " + std::to_string(required));
     if (header.colors && !colour_size(toks.size() - required))
       throw Problem(at(n) + "vertex " + std::to_string(v) + " has a colour of " +
                     std::to_string(toks.size() - required) + " values (1, 3 or 4 expected)");
-    for (auto t : toks) require_float_token(t, n);
-    append_line(cleaned, toks, used);
+    for (std::size_t k = 0; k < toks.size(); ++k) {
+      const double x = require_finite_token(toks[k], n);
+      if (k < 3) soup.positions[3 * v + k] = x;
+      else if (k < used) soup.normals[3 * v + k - 3] = x;
+    }
   }
 
   // A face line: k i1 .. ik [colour].
@@ -92,7 +96,7 @@ ExpectedCounts check_off(std::string_view bytes) {
       throw Problem("file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
                     " faces the header promises");
     const std::size_t n = lines.line_number();
-    toks = tokens(line);
+    tokens(line, toks);
     const long long corners = require_integer_token(toks[0], n, "corner count");
     const long long extra = static_cast<long long>(toks.size()) - 1 - corners;
     if (corners < 1 || extra < 0 || !colour_size(static_cast<std::size_t>(extra)))
@@ -103,15 +107,14 @@ ExpectedCounts check_off(std::string_view bytes) {
       if (index < 0 || index >= nv)
         throw Problem(at(n) + "face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
                       ", out of range (the file has " + std::to_string(nv) + " vertices)");
+      soup.corners.push_back(static_cast<index_t>(index));
     }
-    for (std::size_t c = corners + 1; c < toks.size(); ++c) require_float_token(toks[c], n);
-    append_line(cleaned, toks, static_cast<std::size_t>(corners + 1));
+    for (std::size_t c = corners + 1; c < toks.size(); ++c) require_finite_token(toks[c], n);
+    soup.polygon_end.push_back(soup.corners.size());
   }
-
-  ExpectedCounts expected{static_cast<std::size_t>(nv), static_cast<std::size_t>(nf), std::nullopt};
-  // Whatever follows the faces is ignored, as OpenMesh does.
-  if (bytes.substr(0, lines.offset()) != cleaned) expected.cleaned_text = std::move(cleaned);
-  return expected;
+  // Whatever follows the faces is ignored.
+  expected = {static_cast<std::size_t>(nv), static_cast<std::size_t>(nf), std::nullopt};
+  return soup;
 }
 
 }  // namespace jetridge::io_detail

@@ -1,7 +1,7 @@
 // jetridge/io.hpp — reading meshes and point clouds, writing per-vertex results.
 //
-// Parsing goes through OpenMesh's readers (OFF, OBJ, PLY ascii/binary, STL) into
-// a polygon soup that jetridge validates itself; XYZ point clouds are read here.
+// OFF and XYZ are parsed here; OBJ, PLY (ascii/binary) and STL go through
+// OpenMesh's readers. All deliver a polygon soup that jetridge validates itself.
 // Every failure is an InputError whose what() is one line naming the file and
 // the problem. Writers go to a temporary file renamed on success, so a failed
 // run never leaves a half-written output.
@@ -39,8 +39,8 @@ struct SurfaceSample {
 // Reads by extension (.off .obj .ply .stl .xyz .pts .txt, case-insensitive).
 // A file with vertices and no faces (OFF, PLY, OBJ) is a point cloud, with its
 // vertex normals when every vertex has one. Polygons are fan-triangulated.
-// Precision: OpenMesh's readers store coordinates as 32-bit floats, so mesh
-// formats are exact to float precision only; .xyz keeps full double precision.
+// Precision: OFF and .xyz keep full double precision; OpenMesh's readers (OBJ,
+// PLY, STL) store coordinates as 32-bit floats, exact to float precision only.
 // Refused (InputError): missing, empty or unreadable files, unknown extensions,
 // malformed headers, fewer elements than the header promises, non-numeric or
 // non-finite values, face indices out of range, faces with < 3 corners, zero
@@ -51,7 +51,8 @@ TriMesh read_mesh(const std::string& path, const ReadOptions& options = {});
 
 // Writers (throw std::runtime_error on I/O failure, leaving no file behind;
 // std::invalid_argument on inconsistent sizes or indices). Numbers are written
-// with 17 significant digits (exact round trip), NaN as "nan".
+// as the shortest decimal that reads back as the same double (at most 17
+// digits: exact round trip), NaN as "nan". Output is written in 1 MiB blocks.
 void write_off(const std::string& path, const MeshView& mesh);
 // CSV header: x,y,z,nx,ny,nz,k1,k2,d1x,d1y,d1z,d2x,d2y,d2z,b0,b1,b2,b3,c0,c1,c2,c3,c4,P1,P2,cond,flags
 void write_quantities_csv(const std::string& path, std::span<const double> positions,

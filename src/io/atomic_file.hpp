@@ -27,4 +27,28 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
 };
 
+// Buffered writes to an AtomicFile in chunks, so that output of any size costs
+// little memory: append to buffer(), call maybe_flush() between records.
+class ChunkedWriter {
+ public:
+  explicit ChunkedWriter(const std::string& path) : file_(path) { buffer_.reserve(chunk + 4096); }
+  std::string& buffer() { return buffer_; }
+  void maybe_flush() {
+    if (buffer_.size() >= chunk) flush();
+  }
+  void commit() {
+    flush();
+    file_.commit();
+  }
+
+ private:
+  static constexpr std::size_t chunk = 1 << 20;
+  void flush() {
+    file_.write(buffer_);
+    buffer_.clear();
+  }
+  AtomicFile file_;
+  std::string buffer_;
+};
+
 }  // namespace jetridge::io_detail

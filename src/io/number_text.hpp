@@ -1,4 +1,5 @@
-// Numbers as text for the writers: doubles that round-trip (like "%.17g"), NaN as "nan".
+// Numbers as text for the writers: the shortest decimal that reads back as the same
+// double (exact round trip, at most 17 digits), NaN as "nan".
 #pragma once
 
 #include <charconv>
@@ -13,7 +14,7 @@ inline void append_number(std::string& out, double v) {
     return;
   }
   char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, end);
 }
 

@@ -2,6 +2,7 @@
 #include <jetridge/io.hpp>
 #include <jetridge/ridge_io.hpp>
 
+#include "atomic_file.hpp"
 #include "number_text.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 
 namespace jetridge {
@@ -113,12 +115,17 @@ void put_binary(std::string& out, T value, std::endian order) {
 // A closed run that goes all the way round ends on its own first point.
 struct Layout {
   std::vector<RidgeRun> runs;
-  std::vector<std::size_t> run_end;          // one past the last output point of each run
-  std::vector<std::vector<index_t>> run_ids;  // output point ids along each run
+  std::vector<std::size_t> run_end;         // one past the last output point of each run
+  std::vector<index_t> ids;                 // output point ids along the runs, run after run
+  std::vector<std::size_t> ids_end;         // run k's ids are ids[ids_end[k-1] .. ids_end[k])
   std::vector<std::array<double, 3>> points;
   std::vector<int> point_class;             // ridge class, -1 for umbilics
   std::size_t ridge_points = 0;             // umbilics follow
   std::size_t segments = 0;
+  std::span<const index_t> run_ids(std::size_t k) const {
+    const std::size_t b = k ? ids_end[k - 1] : 0;
+    return {ids.data() + b, ids_end[k] - b};
+  }
 };
 
 void check_report(const RidgeReport& r) {
@@ -133,7 +140,13 @@ Layout layout(const RidgeReport& r) {
   check_report(r);
   Layout out;
   out.runs = ridge_runs(r);
-  out.run_ids.resize(out.runs.size());
+  std::size_t total = r.umbilics.size();
+  for (const RidgeRun& run : out.runs) total += run.count;
+  out.ids.reserve(total);
+  out.points.reserve(total);
+  out.point_class.reserve(total);
+  out.ids_end.reserve(out.runs.size());
+  out.run_end.reserve(out.runs.size());
   for (std::size_t k = 0; k < out.runs.size(); ++k) {
     const RidgeRun& run = out.runs[k];
     const RidgeLine& line = r.lines[run.line];
@@ -144,13 +157,14 @@ Layout layout(const RidgeReport& r) {
     for (std::size_t i = 0; i < run.count; ++i) {
       const std::size_t p = (run.first + i) % n;
       if (i + 1 == run.count && i > 0 && p == run.first % n) {
-        out.run_ids[k].push_back(base);  // all the way round
+        out.ids.push_back(base);  // all the way round
         continue;
       }
-      out.run_ids[k].push_back(static_cast<index_t>(out.points.size()));
+      out.ids.push_back(static_cast<index_t>(out.points.size()));
       out.points.push_back({line.points[3 * p], line.points[3 * p + 1], line.points[3 * p + 2]});
       out.point_class.push_back(cls);
     }
+    out.ids_end.push_back(out.ids.size());
     out.segments += run.count - 1;
     out.run_end.push_back(out.points.size());
   }
@@ -161,6 +175,8 @@ Layout layout(const RidgeReport& r) {
   }
   return out;
 }
+
+using io_detail::ChunkedWriter;
 
 std::string summary_comment(const RidgeReport& r, const Layout& lay) {
   return "jetridge ridges: " + std::to_string(r.lines.size()) + " ridge lines (" + std::to_string(lay.runs.size()) +
@@ -175,7 +191,9 @@ std::string summary_comment(const RidgeReport& r, const Layout& lay) {
 void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary) {
   const Layout lay = layout(r);
   constexpr auto big = std::endian::big;
-  std::string b = "# vtk DataFile Version 3.0\n" + summary_comment(r, lay) + "\n";
+  ChunkedWriter sink(path);
+  std::string& b = sink.buffer();
+  b = "# vtk DataFile Version 3.0\n" + summary_comment(r, lay) + "\n";
   b += binary ? "BINARY\n" : "ASCII\n";
   b += "DATASET POLYDATA\n";
   b += "POINTS " + std::to_string(lay.points.size()) + " double\n";
@@ -189,6 +207,7 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
       }
     }
     if (!binary) b += '\n';
+    sink.maybe_flush();
   }
   if (binary) b += '\n';
   const std::size_t nu = r.umbilics.size(), nr = lay.runs.size();
@@ -210,11 +229,13 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
   }
   if (nr > 0) {
     std::size_t size = 0;
-    for (const auto& ids : lay.run_ids) size += 1 + ids.size();
+    for (std::size_t k = 0; k < nr; ++k) size += 1 + lay.run_ids(k).size();
     b += "LINES " + std::to_string(nr) + " " + std::to_string(size) + "\n";
-    for (const auto& ids : lay.run_ids) {
+    for (std::size_t k = 0; k < nr; ++k) {
+      const auto ids = lay.run_ids(k);
       put_index(static_cast<long long>(ids.size()), false);
       for (std::size_t i = 0; i < ids.size(); ++i) put_index(ids[i], i + 1 == ids.size());
+      sink.maybe_flush();
     }
     if (binary) b += '\n';
   }
@@ -284,27 +305,37 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
     double_array("sharpness", [](const Cell& x) { return x.sharpness; });
     double_array("umbilic_index", [](const Cell& x) { return x.umbilic_index; });
   }
-  write_file_atomic(path, b);
+  sink.commit();
 }
 
 // ---------------------------------------------------------------- OBJ
 
 void write_ridges_obj(const std::string& path, const RidgeReport& r) {
   const Layout lay = layout(r);
-  std::string b = "# " + summary_comment(r, lay) + "\n";
+  ChunkedWriter sink(path);
+  std::string& b = sink.buffer();
+  b = "# " + summary_comment(r, lay) + "\n";
   b += "# colour classes (vertex colours r g b): blue elliptic = blue, blue hyperbolic = green, red elliptic = red, "
        "red hyperbolic = yellow\n";
   b += "# umbilics (points): lemon = orange, monstar = magenta, star = cyan\n";
-  auto put_vertex = [&](const std::array<double, 3>& p, const Rgb8& rgb) {
+  // The colour of a vertex as text, made once per colour.
+  auto colour_text = [](const Rgb8& rgb) {
+    std::string t;
+    for (int k = 0; k < 3; ++k) {
+      put_short(t, rgb[k] / 255.0);
+      t += k < 2 ? ' ' : '\n';
+    }
+    return t;
+  };
+  std::string class_colour[4];
+  for (int c = 0; c < 4; ++c) class_colour[c] = colour_text(ridge_class_rgb(c));
+  auto put_vertex = [&](const std::array<double, 3>& p, std::string_view colour) {
     b += "v ";
     for (int k = 0; k < 3; ++k) {
       append_number(b, p[k]);
       b += ' ';
     }
-    for (int k = 0; k < 3; ++k) {
-      put_short(b, rgb[k] / 255.0);
-      b += k < 2 ? ' ' : '\n';
-    }
+    b += colour;
   };
   std::size_t next = 0;  // points written so far
   for (std::size_t k = 0; k < lay.runs.size(); ++k) {
@@ -322,26 +353,26 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
     b += ", sharpness ";
     put_short(b, line.sharpness);
     b += '\n';
-    const Rgb8 rgb = ridge_class_rgb(cls);
-    for (; next < lay.run_end[k]; ++next) put_vertex(lay.points[next], rgb);
+    for (; next < lay.run_end[k]; ++next) put_vertex(lay.points[next], class_colour[cls]);
     b += 'l';
-    for (index_t id : lay.run_ids[k]) {
+    for (index_t id : lay.run_ids(k)) {
       b += ' ';
       append_integer(b, id + 1);
     }
     b += '\n';
+    sink.maybe_flush();
   }
   for (std::size_t u = 0; u < r.umbilics.size(); ++u) {
     const Umbilic& um = r.umbilics[u];
     b += "# umbilic " + std::to_string(u) + " " + to_string(um.kind) + ", index " + (um.index < 0 ? "-0.5" : "+0.5") +
          ", " + std::to_string(um.ridges) + " ridge" + (um.ridges == 1 ? "" : "s") +
          (um.ridges == 3 ? (um.symmetric ? ", symmetric" : ", unsymmetric") : "") + "\n";
-    put_vertex(um.position, umbilic_rgb(um.kind));
+    put_vertex(um.position, colour_text(umbilic_rgb(um.kind)));
     b += "p ";
     append_integer(b, static_cast<long long>(lay.ridge_points + u + 1));
     b += '\n';
   }
-  write_file_atomic(path, b);
+  sink.commit();
 }
 
 // ---------------------------------------------------------------- PLY
@@ -349,7 +380,9 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
 void write_ridges_ply(const std::string& path, const RidgeReport& r, bool binary) {
   const Layout lay = layout(r);
   constexpr auto little = std::endian::little;
-  std::string b = "ply\n";
+  ChunkedWriter sink(path);
+  std::string& b = sink.buffer();
+  b = "ply\n";
   b += binary ? "format binary_little_endian 1.0\n" : "format ascii 1.0\n";
   b += "comment " + summary_comment(r, lay) + "\n";
   b += "comment classes: blue elliptic = blue, blue hyperbolic = green, red elliptic = red, red hyperbolic = yellow\n";
@@ -397,13 +430,14 @@ void write_ridges_ply(const std::string& path, const RidgeReport& r, bool binary
       put_short(b, index);
       b += '\n';
     }
+    sink.maybe_flush();
   }
   for (std::size_t k = 0; k < lay.runs.size(); ++k) {
     const RidgeRun& run = lay.runs[k];
     const RidgeLine& line = r.lines[run.line];
     const int cls = ridge_class(line.color, run.type);
     const Rgb8 rgb = ridge_class_rgb(cls);
-    const auto& ids = lay.run_ids[k];
+    const auto ids = lay.run_ids(k);
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       if (binary) {
         put_binary(b, static_cast<std::int32_t>(ids[i]), little);
@@ -432,8 +466,9 @@ void write_ridges_ply(const std::string& path, const RidgeReport& r, bool binary
         b += '\n';
       }
     }
+    sink.maybe_flush();
   }
-  write_file_atomic(path, b);
+  sink.commit();
 }
 
 void write_ridges(const std::string& path, const RidgeReport& report, const RidgeFileOptions& options) {

@@ -16,28 +16,7 @@ namespace {
 using io_detail::append_integer;
 using io_detail::append_number;
 
-// Buffered writes in chunks, so output of any size costs little memory.
-class ChunkedWriter {
- public:
-  explicit ChunkedWriter(const std::string& path) : file_(path) { buffer_.reserve(chunk + 4096); }
-  std::string& buffer() { return buffer_; }
-  void maybe_flush() {
-    if (buffer_.size() >= chunk) flush();
-  }
-  void commit() {
-    flush();
-    file_.commit();
-  }
-
- private:
-  static constexpr std::size_t chunk = 1 << 20;
-  void flush() {
-    file_.write(buffer_);
-    buffer_.clear();
-  }
-  io_detail::AtomicFile file_;
-  std::string buffer_;
-};
+using io_detail::ChunkedWriter;
 
 void check_triangles(std::span<const index_t> triangles, std::size_t num_vertices) {
   if (triangles.size() % 3 != 0) throw std::invalid_argument("triangles: size is not a multiple of 3");

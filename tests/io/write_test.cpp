@@ -96,7 +96,7 @@ TEST(io_write, CsvRoundTripsEveryValueExactly) {
   }
   EXPECT_EQ(split(lines[1], ',')[26], "20");
   EXPECT_EQ(split(lines[2], ',')[26], "4294967295");
-  EXPECT_EQ(split(lines[1], ',')[0], "0.10000000000000001");  // %.17g
+  EXPECT_EQ(split(lines[1], ',')[0], "0.1");  // the shortest text that reads back exactly
 }
 
 TEST(io_write, CsvRejectsMismatchedSizesAndLeavesNothing) {
@@ -207,10 +207,13 @@ TEST(io_write, OffRoundTrip) {
 }
 
 TEST(io_write, OffWritesFullPrecision) {
+  // Shortest round-trip text, and the OFF reader (doubles) gets every bit back.
   TempDir dir;
-  const TriMesh m{{0.1, 1.0 / 3, -2e-20}, {}};
+  const TriMesh m{{0.1, 1.0 / 3, -2e-20, std::nextafter(1.0, 2.0), 1e300, -5e-324, 0, 1, 0}, {0, 1, 2}};
   write_off(dir.path("p.off"), view(m));
-  EXPECT_EQ(testing::read_file(dir.path("p.off")), "OFF\n1 0 0\n0.10000000000000001 0.33333333333333331 -1.9999999999999999e-20\n");
+  EXPECT_EQ(testing::read_file(dir.path("p.off")),
+            "OFF\n3 1 0\n0.1 0.3333333333333333 -2e-20\n1.0000000000000002 1e+300 -5e-324\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(read_mesh(dir.path("p.off")).positions, m.positions);
 }
 
 TEST(io_write, NonexistentDirectoryThrowsAndLeavesNothing) {

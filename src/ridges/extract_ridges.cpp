@@ -26,7 +26,7 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
   lap("umbilics");
 
   Crossings crossings[2];
-  std::vector<Piece> pieces[2];
+  Pieces pieces[2];
   for (int c = 0; c < 2; ++c) {
     const RidgeColor color = static_cast<RidgeColor>(c);
     crossings[c] = find_crossings(mesh, topo, monge, patch_of_face, color, threads);
@@ -34,7 +34,8 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
   lap("crossings");
   for (int c = 0; c < 2; ++c) {
     const RidgeColor color = static_cast<RidgeColor>(c);
-    triangle_pieces(mesh, topo, monge, patch_of_face, crossings[c], color, options.tag, pieces[c], report.odd_triangles);
+    triangle_pieces(mesh, topo, monge, patch_of_face, crossings[c], color, options.tag, threads, pieces[c],
+                    report.odd_triangles);
     umbilic_pieces(mesh, topo, monge, report.umbilics, patch_of_face, crossings[c], color, pieces[c]);
   }
   lap("segments");

@@ -56,6 +56,10 @@ Crossings find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::sp
     const double ap = std::abs(bp), aq = std::abs(bq);
     at[e] = ap + aq > 0 ? ap / (ap + aq) : 0.5;  // eq. 5.1: r = (|b(q)| p + |b(p)| q) / (|b(p)| + |b(q)|)
   }
+  std::size_t count = 0;
+  for (std::size_t e = 0; e < ne; ++e) count += !std::isnan(at[e]);
+  out.edge.reserve(count);
+  out.point.reserve(count);
   for (std::size_t e = 0; e < ne; ++e) {
     if (std::isnan(at[e])) continue;
     out.of_edge[e] = static_cast<index_t>(out.edge.size());

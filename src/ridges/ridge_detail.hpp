@@ -40,14 +40,30 @@ struct Crossings {
 Crossings find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                          std::span<const index_t> patch_of_face, RidgeColor color, int threads);
 
-// A piece of ridge between two nodes of the ridge graph. Nodes are crossings
-// (0 .. n-1) and umbilics (n + u). `inner` are the points strictly between.
-struct Piece {
-  index_t from, to;
-  index_t face = -1;  // the triangle of a stage (b) piece; -1 inside a patch
-  std::vector<RidgePoint> inner;
-  std::vector<RidgeType> types;  // one per segment: inner.size() + 1
-  std::vector<index_t> faces;    // the triangle of each segment
+// The pieces of ridge of one colour, each between two nodes of the ridge graph,
+// in flat arrays. Nodes are crossings (0 .. n-1) and umbilics (n + u). Piece i
+// has the segments seg_begin[i] .. seg_begin[i+1]-1 (a type and a triangle each)
+// and one point fewer strictly inside: inner[seg_begin[i] - i ..].
+struct Pieces {
+  std::vector<index_t> from, to;        // per piece
+  std::vector<index_t> seg_begin{0};    // per piece + 1
+  std::vector<RidgeType> types;         // per segment
+  std::vector<index_t> faces;           // per segment: the triangle holding it
+  std::vector<RidgePoint> inner;        // per segment but the last of each piece
+
+  std::size_t size() const { return from.size(); }
+  index_t segments(std::size_t i) const { return seg_begin[i + 1] - seg_begin[i]; }
+  const RidgePoint* inner_of(std::size_t i) const { return inner.data() + (seg_begin[i] - static_cast<index_t>(i)); }
+  // A piece is written as: its first segment, then (point, segment) pairs.
+  void start(index_t a, index_t b, RidgeType type, index_t face) {
+    from.push_back(a), to.push_back(b), types.push_back(type), faces.push_back(face);
+  }
+  void extend(const RidgePoint& p, RidgeType type, index_t face) {
+    inner.push_back(p), types.push_back(type), faces.push_back(face);
+  }
+  void finish() { seg_begin.push_back(static_cast<index_t>(types.size())); }
+  void reserve(std::size_t pieces, std::size_t segments);
+  void append(const Pieces& other);
 };
 
 // Stage (b): one piece per triangle outside the patches with two crossings,
@@ -55,19 +71,19 @@ struct Piece {
 // inserted where P changes sign). Counts the triangles with 1 or 3 crossings.
 void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                      std::span<const index_t> patch_of_face, const Crossings& crossings, RidgeColor color, int tag,
-                     std::vector<Piece>& pieces, std::size_t& odd_triangles);
+                     int threads, Pieces& pieces, std::size_t& odd_triangles);
 
 // Stage (c): inside each patch, every crossing on its boundary joined to the
 // umbilic by a path of the patch's dual graph (shortest by centroid distance),
 // points on the shared edges; hyperbolic (Observation 4).
 void umbilic_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                     std::span<const Umbilic> umbilics, std::span<const index_t> patch_of_face,
-                    const Crossings& crossings, RidgeColor color, std::vector<Piece>& pieces);
+                    const Crossings& crossings, RidgeColor color, Pieces& pieces);
 
 // Chains the pieces into lines (open between umbilics / ends, or closed),
 // with length, strength, sharpness, crest flag and turning points. With
 // options.crest only the crest runs are kept, each as its own line (§5.5).
-void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, std::vector<Piece>& pieces,
+void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, const Pieces& pieces,
                     RidgeColor color, double model_size, const RidgeOptions& options, std::vector<RidgeLine>& lines,
                     std::vector<std::array<double, 3>>& turning_points);
 

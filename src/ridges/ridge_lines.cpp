@@ -74,55 +74,55 @@ RidgeLine make_line(const Chain& c, RidgeColor color, double model_size,
 
 }  // namespace
 
-void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, std::vector<Piece>& pieces,
+void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, const Pieces& pieces,
                     RidgeColor color, double model_size, const RidgeOptions& options, std::vector<RidgeLine>& lines,
                     std::vector<std::array<double, 3>>& turning_points) {
   const index_t n = static_cast<index_t>(crossings.edge.size());
   const std::size_t nodes = static_cast<std::size_t>(n) + umbilics.size();
+  const std::size_t np = pieces.size();
   // Node -> pieces (CSR).
-  std::vector<index_t> offsets(nodes + 1, 0), incident(2 * pieces.size());
-  for (const Piece& p : pieces) ++offsets[p.from + 1], ++offsets[p.to + 1];
+  std::vector<index_t> offsets(nodes + 1, 0), incident(2 * np);
+  for (std::size_t i = 0; i < np; ++i) ++offsets[pieces.from[i] + 1], ++offsets[pieces.to[i] + 1];
   for (std::size_t i = 0; i < nodes; ++i) offsets[i + 1] += offsets[i];
   {
     std::vector<index_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      incident[fill[pieces[i].from]++] = static_cast<index_t>(i);
-      incident[fill[pieces[i].to]++] = static_cast<index_t>(i);
+    for (std::size_t i = 0; i < np; ++i) {
+      incident[fill[pieces.from[i]]++] = static_cast<index_t>(i);
+      incident[fill[pieces.to[i]]++] = static_cast<index_t>(i);
     }
   }
   auto degree = [&](index_t v) { return offsets[v + 1] - offsets[v]; };
   auto node_point = [&](index_t v, const RidgePoint& neighbour) {
     return v < n ? crossings.point[v] : umbilic_point(umbilics[v - n], neighbour);
   };
-  std::vector<unsigned char> used(pieces.size(), 0);
+  std::vector<unsigned char> used(np, 0);
 
-  // Walks from node `start` along piece `first`, through nodes of degree 2.
+  // Walks from node `start` along piece `first`, through nodes of degree 2, into c
+  // (whose buffers are reused from line to line).
+  Chain c;
   auto walk = [&](index_t start, index_t first) {
-    Chain c;
+    c.points.clear(), c.types.clear(), c.faces.clear();
+    c.umbilics = {-1, -1};
+    c.closed = false;
     index_t v = start, p = first;
-    bool first_point = true;
     while (true) {
       used[p] = 1;
-      const Piece& piece = pieces[p];
-      const bool forward = piece.from == v;
-      const index_t w = forward ? piece.to : piece.from;
-      std::vector<RidgePoint> inner = piece.inner;
-      std::vector<RidgeType> types = piece.types;
-      std::vector<index_t> faces = piece.faces;
-      if (!forward) {
-        std::reverse(inner.begin(), inner.end());
-        std::reverse(types.begin(), types.end());
-        std::reverse(faces.begin(), faces.end());
-      }
-      const RidgePoint& after_v = !inner.empty() ? inner.front() : (w < n ? crossings.point[w] : crossings.point[v]);
-      if (first_point) {
+      const bool forward = pieces.from[p] == v;
+      const index_t w = forward ? pieces.to[p] : pieces.from[p];
+      const index_t s0 = pieces.seg_begin[p], ns = pieces.segments(p);
+      const RidgePoint* inner = pieces.inner_of(p);  // ns - 1 points
+      if (c.points.empty()) {
+        const RidgePoint& after_v =
+            ns > 1 ? inner[forward ? 0 : ns - 2] : (w < n ? crossings.point[w] : crossings.point[v]);
         c.points.push_back(node_point(v, after_v));
         if (v >= n) c.umbilics[0] = v - n;
-        first_point = false;
       }
-      c.points.insert(c.points.end(), inner.begin(), inner.end());
-      c.types.insert(c.types.end(), types.begin(), types.end());
-      c.faces.insert(c.faces.end(), faces.begin(), faces.end());
+      for (index_t k = 0; k < ns; ++k) {
+        const index_t s = forward ? s0 + k : s0 + ns - 1 - k;
+        c.types.push_back(pieces.types[s]);
+        c.faces.push_back(pieces.faces[s]);
+        if (k + 1 < ns) c.points.push_back(inner[forward ? k : ns - 2 - k]);
+      }
       c.points.push_back(node_point(w, c.points.back()));
       v = w;
       if (v == start) {  // back where it began: closed, or an umbilic's loop (Fig. 3.13)
@@ -139,27 +139,16 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
       if (used[next]) break;
       p = next;
     }
-    return c;
   };
 
-  std::vector<Chain> chains;
-  // Open lines: from every end (umbilic, or a crossing not of degree 2).
-  for (index_t v = 0; v < static_cast<index_t>(nodes); ++v) {
-    if (v < n && degree(v) == 2) continue;
-    for (index_t i = offsets[v]; i < offsets[v + 1]; ++i)
-      if (!used[incident[i]]) chains.push_back(walk(v, incident[i]));
-  }
-  // What is left are closed lines through crossings of degree 2.
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (!used[i]) chains.push_back(walk(pieces[i].from, static_cast<index_t>(i)));
-
-  for (const Chain& c : chains) {
+  Chain run;
+  std::vector<std::array<double, 3>> ignored;
+  auto emit = [&]() {
     if (!options.crest) {
       lines.push_back(make_line(c, color, model_size, turning_points));
-      continue;
+      return;
     }
     // Crest lines only: the runs of crest segments, each its own line.
-    std::vector<std::array<double, 3>> ignored;
     std::size_t i = 0;
     const std::size_t ns = c.types.size();
     while (i < ns) {
@@ -167,7 +156,6 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
       std::size_t j = i;
       while (j < ns && crest_segment(color, c.types[j], c.points[j], c.points[j + 1])) ++j;
       if (j > i) {
-        Chain run;
         run.points.assign(c.points.begin() + i, c.points.begin() + j + 1);
         run.types.assign(c.types.begin() + i, c.types.begin() + j);
         run.faces.assign(c.faces.begin() + i, c.faces.begin() + j);
@@ -177,7 +165,16 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
       }
       i = j;
     }
+  };
+  // Open lines: from every end (umbilic, or a crossing not of degree 2).
+  for (index_t v = 0; v < static_cast<index_t>(nodes); ++v) {
+    if (v < n && degree(v) == 2) continue;
+    for (index_t i = offsets[v]; i < offsets[v + 1]; ++i)
+      if (!used[incident[i]]) walk(v, incident[i]), emit();
   }
+  // What is left are closed lines through crossings of degree 2.
+  for (std::size_t i = 0; i < np; ++i)
+    if (!used[i]) walk(pieces.from[i], static_cast<index_t>(i)), emit();
 }
 
 void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options) {

@@ -46,17 +46,35 @@ RidgeType triangle_rule(const MeshView& mesh, std::span<const MongeForm> monge, 
 
 }  // namespace
 
+void Pieces::reserve(std::size_t pieces, std::size_t segments) {
+  from.reserve(pieces), to.reserve(pieces), seg_begin.reserve(pieces + 1);
+  types.reserve(segments), faces.reserve(segments), inner.reserve(segments - std::min(segments, pieces));
+}
+
+void Pieces::append(const Pieces& o) {
+  const index_t segs = static_cast<index_t>(types.size());
+  from.insert(from.end(), o.from.begin(), o.from.end());
+  to.insert(to.end(), o.to.begin(), o.to.end());
+  for (std::size_t i = 1; i < o.seg_begin.size(); ++i) seg_begin.push_back(segs + o.seg_begin[i]);
+  types.insert(types.end(), o.types.begin(), o.types.end());
+  faces.insert(faces.end(), o.faces.begin(), o.faces.end());
+  inner.insert(inner.end(), o.inner.begin(), o.inner.end());
+}
+
 void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                      std::span<const index_t> patch_of_face, const Crossings& crossings, RidgeColor color, int tag,
-                     std::vector<Piece>& pieces, std::size_t& odd_triangles) {
+                     int threads, Pieces& pieces, std::size_t& odd_triangles) {
   const ColorView c{color};
   const std::size_t nf = mesh.num_faces();
-  const int threads = omp_get_max_threads();
-  std::vector<std::vector<Piece>> local(threads);
+  threads = std::max(1, threads);
+  // A crossing is in two triangles and a piece joins two crossings: about one piece per crossing.
+  const std::size_t expect = crossings.edge.size() / static_cast<std::size_t>(threads) + 64;
+  std::vector<Pieces> local(threads > 1 ? threads : 0);
   std::size_t odd = 0;
 #pragma omp parallel num_threads(threads) reduction(+ : odd)
   {
-    std::vector<Piece>& mine = local[omp_get_thread_num()];
+    Pieces& mine = threads > 1 ? local[omp_get_thread_num()] : pieces;
+    mine.reserve(mine.size() + expect, mine.types.size() + expect + expect / 8);
 #pragma omp for schedule(static)
     for (std::size_t f = 0; f < nf; ++f) {
       if (!patch_of_face.empty() && patch_of_face[f] >= 0) continue;
@@ -71,39 +89,37 @@ void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<c
         ++odd;
         continue;
       }
-      Piece piece;
-      piece.from = hit[0];
-      piece.to = hit[1];
-      piece.face = static_cast<index_t>(f);
+      const index_t face = static_cast<index_t>(f);
       const RidgePoint& a = crossings.point[hit[0]];
       const RidgePoint& b = crossings.point[hit[1]];
       if (tag == 4 && std::isfinite(a.P) && std::isfinite(b.P)) {
         // Sign of P1 / P2 at the ends (negative: elliptic); a sign change is a turning point.
         const RidgeType ta = a.P < 0 ? RidgeType::elliptic : RidgeType::hyperbolic;
         const RidgeType tb = b.P < 0 ? RidgeType::elliptic : RidgeType::hyperbolic;
-        if (ta == tb) {
-          piece.types = {ta};
-        } else {
+        mine.start(hit[0], hit[1], ta, face);
+        if (ta != tb) {
           const double t = a.P / (a.P - b.P);
           RidgePoint turn;
           for (int k = 0; k < 3; ++k) turn.x[k] = (1 - t) * a.x[k] + t * b.x[k];
-          turn.face = static_cast<index_t>(f);
+          turn.face = face;
           turn.k1 = (1 - t) * a.k1 + t * b.k1;
           turn.k2 = (1 - t) * a.k2 + t * b.k2;
           turn.P = 0;
-          piece.inner = {turn};
-          piece.types = {ta, tb};
+          mine.extend(turn, tb, face);
         }
       } else {
-        piece.types = {triangle_rule(mesh, monge, &mesh.triangles[3 * f], a.x, b.x, c)};
+        mine.start(hit[0], hit[1], triangle_rule(mesh, monge, &mesh.triangles[3 * f], a.x, b.x, c), face);
       }
-      piece.faces.assign(piece.types.size(), static_cast<index_t>(f));
-      mine.push_back(std::move(piece));
+      mine.finish();
     }
   }
   odd_triangles += odd;
-  for (auto& l : local)  // static schedule: thread blocks are in face order
-    for (auto& p : l) pieces.push_back(std::move(p));
+  if (threads > 1) {  // static schedule: thread blocks are in face order
+    std::size_t np = pieces.size(), ns = pieces.types.size();
+    for (const Pieces& l : local) np += l.size(), ns += l.types.size();
+    pieces.reserve(np, ns);
+    for (const Pieces& l : local) pieces.append(l);
+  }
 }
 
 std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span<const RidgeLine> lines,
@@ -114,16 +130,32 @@ std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span
     const double* b;
     RidgeColor color;
   };
-  std::vector<std::pair<index_t, Seg>> segs;
+  // Counting sort of the segments by face (in line order within a face).
+  std::vector<index_t> count(mesh.num_faces() + 1, 0);
+  auto counted = [&](const RidgeLine& l, std::size_t i) {
+    const index_t f = l.segment_faces[i];
+    return f >= 0 && (patch_of_face.empty() || patch_of_face[f] < 0);
+  };
   for (const RidgeLine& l : lines)
     for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
-      if (l.segment_faces[i] >= 0 && (patch_of_face.empty() || patch_of_face[l.segment_faces[i]] < 0))
-        segs.push_back({l.segment_faces[i], {&l.points[3 * i], &l.points[3 * i + 3], l.color}});
-  std::stable_sort(segs.begin(), segs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      if (counted(l, i)) ++count[l.segment_faces[i] + 1];
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) count[f + 1] += count[f];
+  std::vector<std::pair<index_t, Seg>> segs(count.back());
+  for (const RidgeLine& l : lines)
+    for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
+      if (counted(l, i))
+        segs[count[l.segment_faces[i]]++] = {l.segment_faces[i], {&l.points[3 * i], &l.points[3 * i + 3], l.color}};
   std::vector<std::array<double, 3>> out;
   for (std::size_t i = 0; i < segs.size();) {
     std::size_t j = i;
     while (j < segs.size() && segs[j].first == segs[i].first) ++j;
+    // Only faces holding both colours can hold a purple point.
+    bool blue = false, red = false;
+    for (std::size_t p = i; p < j; ++p) (segs[p].second.color == RidgeColor::blue ? blue : red) = true;
+    if (!blue || !red) {
+      i = j;
+      continue;
+    }
     const index_t f = segs[i].first;
     // Work in the triangle's plane: coordinates along two of its edges.
     const index_t* t = &mesh.triangles[3 * f];

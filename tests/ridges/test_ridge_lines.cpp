@@ -23,7 +23,7 @@ struct Stages {
   std::vector<MongeForm> monge;
   EdgeTopology topo;
   Crossings crossings[2];
-  std::vector<Piece> pieces[2];
+  Pieces pieces[2];
   std::vector<RidgeLine> lines;
   std::vector<std::array<double, 3>> turning;
   std::size_t odd = 0;
@@ -51,7 +51,7 @@ Stages run(TriMesh mesh, int tag, bool crest = false) {
   for (int c = 0; c < 2; ++c) {
     const RidgeColor color = static_cast<RidgeColor>(c);
     s.crossings[c] = find_crossings(mv, s.topo, s.monge, {}, color, 2);
-    triangle_pieces(mv, s.topo, s.monge, {}, s.crossings[c], color, tag, s.pieces[c], s.odd);
+    triangle_pieces(mv, s.topo, s.monge, {}, s.crossings[c], color, tag, 1, s.pieces[c], s.odd);
     assemble_lines(s.crossings[c], {}, s.pieces[c], color, size, ro, s.lines, s.turning);
   }
   return s;

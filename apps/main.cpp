@@ -1,5 +1,6 @@
 // jetridge — differential geometry of surfaces: jets, ridges and umbilics.
 #include "commands.hpp"
+#include "huge_pages.hpp"
 
 #include <jetridge/io.hpp>
 
@@ -7,6 +8,7 @@
 #include <exception>
 
 int main(int argc, char** argv) {
+  reexec_with_huge_pages(argv);
   CLI::App app{
       "jetridge: local differential quantities of surfaces by polynomial fitting of osculating jets\n"
       "(normal, principal curvatures and directions, Monge coefficients up to order 4),\n"

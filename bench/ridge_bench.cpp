@@ -636,7 +636,7 @@ void usage() {
   std::fprintf(stderr,
                "usage: ridge_bench [--reps R] [--threads 1,2] [--meshes armadillo,bunny00,fandisk] [--data DIR]\n"
                "                   [--no-meshes] [--no-scaling] [--scaling 123,245,490,1000] [--scaling-reps R]\n"
-               "                   [--max-cgal-vertices N] [--workdir DIR] [--json FILE]\n");
+               "                   [--max-cgal-vertices N] [--workdir DIR] [--json FILE] [--no-huge-pages]\n");
 }
 
 std::string fmt(const char* f, double x) {
@@ -653,7 +653,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> mesh_names = split(RIDGE_BENCH_MESHES);
   std::string data_dir = RIDGE_BENCH_DATA_DIR, json_path, workdir;
   std::vector<int> scaling{123, 245, 490, 1000};  // grid points per side: 15k, 60k, 240k, 1M vertices
-  bool do_meshes = true, do_scaling = true;
+  bool do_meshes = true, do_scaling = true, huge_pages = true;
   std::size_t max_cgal = 300000;
   std::string child, input, output, result;
   int child_threads = 1;
@@ -678,6 +678,7 @@ int main(int argc, char** argv) {
     else if (a == "--data") data_dir = next();
     else if (a == "--no-meshes") do_meshes = false;
     else if (a == "--no-scaling") do_scaling = false;
+    else if (a == "--no-huge-pages") huge_pages = false;
     else if (a == "--scaling") scaling = ints(next());
     else if (a == "--max-cgal-vertices") max_cgal = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--workdir") workdir = next();
@@ -698,6 +699,10 @@ int main(int argc, char** argv) {
   if (threads.empty()) threads = {1};
 
   self_exe = fs::read_symlink("/proc/self/exe").string();
+  // Both pipelines run in the same malloc environment: transparent huge pages on
+  // request (what the jetridge CLI sets for itself), unless --no-huge-pages.
+  if (huge_pages) setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  else unsetenv("GLIBC_TUNABLES");
   const fs::path work = workdir.empty() ? fs::temp_directory_path() / ("ridge_bench." + std::to_string(getpid()))
                                         : fs::path(workdir);
   fs::create_directories(work);
@@ -718,6 +723,7 @@ int main(int argc, char** argv) {
   json J;
   J["cgal_version"] = CGAL_VERSION_STR;
   J["compiler"] = std::string("GCC ") + __VERSION__;
+  J["huge_pages"] = huge_pages;
   J["flags"] = RIDGE_BENCH_FLAGS;
   J["cpu"] = cpu;
   J["repetitions"] = reps;

@@ -121,16 +121,24 @@ constexpr double kUmbilicPatch = 3;
 struct Stages {
   std::vector<std::pair<std::string, double>> s;
   json hwm = json::object();
-  double t0 = now();
+  json cpu = json::object();  // process CPU time per lap (all threads); less disturbed by other jobs than wall time
+  double t0 = now(), c0 = cpu_now();
   void lap(const char* name) {
-    const double t1 = now();
+    const double t1 = now(), c1 = cpu_now();
     s.emplace_back(name, t1 - t0);
     hwm[name] = status_kb("VmHWM:");
-    t0 = t1;
+    cpu[name] = c1 - c0;
+    t0 = t1, c0 = c1;
   }
   void add(const std::string& name, double seconds) {
     s.emplace_back(name, seconds);
     hwm[name] = status_kb("VmHWM:");
+  }
+  // Restarts the clocks after add()s, attributing the CPU time since the last lap to `name`.
+  void restart(const std::string& name) {
+    const double c1 = cpu_now();
+    cpu[name] = c1 - c0;
+    t0 = now(), c0 = c1;
   }
   json to_json() const {
     json j = json::object();
@@ -287,8 +295,8 @@ json run_cgal(const std::string& input, const std::string& output) {
   t = now();
   ridges.compute_crest_ridges(out_lines, CGAL::Ridge_order_3);
   const double t_crest = now() - t;
-  st.t0 = now();
-  st.add("ridges", st.t0 - t_ridges);
+  st.add("ridges", now() - t_ridges);
+  st.restart("ridges");
 
   std::vector<CgalUmbilic*> umbilics;
   CGAL::compute_umbilics(m, q.k1, q.k2, q.d1, q.d2, std::back_inserter(umbilics), kUmbilicPatch);
@@ -342,6 +350,7 @@ json run_cgal(const std::string& input, const std::string& output) {
   r["faces"] = m.number_of_faces();
   r["stages"] = st.to_json();
   r["hwm_kb_after"] = st.hwm;
+  r["stages_cpu"] = st.cpu;
   r["ridge_substages"] = {{"max", t_max}, {"min", t_min}, {"crest", t_crest}};
   r["found"] = found;
   return r;
@@ -375,7 +384,7 @@ json run_jetridge(const std::string& input, const std::string& output, int threa
   }
   st.add("ridges", t_extract - t_umb);
   st.add("umbilics", t_umb);
-  st.t0 = now();
+  st.restart("ridges+umbilics");
 #ifdef RIDGE_BENCH_HAVE_RIDGE_IO
   write_ridges_obj(output, report);
   const char* writer = "write_ridges_obj";
@@ -436,6 +445,7 @@ json run_jetridge(const std::string& input, const std::string& output, int threa
   r["faces"] = mesh.num_faces();
   r["stages"] = st.to_json();
   r["hwm_kb_after"] = st.hwm;
+  r["stages_cpu"] = st.cpu;
   r["ridge_substages"] = sub;
   r["found"] = found;
   r["writer"] = writer;

@@ -342,16 +342,30 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
     const RidgeRun& run = lay.runs[k];
     const RidgeLine& line = r.lines[run.line];
     const int cls = ridge_class(line.color, run.type);
+    // A comment per run, with the line's measures on its first run only.
+    const bool first_run = k == 0 || lay.runs[k - 1].line != run.line;
     b += "# line ";
     append_integer(b, static_cast<long long>(run.line));
-    b += std::string(" ") + ridge_class_name(cls) + " (line " + to_string(line.color) + " " + to_string(line.type) +
-         (line.closed ? ", closed" : "") + (line.crest ? ", crest" : "") + "), " + std::to_string(run.count - 1) +
-         " segments, length ";
-    put_short(b, line.length);
-    b += ", strength ";
-    put_short(b, line.strength);
-    b += ", sharpness ";
-    put_short(b, line.sharpness);
+    b += ' ';
+    b += ridge_class_name(cls);
+    b += ", ";
+    append_integer(b, static_cast<long long>(run.count - 1));
+    b += " segments";
+    if (first_run) {
+      b += " (line ";
+      b += to_string(line.color);
+      b += ' ';
+      b += to_string(line.type);
+      if (line.closed) b += ", closed";
+      if (line.crest) b += ", crest";
+      b += ", length ";
+      put_short(b, line.length);
+      b += ", strength ";
+      put_short(b, line.strength);
+      b += ", sharpness ";
+      put_short(b, line.sharpness);
+      b += ')';
+    }
     b += '\n';
     for (; next < lay.run_end[k]; ++next) put_vertex(lay.points[next], class_colour[cls]);
     b += 'l';

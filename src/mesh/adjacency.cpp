@@ -112,29 +112,37 @@ double bounding_box_diagonal(std::span<const double> positions) {
 MeshDiagnostics diagnose(const MeshView& mesh) {
   MeshDiagnostics d;
   const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
-  std::vector<unsigned char> used(nv, 0);
-  std::vector<std::uint64_t> edges;
-  edges.reserve(3 * nf);
+  // Edges bucketed by their smaller vertex (a counting sort, O(F)); the copies of
+  // an edge in a bucket are counted with a per-vertex counter.
+  std::vector<index_t> start(nv + 1, 0);
   for (std::size_t f = 0; f < nf; ++f) {
     const index_t* t = &mesh.triangles[3 * f];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) ++d.degenerate_faces;
+    for (int c = 0; c < 3; ++c)
+      if (t[c] != t[(c + 1) % 3]) ++start[std::min(t[c], t[(c + 1) % 3]) + 1];
+  }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<index_t> other(start[nv]), fill(start.begin(), start.end() - 1);
+  std::vector<unsigned char> used(nv, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const index_t* t = &mesh.triangles[3 * f];
     for (int c = 0; c < 3; ++c) {
       used[t[c]] = 1;
-      std::uint64_t a = static_cast<std::uint32_t>(t[c]), b = static_cast<std::uint32_t>(t[(c + 1) % 3]);
-      if (a == b) continue;
-      if (a > b) std::swap(a, b);
-      edges.push_back((a << 32) | b);
+      const index_t a = t[c], b = t[(c + 1) % 3];
+      if (a != b) other[fill[std::min(a, b)]++] = std::max(a, b);
     }
   }
   for (unsigned char u : used) d.isolated_vertices += (u == 0);
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    const std::size_t faces = j - i;
-    if (faces == 1) ++d.boundary_edges;
-    else if (faces > 2) ++d.non_manifold_edges;
-    i = j;
+  std::vector<index_t> copies(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    for (index_t i = start[v]; i < start[v + 1]; ++i) ++copies[other[i]];
+    for (index_t i = start[v]; i < start[v + 1]; ++i) {
+      const index_t faces = copies[other[i]];
+      if (faces == 0) continue;  // counted already
+      if (faces == 1) ++d.boundary_edges;
+      else if (faces > 2) ++d.non_manifold_edges;
+      copies[other[i]] = 0;
+    }
   }
   return d;
 }

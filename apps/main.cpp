@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   register_generate_command(app);
   register_demo_command(app);
   register_study_command(app);
-  register_polysurf_command(app);
+  CLI::App* polysurf = register_polysurf_command(app);
+  register_polysurf_plot_command(polysurf);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,209 @@
+// jetridge polysurf plot SURFACE --resolution N -o PLOT.png --json PIXELS.json: the certified
+// plot of the ridge curve P = 0 (thesis §7.8, Fig. 7.3) on the normalized domain, coloured by a
+// certified Sign_ridge (polysurf_plot.hpp).
+#include "commands.hpp"
+#include "polysurf_cli.hpp"
+
+#include <jetridge/polysurf_plot.hpp>
+#include <jetridge/render.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace {
+
+namespace ps = jetridge::polysurf;
+using Clock = std::chrono::steady_clock;
+
+struct PlotArgs {
+  std::string surface, png, json, check = "modular";
+  int resolution = 256, threads = 0, pixel_size = 0, refinements = 40;
+};
+
+// Colours of the picture (RGB).
+struct Rgb {
+  std::uint8_t r, g, b;
+};
+Rgb colour_of(ps::PixelColour c) {
+  switch (c) {
+    case ps::PixelColour::none: return {255, 255, 255};
+    case ps::PixelColour::blue: return {20, 60, 230};
+    case ps::PixelColour::red: return {225, 25, 25};
+    case ps::PixelColour::both: return {190, 0, 190};
+    case ps::PixelColour::undecided: return {0, 0, 0};
+    case ps::PixelColour::uncoloured: return {110, 110, 110};
+  }
+  return {0, 0, 0};
+}
+
+// One picture pixel per plot pixel (times `scale`), u to the right and v upward.
+jetridge::RgbImage picture(const ps::CertifiedPlot& plot, int scale) {
+  const int n = plot.resolution;
+  jetridge::RgbImage img;
+  img.width = img.height = n * scale;
+  img.pixels.assign(static_cast<std::size_t>(img.width) * img.height * 3, 255);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const ps::PixelColour c = plot.colour(i, j);
+      if (c == ps::PixelColour::none) continue;
+      const Rgb rgb = colour_of(c);
+      for (int y = 0; y < scale; ++y)
+        for (int x = 0; x < scale; ++x) {
+          const std::size_t row = static_cast<std::size_t>(n - 1 - j) * scale + y;
+          std::uint8_t* p = &img.pixels[3 * (row * img.width + static_cast<std::size_t>(i) * scale + x)];
+          p[0] = rgb.r, p[1] = rgb.g, p[2] = rgb.b;
+        }
+    }
+  return img;
+}
+
+// The JSON report, with "lit" one [i, j, colour] triple per line (the rest indented as usual).
+std::string report(nlohmann::json head, const ps::CertifiedPlot& plot) {
+  std::string text = head.dump(2);
+  text.pop_back();  // the closing brace
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  text += ",\n  \"lit\": [";
+  bool first = true;
+  for (const ps::LitPixel& p : plot.lit_pixels()) {
+    text += first ? "\n    [" : ",\n    [";
+    text += std::to_string(p.i) + ", " + std::to_string(p.j) + ", \"" + ps::to_string(p.colour) + "\"]";
+    first = false;
+  }
+  text += first ? "]\n}\n" : "\n  ]\n}\n";
+  return text;
+}
+
+// "fibres done" on stderr every 2 s once the plot has run for a second.
+class FibreProgress {
+ public:
+  void operator()(long done, long total) {
+    const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (s < next_ || done == total) return;
+    std::fprintf(stderr, "jetridge polysurf plot: %ld/%ld fibres (%.0f s)\n", done, total, s);
+    std::fflush(stderr);
+    next_ = s + 2;
+  }
+
+ private:
+  Clock::time_point start_ = Clock::now();
+  double next_ = 1;
+};
+
+void run_plot(const PlotArgs& a) {
+  if (a.resolution < 1 || a.resolution > ps::max_plot_resolution)
+    throw std::invalid_argument("--resolution must be between 1 and " + std::to_string(ps::max_plot_resolution) +
+                                ", got " + std::to_string(a.resolution));
+  if (a.threads < 0) throw std::invalid_argument("--threads must be >= 0");
+  if (a.refinements < 0 || a.refinements > 1000) throw std::invalid_argument("--refinements must be in 0..1000");
+  if (a.png.empty() && a.json.empty()) throw std::invalid_argument("nothing to write: give -o PLOT.png and/or --json");
+  const int scale = a.pixel_size > 0 ? a.pixel_size : std::max(1, 512 / a.resolution);
+  if (static_cast<long long>(a.resolution) * scale > 32768)
+    throw std::invalid_argument("--pixel-size too large for this resolution (picture above 32768 pixels wide)");
+
+  const auto start = Clock::now();
+  ps::Surface surface;
+  ps::RidgeCurve r;
+  {
+    polysurf_cli::StepTicker ticker;
+    ps::ComputeOptions options;
+    options.check = polysurf_cli::parse_check(a.check);
+    options.progress = ticker.callback();
+    ticker.step("reading " + a.surface);
+    surface = ps::read_surface_file(a.surface);
+    try {
+      r = ps::ridge_curve(surface, options);
+    } catch (const ps::SurfaceError& e) {
+      throw ps::SurfaceError(a.surface + ": " + e.what());
+    }
+    ticker.step("");
+  }
+  const double seconds_P = std::chrono::duration<double>(Clock::now() - start).count();
+
+  ps::PlotOptions po;
+  po.resolution = a.resolution;
+  po.threads = a.threads;
+  po.colour_refinements = a.refinements;
+  FibreProgress progress;
+  po.progress = [&progress](long done, long total) { progress(done, total); };
+  const ps::CertifiedPlot plot = ps::certified_plot(r, surface.domain, po);
+  const double total = std::chrono::duration<double>(Clock::now() - start).count();
+
+  if (!a.png.empty()) jetridge::write_png(a.png, picture(plot, scale));
+  if (!a.json.empty()) {
+    const ps::PlotTimes& t = plot.seconds;
+    nlohmann::json j = {
+        {"surface", a.surface},
+        {"kind", polysurf_cli::kind_name(surface.kind)},
+        {"resolution", plot.resolution},
+        {"domain",
+         {{"u", {surface.domain.u0.str(), surface.domain.u1.str()}},
+          {"v", {surface.domain.v0.str(), surface.domain.v1.str()}}}},
+        {"pixel", "(i, j) = [i/n, (i+1)/n] x [j/n, (j+1)/n] of the normalized domain [0,1]^2, i along u, j along v"},
+        {"fibres", plot.fibres},
+        {"vanishing_fibres", plot.vanishing_fibres},
+        {"roots", plot.roots},
+        {"grid_roots", plot.grid_roots},
+        {"descartes_tests", plot.descartes_tests},
+        {"refined_roots", plot.refined_roots},
+        {"threads", a.threads},
+        {"counts",
+         {{"lit", plot.lit_pixels().size()},
+          {"blue", plot.count(ps::PixelColour::blue)},
+          {"red", plot.count(ps::PixelColour::red)},
+          {"both", plot.count(ps::PixelColour::both)},
+          {"undecided", plot.count(ps::PixelColour::undecided)}}},
+        {"P", polysurf_cli::stats_json(r.P)},
+        {"seconds",
+         {{"ridge_curve", seconds_P},
+          {"setup", t.setup},
+          {"restriction", t.restriction},
+          {"square_free", t.square_free},
+          {"isolation", t.isolation},
+          {"location", t.location},
+          {"colouring", t.colouring},
+          {"plot_wall", t.wall},
+          {"total", total}}},
+        {"seconds_note", "stages summed over threads; plot_wall and total are elapsed"},
+    };
+    jetridge::write_file_atomic(a.json, report(std::move(j), plot));
+  }
+  std::printf("plot %dx%d: %zu lit pixels (blue %ld, red %ld, both %ld, undecided %ld), %ld roots on %ld fibres, "
+              "%.2f s (P %.2f s, plot %.2f s)%s%s%s%s\n",
+              plot.resolution, plot.resolution, plot.lit_pixels().size(), plot.count(ps::PixelColour::blue),
+              plot.count(ps::PixelColour::red), plot.count(ps::PixelColour::both),
+              plot.count(ps::PixelColour::undecided), plot.roots, plot.fibres, total, seconds_P, plot.seconds.wall,
+              a.png.empty() ? "" : " -> ", a.png.c_str(), a.json.empty() ? "" : " -> ", a.json.c_str());
+}
+
+}  // namespace
+
+void register_polysurf_plot_command(CLI::App* polysurf) {
+  auto a = std::make_shared<PlotArgs>();
+  CLI::App* c = polysurf->add_subcommand(
+      "plot",
+      "Certified plot of the ridge curve P = 0 (thesis §7.8, Fig. 7.3): at resolution N, every fibre u = i/N and "
+      "v = j/N of the normalized domain [0,1]^2 is solved exactly (square-free part, Descartes root isolation, "
+      "exact signs at the grid points); a pixel is lit iff P = 0 meets its boundary (a root on a side lights the "
+      "pixels sharing it, a root at a grid corner the pixels around it). Lit pixels are coloured by a certified "
+      "Sign_ridge: blue, red, both (certified roots of both colours on its boundary) or undecided (black: a root "
+      "whose colour could not be certified, near umbilics and purple points).");
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
+  c->add_option("-n,--resolution", a->resolution, "N: N x N pixels over the domain")->capture_default_str();
+  c->add_option("-o,--output", a->png, "PNG picture: white background, u to the right, v upward");
+  c->add_option("--json", a->json,
+                "JSON: resolution, domain, fibres, roots, counts per colour, seconds per stage, and lit pixels as "
+                "[i, j, colour], pixel (i, j) = [i/N, (i+1)/N] x [j/N, (j+1)/N], i along u");
+  c->add_option("--threads", a->threads, "Threads (0: all cores); the plot does not depend on it")
+      ->capture_default_str();
+  c->add_option("--pixel-size", a->pixel_size, "Picture pixels per plot pixel (0: max(1, 512 / N))")
+      ->capture_default_str();
+  c->add_option("--refinements", a->refinements,
+                "Bisections of a root's interval when its colour is undecided, before reporting it undecided")
+      ->capture_default_str();
+  c->add_option("--check", a->check, "Self-check of P's identities: exact, modular (default, fast), none")
+      ->check(CLI::IsMember({"exact", "modular", "none"}))
+      ->capture_default_str();
+  c->callback([a] { run_plot(*a); });
+}

@@ -1,0 +1,547 @@
+// The certified plot of P = 0 (thesis §7.8, Fig. 7.3), coloured by Sign_ridge (Def. 15).
+// See polysurf_plot.hpp for the rules; everything deciding a pixel is exact integer arithmetic,
+// the colours are Arb enclosures (certified, or "undecided").
+#include <jetridge/polysurf_plot.hpp>
+#include <jetridge/polysurf_roots.hpp>
+
+#include <flint/fmpq_mpoly.h>
+#include <flint/fmpz_poly.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace jetridge::polysurf {
+
+const char* to_string(PixelColour c) {
+  switch (c) {
+    case PixelColour::none: return "none";
+    case PixelColour::blue: return "blue";
+    case PixelColour::red: return "red";
+    case PixelColour::both: return "both";
+    case PixelColour::undecided: return "undecided";
+    case PixelColour::uncoloured: return "uncoloured";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point& t) {
+  const Clock::time_point now = Clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
+// Pixel flags (CertifiedPlot::flags).
+constexpr std::uint8_t lit_flag = 1, blue_flag = 2, red_flag = 4, undecided_flag = 8;
+
+// The fibres of one direction: p(x, y) with x = fixed / n fixed and y free becomes
+// n^D p(fixed / n, y) = sum_k C_k(fixed) y^k, C_k(x) = sum_e p_{e,k} n^(D - e) x^e, D = deg_x p.
+// (For vertical fibres x = u, y = v; for horizontal ones x = v, y = u.)
+class FibreTable {
+ public:
+  FibreTable(const ZPoly& p, int fixed_var, int n) {
+    if (p.is_zero()) return;
+    const int free_var = 1 - fixed_var;
+    const long D = fixed_var == var_u ? p.degree_u() : p.degree_v();
+    const long K = free_var == var_u ? p.degree_u() : p.degree_v();
+    coeffs_.resize(static_cast<std::size_t>(K + 1));
+    for (auto& c : coeffs_) fmpz_poly_init(&c);
+    std::vector<Integer> npow(static_cast<std::size_t>(D + 1));
+    fmpz_one(npow[0].get());
+    for (long e = 1; e <= D; ++e) fmpz_mul_ui(npow[e].get(), npow[e - 1].get(), static_cast<ulong>(n));
+    Integer c;
+    for (long t = 0; t < p.terms(); ++t) {
+      const long e = static_cast<long>(fixed_var == var_u ? p.exp_u(t) : p.exp_v(t));
+      const long k = static_cast<long>(fixed_var == var_u ? p.exp_v(t) : p.exp_u(t));
+      fmpz_mul(c.get(), p.coeff(t), npow[D - e].get());
+      fmpz_poly_set_coeff_fmpz(&coeffs_[k], e, c.get());
+    }
+  }
+  ~FibreTable() {
+    for (auto& c : coeffs_) fmpz_poly_clear(&c);
+  }
+  FibreTable(const FibreTable&) = delete;
+  FibreTable& operator=(const FibreTable&) = delete;
+
+  // out = n^D p(fixed / n, y) as a polynomial in y (zero when p vanishes on the fibre).
+  void restrict(fmpz_poly_t out, const fmpz_t fixed) const {
+    const slong len = static_cast<slong>(coeffs_.size());
+    fmpz_poly_fit_length(out, std::max<slong>(len, 1));
+    for (slong k = 0; k < len; ++k) fmpz_poly_evaluate_fmpz(out->coeffs + k, &coeffs_[k], fixed);
+    _fmpz_poly_set_length(out, len);
+    _fmpz_poly_normalise(out);
+  }
+
+ private:
+  std::vector<fmpz_poly_struct> coeffs_;
+};
+
+class Poly {  // RAII fmpz_poly for scratch
+ public:
+  Poly() { fmpz_poly_init(p_); }
+  ~Poly() { fmpz_poly_clear(p_); }
+  Poly(const Poly&) = delete;
+  Poly& operator=(const Poly&) = delete;
+  fmpz_poly_struct* get() { return p_; }
+  const fmpz_poly_struct* get() const { return p_; }
+
+ private:
+  fmpz_poly_t p_;
+};
+
+// Scratch of sign_on_interval.
+struct IntervalScratch {
+  Poly g;
+  Integer c, A, W, power, one;
+  IntervalScratch() { fmpz_one(one.get()); }
+};
+
+// The sign of p on the whole closed interval [lo, hi] (lo < hi), exactly: -1 or +1 when p has
+// no root there (same nonzero sign at both ends and no sign variation in Descartes' test of the
+// Mobius transform (1 + t)^d p((lo + hi t) / (1 + t))), 0 when p is identically zero, 2 when
+// undecided (p may vanish in the interval).
+int sign_on_interval(const fmpz_poly_t p, const fmpq_t lo, const fmpq_t hi, IntervalScratch& w) {
+  if (fmpz_poly_is_zero(p)) return 0;
+  const int s_lo = sign_at(p, fmpq_numref(lo), fmpq_denref(lo));
+  if (s_lo == 0 || sign_at(p, fmpq_numref(hi), fmpq_denref(hi)) != s_lo) return 2;
+  const slong d = fmpz_poly_degree(p);
+  if (d == 0) return s_lo;
+  // x = (A + W t) / c, t in [0, 1]: g(t) = c^d p(x).
+  fmpz_lcm(w.c.get(), fmpq_denref(lo), fmpq_denref(hi));
+  fmpz_divexact(w.A.get(), w.c.get(), fmpq_denref(lo));
+  fmpz_mul(w.A.get(), w.A.get(), fmpq_numref(lo));
+  fmpz_divexact(w.W.get(), w.c.get(), fmpq_denref(hi));
+  fmpz_mul(w.W.get(), w.W.get(), fmpq_numref(hi));
+  fmpz_sub(w.W.get(), w.W.get(), w.A.get());
+  fmpz_poly_set(w.g.get(), p);
+  fmpz* g = w.g.get()->coeffs;
+  fmpz_one(w.power.get());
+  for (slong j = d - 1; j >= 0; --j) {
+    fmpz_mul(w.power.get(), w.power.get(), w.c.get());
+    fmpz_mul(g + j, g + j, w.power.get());
+  }
+  _fmpz_poly_taylor_shift(g, w.A.get(), d + 1);
+  fmpz_one(w.power.get());
+  for (slong j = 1; j <= d; ++j) {
+    fmpz_mul(w.power.get(), w.power.get(), w.W.get());
+    fmpz_mul(g + j, g + j, w.power.get());
+  }
+  for (slong j = 0; j < (d + 1) / 2; ++j) fmpz_swap(g + j, g + d - j);
+  _fmpz_poly_taylor_shift(g, w.one.get(), d + 1);
+  return sign_variations(g, d + 1) == 0 ? s_lo : 2;
+}
+
+int product_sign(int x, int y) {
+  if (x == 0 || y == 0) return 0;
+  if (x == 2 || y == 2) return 2;
+  return x * y;
+}
+
+// Def. 15 on a set of curve points where ab and a'b' have the signs given (2: undecided), as a
+// pixel flag. On P = 0 the two products never have strictly opposite signs, so one certified
+// negative product makes every curve point of the set blue (ab <= 0, a'b' < 0 or the reverse).
+std::uint8_t colour_flag(int ab, int apbp) {
+  const bool neg = ab == -1 || apbp == -1, pos = ab == 1 || apbp == 1;
+  if (neg && !pos) return blue_flag;
+  if (pos && !neg) return red_flag;
+  return undecided_flag;  // purple (both 0), mixed (never on P = 0) or undecided
+}
+
+// The four polynomials of Sign_ridge (a, b, a', b') restricted to one fibre.
+struct SignFibre {
+  std::array<Poly, 4> p;
+};
+
+// Certified colour of the curve points on the fibre in [lo, hi]: the signs already decided in
+// `sg` (2: not yet) are kept, as they hold on any sub-interval.
+std::uint8_t colour_on(const SignFibre& s, const fmpq_t lo, const fmpq_t hi, std::array<int, 4>& sg,
+                       IntervalScratch& w) {
+  for (int pair = 0; pair < 2; ++pair) {
+    for (int k = 2 * pair; k < 2 * pair + 2; ++k)
+      if (sg[k] == 2) sg[k] = sign_on_interval(s.p[k].get(), lo, hi, w);
+    const int prod = product_sign(sg[2 * pair], sg[2 * pair + 1]);
+    if (prod == 1 || prod == -1) break;  // decides alone (the other pair cannot contradict it)
+  }
+  return colour_flag(product_sign(sg[0], sg[1]), product_sign(sg[2], sg[3]));
+}
+
+std::uint8_t colour_at(const SignFibre& s, const fmpq_t x) {
+  std::array<int, 4> sg;
+  for (int k = 0; k < 4; ++k) sg[k] = sign_at(s.p[k].get(), fmpq_numref(x), fmpq_denref(x));
+  const int ab = sg[0] * sg[1], apbp = sg[2] * sg[3];
+  if ((ab < 0 && apbp <= 0) || (ab <= 0 && apbp < 0)) return blue_flag;
+  if ((ab > 0 && apbp >= 0) || (ab >= 0 && apbp > 0)) return red_flag;
+  return undecided_flag;  // purple (ab = a'b' = 0) or mixed
+}
+
+struct Event {
+  std::size_t pixel;
+  std::uint8_t flag;
+};
+
+struct FibreResult {
+  std::vector<Event> events;
+  long roots = 0, grid_roots = 0, tests = 0, refined = 0;
+  bool vanishing = false;
+};
+
+struct Tables {
+  int n;
+  FibreTable P_v, P_h;                   // vertical (u fixed) and horizontal (v fixed) fibres
+  std::vector<std::unique_ptr<FibreTable>> sign_v, sign_h;  // a, b, a', b' (empty: no colours)
+  Tables(const ZPoly& P, const ZPoly* sign_polys, int n_) : n(n_), P_v(P, var_u, n_), P_h(P, var_v, n_) {
+    if (!sign_polys) return;
+    for (int k = 0; k < 4; ++k) {
+      sign_v.push_back(std::make_unique<FibreTable>(sign_polys[k], var_u, n_));
+      sign_h.push_back(std::make_unique<FibreTable>(sign_polys[k], var_v, n_));
+    }
+  }
+};
+
+// Per-thread scratch (no allocation per fibre once warm, apart from the result events).
+struct Worker {
+  Poly f, s, grid;  // restriction, square-free part, square-free part scaled to the grid
+  UnitIntervalIsolator isolator;
+  std::vector<DyadicRoot> roots;
+  SignFibre sign;
+  IntervalScratch interval;
+  Integer fixed, t0, t1, nz;
+  PlotTimes times;
+};
+
+// grid(x) = n^d s(x / n): its sign at the integer k is that of s at k / n.
+void scale_to_grid(fmpz_poly_t out, const fmpz_poly_t s, int n) {
+  fmpz_poly_set(out, s);
+  const slong d = fmpz_poly_degree(s);
+  fmpz_t np;
+  fmpz_init_set_ui(np, 1);
+  for (slong j = d - 1; j >= 0; --j) {
+    fmpz_mul_ui(np, np, static_cast<ulong>(n));
+    fmpz_mul(out->coeffs + j, out->coeffs + j, np);
+  }
+  fmpz_clear(np);
+}
+
+int grid_sign(const fmpz_poly_t grid, long k, fmpz_t scratch_point, fmpz_t scratch_value) {
+  fmpz_set_si(scratch_point, k);
+  fmpz_poly_evaluate_fmpz(scratch_value, grid, scratch_point);
+  return fmpz_sgn(scratch_value);
+}
+
+// Processes one fibre: `vertical` (u = idx / n) or horizontal (v = idx / n).
+void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Worker& w, FibreResult& out) {
+  const int n = T.n;
+  Clock::time_point t = Clock::now();
+  fmpz_set_si(w.fixed.get(), idx);
+  (vertical ? T.P_v : T.P_h).restrict(w.f.get(), w.fixed.get());
+  w.times.restriction += since(t);
+
+  const bool colours = !T.sign_v.empty();
+  bool sign_ready = false;
+  auto prepare_signs = [&] {
+    if (sign_ready) return;
+    const auto& tabs = vertical ? T.sign_v : T.sign_h;
+    for (int k = 0; k < 4; ++k) {
+      tabs[k]->restrict(w.sign.p[k].get(), w.fixed.get());
+    }
+    sign_ready = true;
+  };
+  // The pixel (a, b) with a along the free coordinate's cells and b the fibre's side.
+  auto light = [&](long cell, long side_cell, std::uint8_t flag) {
+    if (cell < 0 || cell >= n || side_cell < 0 || side_cell >= n) return;
+    const long i = vertical ? side_cell : cell, j = vertical ? cell : side_cell;
+    out.events.push_back({static_cast<std::size_t>(i) + static_cast<std::size_t>(n) * static_cast<std::size_t>(j),
+                          static_cast<std::uint8_t>(lit_flag | flag)});
+  };
+  // A root inside the side ]cell/n, (cell+1)/n[ lights the pixels on both sides of the fibre
+  // (Fig. 7.3, 3a); a root at the grid point k/n the pixels around the corner (3b).
+  auto light_side = [&](long cell, std::uint8_t flag) {
+    light(cell, idx - 1, flag);
+    light(cell, idx, flag);
+  };
+  auto light_corner = [&](long k, std::uint8_t flag) {
+    for (long c : {k - 1, k})
+      for (long sc : {idx - 1, idx}) light(c, sc, flag);
+  };
+
+  if (fmpz_poly_is_zero(w.f.get())) {  // P vanishes on the fibre: a component, every side is lit
+    out.vanishing = true;
+    if (colours) prepare_signs();
+    fmpq_t lo, hi;
+    fmpq_init(lo);
+    fmpq_init(hi);
+    for (long k = 0; k < n; ++k) {
+      std::uint8_t flag = 0;
+      if (colours) {
+        fmpq_set_si(lo, k, static_cast<ulong>(n));
+        fmpq_set_si(hi, k + 1, static_cast<ulong>(n));
+        std::array<int, 4> sg{2, 2, 2, 2};
+        flag = colour_on(w.sign, lo, hi, sg, w.interval);
+      }
+      light_side(k, flag);
+    }
+    fmpq_clear(lo);
+    fmpq_clear(hi);
+    w.times.colouring += since(t);
+    return;
+  }
+  if (fmpz_poly_degree(w.f.get()) < 1) return;
+
+  squarefree_part(w.s.get(), w.f.get());
+  w.times.square_free += since(t);
+  if (fmpz_poly_degree(w.s.get()) < 1) return;
+  out.tests += w.isolator.isolate(w.s.get(), w.roots);
+  w.times.isolation += since(t);
+  if (w.roots.empty()) return;
+  scale_to_grid(w.grid.get(), w.s.get(), n);
+  out.roots += static_cast<long>(w.roots.size());
+
+  // Each root: exactly at a grid point (value k), or inside the cell ]k/n, (k+1)/n[ with the
+  // interval ]lo, hi[ (rational, inside the cell) isolating it.
+  struct Located {
+    long k;
+    bool at_grid;
+    fmpq_t lo, hi;  // exact root: lo = hi
+    int sign_right_of_lo;
+  };
+  std::vector<Located> located(w.roots.size());
+  fmpz* num = w.t0.get();
+  fmpz* den = w.t1.get();
+  for (std::size_t r = 0; r < w.roots.size(); ++r) {
+    const DyadicRoot& root = w.roots[r];
+    Located& L = located[r];
+    fmpq_init(L.lo);
+    fmpq_init(L.hi);
+    L.sign_right_of_lo = root.sign_right_of_lo;
+    // lo = c / 2^k; its position on the grid: floor(c n / 2^k) and whether c n / 2^k is integral.
+    fmpz_mul_ui(num, root.c.get(), static_cast<ulong>(n));
+    fmpz_fdiv_q_2exp(den, num, static_cast<flint_bitcnt_t>(root.k));  // floor(lo n)
+    const long floor_lo = fmpz_get_si(den);
+    const bool lo_on_grid = fmpz_val2(num) >= static_cast<flint_bitcnt_t>(root.k) || fmpz_is_zero(num);
+    fmpz_one(den);
+    fmpz_mul_2exp(den, den, static_cast<flint_bitcnt_t>(root.k));
+    fmpq_set_fmpz_frac(L.lo, root.c.get(), den);
+    if (root.exact) {
+      fmpq_set(L.hi, L.lo);
+      L.at_grid = lo_on_grid;
+      L.k = floor_lo;
+      if (L.at_grid) ++out.grid_roots;
+      continue;
+    }
+    fmpz_add_ui(num, root.c.get(), 1);
+    fmpq_set_fmpz_frac(L.hi, num, den);
+    // Grid points strictly inside ]lo, hi[: kl..kr. Binary search on the exact signs (3b).
+    fmpz_mul_ui(num, num, static_cast<ulong>(n));
+    fmpz_cdiv_q_2exp(num, num, static_cast<flint_bitcnt_t>(root.k));  // ceil(hi n)
+    long kl = floor_lo + 1, kr = fmpz_get_si(num) - 1;
+    L.at_grid = false;
+    while (kl <= kr) {
+      const long mid = kl + (kr - kl) / 2;
+      const int sg = grid_sign(w.grid.get(), mid, w.nz.get(), num);
+      if (sg == 0) {
+        L.at_grid = true;
+        L.k = mid;
+        break;
+      }
+      if (sg == root.sign_right_of_lo)
+        kl = mid + 1;  // s keeps its sign from lo to the root: the root is right of mid / n
+      else
+        kr = mid - 1;
+    }
+    if (L.at_grid) {
+      fmpq_set_si(L.lo, L.k, static_cast<ulong>(n));
+      fmpq_set(L.hi, L.lo);
+      ++out.grid_roots;
+      continue;
+    }
+    L.k = kl - 1;
+    // Clip ]lo, hi[ to the cell; the sign right of the new lo is unchanged (same side of the root).
+    fmpq_t g;
+    fmpq_init(g);
+    fmpq_set_si(g, L.k, static_cast<ulong>(n));
+    if (fmpq_cmp(g, L.lo) > 0) fmpq_set(L.lo, g);
+    fmpq_set_si(g, L.k + 1, static_cast<ulong>(n));
+    if (fmpq_cmp(g, L.hi) < 0) fmpq_set(L.hi, g);
+    fmpq_clear(g);
+  }
+  w.times.location += since(t);
+
+  fmpq_t mid;
+  fmpq_init(mid);
+  for (Located& L : located) {
+    std::uint8_t flag = 0;
+    if (colours) {
+      prepare_signs();
+      if (fmpq_equal(L.lo, L.hi)) {
+        flag = colour_at(w.sign, L.lo);
+      } else {
+        std::array<int, 4> sg{2, 2, 2, 2};
+        flag = colour_on(w.sign, L.lo, L.hi, sg, w.interval);
+        if (flag == undecided_flag && refinements > 0) ++out.refined;
+        for (int r = 0; r < refinements && flag == undecided_flag; ++r) {
+          // Bisect ]lo, hi[ at its midpoint by the exact sign of s there.
+          fmpq_add(mid, L.lo, L.hi);
+          fmpq_div_2exp(mid, mid, 1);
+          const int sm = sign_at(w.s.get(), fmpq_numref(mid), fmpq_denref(mid));
+          if (sm == 0) {
+            fmpq_set(L.lo, mid);
+            fmpq_set(L.hi, mid);
+            flag = colour_at(w.sign, mid);
+            break;
+          }
+          if (sm == L.sign_right_of_lo)
+            fmpq_set(L.lo, mid);
+          else
+            fmpq_set(L.hi, mid);
+          flag = colour_on(w.sign, L.lo, L.hi, sg, w.interval);
+        }
+      }
+    }
+    if (L.at_grid)
+      light_corner(L.k, flag);
+    else
+      light_side(L.k, flag);
+    fmpq_clear(L.lo);
+    fmpq_clear(L.hi);
+  }
+  fmpq_clear(mid);
+  w.times.colouring += since(t);
+}
+
+CertifiedPlot run_plot(const ZPoly& P, const ZPoly* sign_polys, const PlotOptions& options) {
+  const int n = options.resolution;
+  if (n < 1 || n > max_plot_resolution)
+    throw std::invalid_argument("certified_plot: resolution must be in 1.." + std::to_string(max_plot_resolution));
+  if (P.is_zero()) throw std::invalid_argument("certified_plot: P is identically zero");
+  const Clock::time_point start = Clock::now();
+  Clock::time_point t = start;
+  const Tables T(P, sign_polys, n);
+  CertifiedPlot plot;
+  plot.resolution = n;
+  plot.seconds.setup = since(t);
+  plot.fibres = 2L * (n + 1);
+  plot.flags.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
+
+  std::vector<FibreResult> results(static_cast<std::size_t>(plot.fibres));
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  std::atomic<long> done{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  std::vector<PlotTimes> times(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    Worker w;
+#pragma omp for schedule(dynamic, 1)
+    for (long f = 0; f < plot.fibres; ++f) {
+      try {
+        const bool vertical = f % 2 == 0;  // interleaved: both directions progress together
+        process_fibre(T, vertical, static_cast<int>(f / 2), options.colour_refinements, w, results[f]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+      const long d = ++done;
+      if (options.progress && omp_get_thread_num() == 0) options.progress(d, plot.fibres);
+    }
+    times[omp_get_thread_num()] = w.times;
+  }
+  if (error) std::rethrow_exception(error);
+
+  for (const FibreResult& r : results) {
+    for (const Event& e : r.events) plot.flags[e.pixel] |= e.flag;
+    plot.roots += r.roots;
+    plot.grid_roots += r.grid_roots;
+    plot.descartes_tests += r.tests;
+    plot.refined_roots += r.refined;
+    plot.vanishing_fibres += r.vanishing;
+  }
+  for (const PlotTimes& s : times) {
+    plot.seconds.restriction += s.restriction;
+    plot.seconds.square_free += s.square_free;
+    plot.seconds.isolation += s.isolation;
+    plot.seconds.location += s.location;
+    plot.seconds.colouring += s.colouring;
+  }
+  plot.seconds.wall = std::chrono::duration<double>(Clock::now() - start).count();
+  return plot;
+}
+
+}  // namespace
+
+PixelColour CertifiedPlot::colour(int i, int j) const {
+  const std::uint8_t f = flags[static_cast<std::size_t>(i) + static_cast<std::size_t>(resolution) * j];
+  if (!(f & lit_flag)) return PixelColour::none;
+  if (f & undecided_flag) return PixelColour::undecided;
+  const bool blue = f & blue_flag, red = f & red_flag;
+  if (blue && red) return PixelColour::both;
+  if (blue) return PixelColour::blue;
+  if (red) return PixelColour::red;
+  return PixelColour::uncoloured;
+}
+
+std::vector<LitPixel> CertifiedPlot::lit_pixels() const {
+  std::vector<LitPixel> out;
+  for (int j = 0; j < resolution; ++j)
+    for (int i = 0; i < resolution; ++i)
+      if (lit(i, j)) out.push_back({i, j, colour(i, j)});
+  return out;
+}
+
+long CertifiedPlot::count(PixelColour c) const {
+  long k = 0;
+  for (int j = 0; j < resolution; ++j)
+    for (int i = 0; i < resolution; ++i) k += colour(i, j) == c;
+  return k;
+}
+
+ZPoly normalize_to_unit_square(const ZPoly& p, const Domain& d) {
+  if (!(d.u0 < d.u1) || !(d.v0 < d.v1)) throw std::invalid_argument("normalize_to_unit_square: empty domain");
+  if (d.u0 == Rational(0) && d.u1 == Rational(1) && d.v0 == Rational(0) && d.v1 == Rational(1)) return p;
+  const QPoly su = QPoly(d.u0) + (d.u1 - d.u0) * QPoly::u();
+  const QPoly sv = QPoly(d.v0) + (d.v1 - d.v0) * QPoly::v();
+  const QPoly pq(p);
+  QPoly composed;
+  const fmpq_mpoly_struct* subs[2] = {su.get(), sv.get()};
+  fmpq_mpoly_struct* args[2] = {const_cast<fmpq_mpoly_struct*>(subs[0]), const_cast<fmpq_mpoly_struct*>(subs[1])};
+  if (!fmpq_mpoly_compose_fmpq_mpoly(composed.get(), pq.get(), args, qctx(), qctx()))
+    throw std::runtime_error("normalize_to_unit_square: composition failed");
+  Integer den;
+  composed.denominator(den.get());
+  ZPoly out = composed.scaled_to_integer(den.get());
+  Integer content;
+  out.content(content.get());
+  if (!fmpz_is_zero(content.get())) out.divide_exact(content.get());
+  return out;
+}
+
+CertifiedPlot certified_plot(const ZPoly& P, const PlotOptions& options) { return run_plot(P, nullptr, options); }
+
+CertifiedPlot certified_plot(const ZPoly& P, const ZPoly& a, const ZPoly& b, const ZPoly& ap, const ZPoly& bp,
+                             const PlotOptions& options) {
+  const ZPoly polys[4] = {a, b, ap, bp};
+  return run_plot(P, polys, options);
+}
+
+CertifiedPlot certified_plot(const RidgeCurve& r, const Domain& domain, const PlotOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const ZPoly polys[4] = {normalize_to_unit_square(r.a, domain), normalize_to_unit_square(r.b, domain),
+                          normalize_to_unit_square(r.ap, domain), normalize_to_unit_square(r.bp, domain)};
+  const ZPoly P = normalize_to_unit_square(r.P, domain);
+  const double normalize = std::chrono::duration<double>(Clock::now() - start).count();
+  CertifiedPlot plot = run_plot(P, polys, options);
+  plot.seconds.setup += normalize;
+  plot.seconds.wall += normalize;
+  return plot;
+}
+
+}  // namespace jetridge::polysurf

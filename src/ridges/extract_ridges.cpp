@@ -27,10 +27,7 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
 
   Crossings crossings[2];
   Pieces pieces[2];
-  for (int c = 0; c < 2; ++c) {
-    const RidgeColor color = static_cast<RidgeColor>(c);
-    crossings[c] = find_crossings(mesh, topo, monge, patch_of_face, color, threads);
-  }
+  find_crossings(mesh, topo, monge, patch_of_face, threads, crossings);
   lap("crossings");
   for (int c = 0; c < 2; ++c) {
     const RidgeColor color = static_cast<RidgeColor>(c);

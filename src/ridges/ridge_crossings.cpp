@@ -33,40 +33,49 @@ RidgePoint point_on_edge(const MeshView& mesh, const EdgeTopology& topo, std::sp
   return r;
 }
 
-Crossings find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
-                         std::span<const index_t> patch_of_face, RidgeColor color, int threads) {
-  const ColorView c{color};
+void find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                    std::span<const index_t> patch_of_face, int threads, Crossings (&out)[2]) {
   const std::size_t ne = topo.num_edges();
-  Crossings out;
-  out.of_edge.assign(ne, -1);
-  // Fraction of the crossing on each edge (NaN: none), in parallel; then numbered in edge order.
-  std::vector<double> at(ne);
+  // Fraction of the crossing on each edge (NaN: none), both colours in one pass
+  // over the edges (each reads the same two Monge forms), in parallel; then
+  // numbered in edge order.
+  std::vector<double> at(2 * ne);
 #pragma omp parallel for schedule(static, 4096) num_threads(threads)
   for (std::size_t e = 0; e < ne; ++e) {
-    at[e] = NAN;
+    at[2 * e] = at[2 * e + 1] = NAN;
     const index_t p = topo.edge_vertices[2 * e], q = topo.edge_vertices[2 * e + 1];
     const MongeForm &mp = monge[p], &mq = monge[q];
-    if (!usable(mp, c) || !usable(mq, c) || inside_patch(topo, patch_of_face, static_cast<index_t>(e))) continue;
-    // Acute rule (Def. 14) orients q's direction like p's; b is odd in it.
-    const double s = acute_rule(c.dir(mp), c.dir(mq));
-    const double bp = c.b(mp), bq = s * c.b(mq);
-    // A zero value counts as +epsilon (simulation of genericity S1, proof of Thm. 13).
-    const bool pos_p = bp >= 0, pos_q = bq >= 0;
-    if (pos_p == pos_q) continue;
-    const double ap = std::abs(bp), aq = std::abs(bq);
-    at[e] = ap + aq > 0 ? ap / (ap + aq) : 0.5;  // eq. 5.1: r = (|b(q)| p + |b(p)| q) / (|b(p)| + |b(q)|)
+    if (inside_patch(topo, patch_of_face, static_cast<index_t>(e))) continue;
+    for (int color = 0; color < 2; ++color) {
+      const ColorView c{static_cast<RidgeColor>(color)};
+      if (!usable(mp, c) || !usable(mq, c)) continue;
+      // Acute rule (Def. 14) orients q's direction like p's; b is odd in it.
+      const double s = acute_rule(c.dir(mp), c.dir(mq));
+      const double bp = c.b(mp), bq = s * c.b(mq);
+      // A zero value counts as +epsilon (simulation of genericity S1, proof of Thm. 13).
+      const bool pos_p = bp >= 0, pos_q = bq >= 0;
+      if (pos_p == pos_q) continue;
+      const double ap = std::abs(bp), aq = std::abs(bq);
+      at[2 * e + color] = ap + aq > 0 ? ap / (ap + aq) : 0.5;  // eq. 5.1: r = (|b(q)| p + |b(p)| q) / (|b(p)| + |b(q)|)
+    }
   }
-  std::size_t count = 0;
-  for (std::size_t e = 0; e < ne; ++e) count += !std::isnan(at[e]);
-  out.edge.reserve(count);
-  out.point.reserve(count);
-  for (std::size_t e = 0; e < ne; ++e) {
-    if (std::isnan(at[e])) continue;
-    out.of_edge[e] = static_cast<index_t>(out.edge.size());
-    out.edge.push_back(static_cast<index_t>(e));
-    out.point.push_back(point_on_edge(mesh, topo, monge, color, static_cast<index_t>(e), at[e], topo.edge_faces[2 * e]));
+  for (int color = 0; color < 2; ++color) {
+    Crossings& x = out[color];
+    x.of_edge.assign(ne, -1);
+    std::size_t count = 0;
+    for (std::size_t e = 0; e < ne; ++e) count += !std::isnan(at[2 * e + color]);
+    x.edge.clear(), x.point.clear();
+    x.edge.reserve(count);
+    x.point.reserve(count);
+    for (std::size_t e = 0; e < ne; ++e) {
+      const double t = at[2 * e + color];
+      if (std::isnan(t)) continue;
+      x.of_edge[e] = static_cast<index_t>(x.edge.size());
+      x.edge.push_back(static_cast<index_t>(e));
+      x.point.push_back(point_on_edge(mesh, topo, monge, static_cast<RidgeColor>(color), static_cast<index_t>(e), t,
+                                      topo.edge_faces[2 * e]));
+    }
   }
-  return out;
 }
 
 }  // namespace jetridge::ridge_detail

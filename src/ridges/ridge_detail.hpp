@@ -29,16 +29,16 @@ struct RidgePoint {
 RidgePoint point_on_edge(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                          RidgeColor color, index_t e, double t, index_t face);
 
-// Stage (a): crossings of colour c on the edges outside or on the boundary of
-// the umbilic patches (§5.4.3, eq. 5.1). crossing_of_edge[e] is the index of
-// the crossing on edge e, or -1.
+// Stage (a): crossings of both colours (blue: out[0], red: out[1]) on the edges
+// outside or on the boundary of the umbilic patches (§5.4.3, eq. 5.1).
+// of_edge[e] is the index of the crossing on edge e, or -1.
 struct Crossings {
   std::vector<index_t> of_edge;   // per edge
   std::vector<index_t> edge;      // per crossing
   std::vector<RidgePoint> point;  // per crossing
 };
-Crossings find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
-                         std::span<const index_t> patch_of_face, RidgeColor color, int threads);
+void find_crossings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                    std::span<const index_t> patch_of_face, int threads, Crossings (&out)[2]);
 
 // The pieces of ridge of one colour, each between two nodes of the ridge graph,
 // in flat arrays. Nodes are crossings (0 .. n-1) and umbilics (n + u). Piece i

@@ -48,9 +48,9 @@ Stages run(TriMesh mesh, int tag, bool crest = false) {
   ro.tag = tag;
   ro.crest = crest;
   const double size = bounding_box_diagonal(s.mesh.positions);
+  find_crossings(mv, s.topo, s.monge, {}, 2, s.crossings);
   for (int c = 0; c < 2; ++c) {
     const RidgeColor color = static_cast<RidgeColor>(c);
-    s.crossings[c] = find_crossings(mv, s.topo, s.monge, {}, color, 2);
     triangle_pieces(mv, s.topo, s.monge, {}, s.crossings[c], color, tag, 1, s.pieces[c], s.odd);
     assemble_lines(s.crossings[c], {}, s.pieces[c], color, size, ro, s.lines, s.turning);
   }

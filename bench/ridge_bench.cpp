@@ -30,6 +30,7 @@
 // 1M vertices; CGAL only up to --max-cgal-vertices.
 //
 // CGAL is used only here, never by the library.
+#include "../apps/huge_pages.hpp"
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
 #include <jetridge/ridges.hpp>
@@ -709,9 +710,9 @@ int main(int argc, char** argv) {
   if (threads.empty()) threads = {1};
 
   self_exe = fs::read_symlink("/proc/self/exe").string();
-  // Both pipelines run in the same malloc environment: transparent huge pages on
-  // request (what the jetridge CLI sets for itself), unless --no-huge-pages.
-  if (huge_pages) setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  // Both pipelines run in the same malloc environment: the tunables the jetridge
+  // CLI sets for itself (huge pages, a retaining heap), unless --no-huge-pages.
+  if (huge_pages) setenv("GLIBC_TUNABLES", kMallocTunables, 1);
   else unsetenv("GLIBC_TUNABLES");
   const fs::path work = workdir.empty() ? fs::temp_directory_path() / ("ridge_bench." + std::to_string(getpid()))
                                         : fs::path(workdir);

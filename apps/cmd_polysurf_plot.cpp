@@ -162,6 +162,7 @@ void run_plot(const PlotArgs& a) {
           {"square_free", t.square_free},
           {"isolation", t.isolation},
           {"location", t.location},
+          {"sign_restriction", t.sign_restriction},
           {"colouring", t.colouring},
           {"plot_wall", t.wall},
           {"total", total}}},

@@ -59,7 +59,8 @@ struct PlotTimes {
   double square_free = 0;  // gcd with the derivative, primitive part
   double isolation = 0;    // Descartes / VCA in [0, 1]
   double location = 0;     // roots against the grid points k/n (exact signs)
-  double colouring = 0;    // a, b, a', b' on the fibres, their signs at the roots
+  double sign_restriction = 0;  // a, b, a', b' restricted to the fibres
+  double colouring = 0;         // their signs at the roots
   double wall = 0;
 };
 

@@ -107,16 +107,16 @@ struct IntervalScratch {
 };
 
 // The sign of p on the whole closed interval [lo, hi] (lo < hi), exactly: -1 or +1 when p has
-// no root there (same nonzero sign at both ends and no sign variation in Descartes' test of the
-// Mobius transform (1 + t)^d p((lo + hi t) / (1 + t))), 0 when p is identically zero, 2 when
-// undecided (p may vanish in the interval).
+// no root there, 0 when p is identically zero, 2 when undecided (p may vanish in the interval).
+// With x = (lo + hi t) / (1 + t), t in ]0, oo[ <-> x in ]lo, hi[, R(t) = (1 + t)^d p(x) (up to a
+// positive factor) has R(0) ~ p(hi) and leading coefficient ~ p(lo); when all its coefficients are
+// of one sign (zeros allowed inside, not at the ends), Descartes' rule certifies that
+// p has no root in ]lo, hi[, nor at lo, hi: its sign there is that of R's coefficients.
 int sign_on_interval(const fmpz_poly_t p, const fmpq_t lo, const fmpq_t hi, IntervalScratch& w) {
   if (fmpz_poly_is_zero(p)) return 0;
-  const int s_lo = sign_at(p, fmpq_numref(lo), fmpq_denref(lo));
-  if (s_lo == 0 || sign_at(p, fmpq_numref(hi), fmpq_denref(hi)) != s_lo) return 2;
   const slong d = fmpz_poly_degree(p);
-  if (d == 0) return s_lo;
-  // x = (A + W t) / c, t in [0, 1]: g(t) = c^d p(x).
+  if (d == 0) return fmpz_sgn(p->coeffs);
+  // x = (A + W t) / c, t in [0, 1]: g(t) = c^d p(x), then R(t) = (1 + t)^d g(1 / (1 + t)).
   fmpz_lcm(w.c.get(), fmpq_denref(lo), fmpq_denref(hi));
   fmpz_divexact(w.A.get(), w.c.get(), fmpq_denref(lo));
   fmpz_mul(w.A.get(), w.A.get(), fmpq_numref(lo));
@@ -131,6 +131,7 @@ int sign_on_interval(const fmpz_poly_t p, const fmpq_t lo, const fmpq_t hi, Inte
     fmpz_mul(g + j, g + j, w.power.get());
   }
   _fmpz_poly_taylor_shift(g, w.A.get(), d + 1);
+  if (fmpz_is_zero(g)) return 2;  // p(lo) = 0
   fmpz_one(w.power.get());
   for (slong j = 1; j <= d; ++j) {
     fmpz_mul(w.power.get(), w.power.get(), w.W.get());
@@ -138,7 +139,11 @@ int sign_on_interval(const fmpz_poly_t p, const fmpq_t lo, const fmpq_t hi, Inte
   }
   for (slong j = 0; j < (d + 1) / 2; ++j) fmpz_swap(g + j, g + d - j);
   _fmpz_poly_taylor_shift(g, w.one.get(), d + 1);
-  return sign_variations(g, d + 1) == 0 ? s_lo : 2;
+  const int s = fmpz_sgn(g + d);  // the sign of p(lo)
+  if (fmpz_is_zero(g)) return 2;  // p(hi) = 0
+  for (slong j = 0; j < d; ++j)
+    if (fmpz_sgn(g + j) == -s) return 2;
+  return s;
 }
 
 int product_sign(int x, int y) {
@@ -157,31 +162,53 @@ std::uint8_t colour_flag(int ab, int apbp) {
   return undecided_flag;  // purple (both 0), mixed (never on P = 0) or undecided
 }
 
-// The four polynomials of Sign_ridge (a, b, a', b') restricted to one fibre.
+// The four polynomials of Sign_ridge (a, b, a', b') restricted to one fibre, each restricted when
+// first needed (a' and b' are needed only where ab is undecided).
 struct SignFibre {
   std::array<Poly, 4> p;
+  std::array<bool, 4> ready{};
+  const std::vector<std::unique_ptr<FibreTable>>* tables = nullptr;
+  const fmpz* fixed = nullptr;
+  double seconds = 0;  // spent restricting
+  void reset(const std::vector<std::unique_ptr<FibreTable>>* t, const fmpz* x) {
+    tables = t;
+    fixed = x;
+    ready = {};
+    seconds = 0;
+  }
+  const fmpz_poly_struct* get(int k);
 };
 
 // Certified colour of the curve points on the fibre in [lo, hi]: the signs already decided in
 // `sg` (2: not yet) are kept, as they hold on any sub-interval.
-std::uint8_t colour_on(const SignFibre& s, const fmpq_t lo, const fmpq_t hi, std::array<int, 4>& sg,
+std::uint8_t colour_on(SignFibre& s, const fmpq_t lo, const fmpq_t hi, std::array<int, 4>& sg,
                        IntervalScratch& w) {
   for (int pair = 0; pair < 2; ++pair) {
     for (int k = 2 * pair; k < 2 * pair + 2; ++k)
-      if (sg[k] == 2) sg[k] = sign_on_interval(s.p[k].get(), lo, hi, w);
+      if (sg[k] == 2) sg[k] = sign_on_interval(s.get(k), lo, hi, w);
     const int prod = product_sign(sg[2 * pair], sg[2 * pair + 1]);
     if (prod == 1 || prod == -1) break;  // decides alone (the other pair cannot contradict it)
   }
   return colour_flag(product_sign(sg[0], sg[1]), product_sign(sg[2], sg[3]));
 }
 
-std::uint8_t colour_at(const SignFibre& s, const fmpq_t x) {
+std::uint8_t colour_at(SignFibre& s, const fmpq_t x) {
   std::array<int, 4> sg;
-  for (int k = 0; k < 4; ++k) sg[k] = sign_at(s.p[k].get(), fmpq_numref(x), fmpq_denref(x));
+  for (int k = 0; k < 4; ++k) sg[k] = sign_at(s.get(k), fmpq_numref(x), fmpq_denref(x));
   const int ab = sg[0] * sg[1], apbp = sg[2] * sg[3];
   if ((ab < 0 && apbp <= 0) || (ab <= 0 && apbp < 0)) return blue_flag;
   if ((ab > 0 && apbp >= 0) || (ab >= 0 && apbp > 0)) return red_flag;
   return undecided_flag;  // purple (ab = a'b' = 0) or mixed
+}
+
+const fmpz_poly_struct* SignFibre::get(int k) {
+  if (!ready[k]) {
+    Clock::time_point t = Clock::now();
+    (*tables)[k]->restrict(p[k].get(), fixed);
+    ready[k] = true;
+    seconds += since(t);
+  }
+  return p[k].get();
 }
 
 struct Event {
@@ -247,14 +274,12 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
   w.times.restriction += since(t);
 
   const bool colours = !T.sign_v.empty();
-  bool sign_ready = false;
-  auto prepare_signs = [&] {
-    if (sign_ready) return;
-    const auto& tabs = vertical ? T.sign_v : T.sign_h;
-    for (int k = 0; k < 4; ++k) {
-      tabs[k]->restrict(w.sign.p[k].get(), w.fixed.get());
-    }
-    sign_ready = true;
+  w.sign.reset(vertical ? &T.sign_v : &T.sign_h, w.fixed.get());
+  // Colouring time without the restrictions of a, b, a', b' (counted apart).
+  auto colouring_done = [&] {
+    const double s = since(t);
+    w.times.sign_restriction += w.sign.seconds;
+    w.times.colouring += s - w.sign.seconds;
   };
   // The pixel (a, b) with a along the free coordinate's cells and b the fibre's side.
   auto light = [&](long cell, long side_cell, std::uint8_t flag) {
@@ -276,7 +301,6 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
 
   if (fmpz_poly_is_zero(w.f.get())) {  // P vanishes on the fibre: a component, every side is lit
     out.vanishing = true;
-    if (colours) prepare_signs();
     fmpq_t lo, hi;
     fmpq_init(lo);
     fmpq_init(hi);
@@ -292,7 +316,7 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
     }
     fmpq_clear(lo);
     fmpq_clear(hi);
-    w.times.colouring += since(t);
+    colouring_done();
     return;
   }
   if (fmpz_poly_degree(w.f.get()) < 1) return;
@@ -381,7 +405,6 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
   for (Located& L : located) {
     std::uint8_t flag = 0;
     if (colours) {
-      prepare_signs();
       if (fmpq_equal(L.lo, L.hi)) {
         flag = colour_at(w.sign, L.lo);
       } else {
@@ -415,7 +438,7 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
     fmpq_clear(L.hi);
   }
   fmpq_clear(mid);
-  w.times.colouring += since(t);
+  colouring_done();
 }
 
 CertifiedPlot run_plot(const ZPoly& P, const ZPoly* sign_polys, const PlotOptions& options) {
@@ -470,6 +493,7 @@ CertifiedPlot run_plot(const ZPoly& P, const ZPoly* sign_polys, const PlotOption
     plot.seconds.square_free += s.square_free;
     plot.seconds.isolation += s.isolation;
     plot.seconds.location += s.location;
+    plot.seconds.sign_restriction += s.sign_restriction;
     plot.seconds.colouring += s.colouring;
   }
   plot.seconds.wall = std::chrono::duration<double>(Clock::now() - start).count();

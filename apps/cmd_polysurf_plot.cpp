@@ -99,8 +99,10 @@ void run_plot(const PlotArgs& a) {
   if (a.refinements < 0 || a.refinements > 1000) throw std::invalid_argument("--refinements must be in 0..1000");
   if (a.png.empty() && a.json.empty()) throw std::invalid_argument("nothing to write: give -o PLOT.png and/or --json");
   const int scale = a.pixel_size > 0 ? a.pixel_size : std::max(1, 512 / a.resolution);
-  if (static_cast<long long>(a.resolution) * scale > 32768)
-    throw std::invalid_argument("--pixel-size too large for this resolution (picture above 32768 pixels wide)");
+  const long long side = static_cast<long long>(a.resolution) * scale;
+  if (side * side > jetridge::max_picture_pixels)
+    throw std::invalid_argument("--pixel-size " + std::to_string(scale) + " too large at resolution " +
+                                std::to_string(a.resolution) + " (a picture of " + std::to_string(side) + "^2 pixels)");
 
   const auto start = Clock::now();
   ps::Surface surface;

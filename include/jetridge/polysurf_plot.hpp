@@ -50,7 +50,7 @@ struct PlotOptions {
   std::function<void(long done, long total)> progress;
 };
 
-inline constexpr int max_plot_resolution = 16384;
+inline constexpr int max_plot_resolution = 8192;  // flags of 64 MiB, 2(n+1) fibres
 
 // Seconds per stage, summed over threads (CPU-like); `wall` is the elapsed time of the call.
 struct PlotTimes {

@@ -143,6 +143,7 @@ const Bad bads[] = {
     {"ZeroResolution", "domain 0 1 0 1\nheight u^3 + v^3\n", "-n 0", "--resolution"},
     {"HugeResolution", "domain 0 1 0 1\nheight u^3 + v^3\n", "-n 1000000", "--resolution"},
     {"NegativeThreads", "domain 0 1 0 1\nheight u^3 + v^3\n", "--threads -2", "--threads"},
+    {"HugePicture", "domain 0 1 0 1\nheight u^3 + v^3\n", "-n 4096 --pixel-size 4", "--pixel-size"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, cli_polysurf_plot_bad, ::testing::ValuesIn(bads),

@@ -65,13 +65,10 @@ struct EdgeTopology {
   std::vector<index_t> face_edges;     // 3 per face
   std::vector<index_t> edge_faces;     // 2 per edge
   std::vector<unsigned char> non_manifold;  // 1 per edge
+  std::vector<index_t> face_across;    // 3 per face: opposite_face(f, i), precomputed
   std::size_t num_edges() const { return edge_vertices.size() / 2; }
   // The face across side i of face f, or -1 (boundary; non-manifold edges count as boundary).
-  index_t opposite_face(index_t f, int i) const {
-    const index_t e = face_edges[3 * f + i];
-    if (non_manifold[e]) return -1;
-    return edge_faces[2 * e] == f ? edge_faces[2 * e + 1] : edge_faces[2 * e];
-  }
+  index_t opposite_face(index_t f, int i) const { return face_across[3 * static_cast<std::size_t>(f) + i]; }
 };
 EdgeTopology edge_topology(const MeshView& mesh);
 

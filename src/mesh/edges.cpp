@@ -73,6 +73,13 @@ EdgeTopology edge_topology(const MeshView& mesh) {
       t.face_edges[s] = e;
     }
   }
+  // The face across each side, so that walking from face to face is one load.
+  t.face_across.resize(ns);
+#pragma omp parallel for schedule(static, 4096)
+  for (std::size_t s = 0; s < ns; ++s) {
+    const index_t e = t.face_edges[s], f = static_cast<index_t>(s / 3);
+    t.face_across[s] = t.non_manifold[e] ? -1 : (t.edge_faces[2 * e] == f ? t.edge_faces[2 * e + 1] : t.edge_faces[2 * e]);
+  }
   return t;
 }
 

@@ -178,11 +178,12 @@ Layout layout(const RidgeReport& r) {
 
 using io_detail::ChunkedWriter;
 
-std::string summary_comment(const RidgeReport& r, const Layout& lay) {
-  return "jetridge ridges: " + std::to_string(r.lines.size()) + " ridge lines (" + std::to_string(lay.runs.size()) +
-         " runs of one type, " + std::to_string(lay.segments) + " segments), " + std::to_string(r.umbilics.size()) +
+std::string summary_comment(const RidgeReport& r, std::size_t runs, std::size_t segments) {
+  return "jetridge ridges: " + std::to_string(r.lines.size()) + " ridge lines (" + std::to_string(runs) +
+         " runs of one type, " + std::to_string(segments) + " segments), " + std::to_string(r.umbilics.size()) +
          " umbilics";
 }
+std::string summary_comment(const RidgeReport& r, const Layout& lay) { return summary_comment(r, lay.runs.size(), lay.segments); }
 
 }  // namespace
 
@@ -311,10 +312,14 @@ void write_ridges_vtk(const std::string& path, const RidgeReport& r, bool binary
 // ---------------------------------------------------------------- OBJ
 
 void write_ridges_obj(const std::string& path, const RidgeReport& r) {
-  const Layout lay = layout(r);
+  // Written straight from the lines (no Layout copy): points are numbered as they come.
+  check_report(r);
+  const std::vector<RidgeRun> runs = ridge_runs(r);
+  std::size_t segments = 0;
+  for (const RidgeRun& run : runs) segments += run.count - 1;
   ChunkedWriter sink(path);
   std::string& b = sink.buffer();
-  b = "# " + summary_comment(r, lay) + "\n";
+  b = "# " + summary_comment(r, runs.size(), segments) + "\n";
   b += "# colour classes (vertex colours r g b): blue elliptic = blue, blue hyperbolic = green, red elliptic = red, "
        "red hyperbolic = yellow\n";
   b += "# umbilics (points): lemon = orange, monstar = magenta, star = cyan\n";
@@ -337,13 +342,14 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
     }
     b += colour;
   };
-  std::size_t next = 0;  // points written so far
-  for (std::size_t k = 0; k < lay.runs.size(); ++k) {
-    const RidgeRun& run = lay.runs[k];
+  long long next = 1;  // OBJ numbers vertices from 1
+  std::vector<long long> ids;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const RidgeRun& run = runs[k];
     const RidgeLine& line = r.lines[run.line];
     const int cls = ridge_class(line.color, run.type);
     // A comment per run, with the line's measures on its first run only.
-    const bool first_run = k == 0 || lay.runs[k - 1].line != run.line;
+    const bool first_run = k == 0 || runs[k - 1].line != run.line;
     b += "# line ";
     append_integer(b, static_cast<long long>(run.line));
     b += ' ';
@@ -367,11 +373,23 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
       b += ')';
     }
     b += '\n';
-    for (; next < lay.run_end[k]; ++next) put_vertex(lay.points[next], class_colour[cls]);
+    // Points of a closed line are taken modulo its segments; a run all the way round ends on its first point.
+    const std::size_t n = line.closed ? ridge_segment_count(line) : line.num_points();
+    const long long base = next;
+    ids.clear();
+    for (std::size_t i = 0; i < run.count; ++i) {
+      const std::size_t p = (run.first + i) % n;
+      if (i + 1 == run.count && i > 0 && p == run.first % n) {
+        ids.push_back(base);
+        continue;
+      }
+      ids.push_back(next++);
+      put_vertex({line.points[3 * p], line.points[3 * p + 1], line.points[3 * p + 2]}, class_colour[cls]);
+    }
     b += 'l';
-    for (index_t id : lay.run_ids(k)) {
+    for (long long id : ids) {
       b += ' ';
-      append_integer(b, id + 1);
+      append_integer(b, id);
     }
     b += '\n';
     sink.maybe_flush();
@@ -383,7 +401,7 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
          (um.ridges == 3 ? (um.symmetric ? ", symmetric" : ", unsymmetric") : "") + "\n";
     put_vertex(um.position, colour_text(umbilic_rgb(um.kind)));
     b += "p ";
-    append_integer(b, static_cast<long long>(lay.ridge_points + u + 1));
+    append_integer(b, next++);
     b += '\n';
   }
   sink.commit();

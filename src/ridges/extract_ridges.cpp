@@ -29,12 +29,10 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
   Pieces pieces[2];
   find_crossings(mesh, topo, monge, patch_of_face, threads, crossings);
   lap("crossings");
-  for (int c = 0; c < 2; ++c) {
-    const RidgeColor color = static_cast<RidgeColor>(c);
-    triangle_pieces(mesh, topo, monge, patch_of_face, crossings[c], color, options.tag, threads, pieces[c],
-                    report.odd_triangles);
-    umbilic_pieces(mesh, topo, monge, report.umbilics, patch_of_face, crossings[c], color, pieces[c]);
-  }
+  for (int c = 0; c < 2; ++c)
+    triangle_pieces(mesh, topo, monge, patch_of_face, crossings[c], static_cast<RidgeColor>(c), options.tag, threads,
+                    pieces[c], report.odd_triangles);
+  umbilic_pieces(mesh, topo, monge, report.umbilics, patch_of_face, crossings, pieces);
   lap("segments");
   for (int c = 0; c < 2; ++c)
     assemble_lines(crossings[c], report.umbilics, pieces[c], static_cast<RidgeColor>(c), report.model_size, options,

@@ -75,10 +75,10 @@ void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<c
 
 // Stage (c): inside each patch, every crossing on its boundary joined to the
 // umbilic by a path of the patch's dual graph (shortest by centroid distance),
-// points on the shared edges; hyperbolic (Observation 4).
+// points on the shared edges; hyperbolic (Observation 4). Both colours.
 void umbilic_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                     std::span<const Umbilic> umbilics, std::span<const index_t> patch_of_face,
-                    const Crossings& crossings, RidgeColor color, Pieces& pieces);
+                    const Crossings (&crossings)[2], Pieces (&pieces)[2]);
 
 // Chains the pieces into lines (open between umbilics / ends, or closed),
 // with length, strength, sharpness, crest flag and turning points. With

@@ -20,8 +20,7 @@ void centroid(const MeshView& mesh, index_t f, double* c) {
 
 void umbilic_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                     std::span<const Umbilic> umbilics, std::span<const index_t> patch_of_face,
-                    const Crossings& crossings, RidgeColor color, Pieces& pieces) {
-  const index_t n = static_cast<index_t>(crossings.edge.size());
+                    const Crossings (&crossings)[2], Pieces (&pieces)[2]) {
   // Per face of the current patch: distance from the centre and the side towards
   // the parent. Patches are disjoint, so one array serves them all.
   std::vector<double> dist;
@@ -67,25 +66,29 @@ void umbilic_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<co
         }
       }
     }
-    // Every crossing on the boundary of the patch starts a path; its segments are
-    // hyperbolic (Observation 4).
-    for (index_t f : um.patch) {
-      if (patch_of_face[f] != id || !std::isfinite(dist[f])) continue;
-      for (int i = 0; i < 3; ++i) {
-        const index_t e = topo.face_edges[3 * f + i];
-        const index_t x = crossings.of_edge[e];
-        if (x < 0) continue;
-        const index_t g = topo.opposite_face(f, i);
-        if (g >= 0 && patch_of_face[g] == id) continue;  // inner edge
-        pieces.start(x, n + id, RidgeType::hyperbolic, f);
-        for (index_t at = f; at != um.triangle;) {
-          const int side = parent_side[at];
-          const index_t e2 = topo.face_edges[3 * at + side];
-          const RidgePoint p = point_on_edge(mesh, topo, monge, color, e2, 0.5, at);
-          at = topo.opposite_face(at, side);
-          pieces.extend(p, RidgeType::hyperbolic, at);
+    // Every crossing on the boundary of the patch starts a path (the tree serves
+    // both colours); its segments are hyperbolic (Observation 4).
+    for (int c = 0; c < 2; ++c) {
+      const RidgeColor color = static_cast<RidgeColor>(c);
+      const index_t n = static_cast<index_t>(crossings[c].edge.size());
+      for (index_t f : um.patch) {
+        if (patch_of_face[f] != id || !std::isfinite(dist[f])) continue;
+        for (int i = 0; i < 3; ++i) {
+          const index_t e = topo.face_edges[3 * f + i];
+          const index_t x = crossings[c].of_edge[e];
+          if (x < 0) continue;
+          const index_t g = topo.opposite_face(f, i);
+          if (g >= 0 && patch_of_face[g] == id) continue;  // inner edge
+          pieces[c].start(x, n + id, RidgeType::hyperbolic, f);
+          for (index_t at = f; at != um.triangle;) {
+            const int side = parent_side[at];
+            const index_t e2 = topo.face_edges[3 * at + side];
+            const RidgePoint p = point_on_edge(mesh, topo, monge, color, e2, 0.5, at);
+            at = topo.opposite_face(at, side);
+            pieces[c].extend(p, RidgeType::hyperbolic, at);
+          }
+          pieces[c].finish();
         }
-        pieces.finish();
       }
     }
   }

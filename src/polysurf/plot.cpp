@@ -235,6 +235,94 @@ struct Tables {
   }
 };
 
+// A root of the fibre's square-free part s located on the grid (Fig. 7.3, step 3): exactly the
+// grid point k/n (at_grid), or inside the side ]k/n, (k+1)/n[ with ]lo, hi[ inside that side
+// isolating it, s having the sign `sign_right_of_lo` on ]lo, root[. lo == hi: the root is lo.
+struct GridRoot {
+  long k = 0;
+  bool at_grid = false;
+  Rational lo, hi;
+  int sign_right_of_lo = 0;
+};
+
+struct GridScratch {
+  Integer num, den, point, value;
+};
+
+// The root's position against the grid points k/n: none inside its dyadic interval (3a), or a
+// binary search on the exact signs of s at those inside (3b), with grid(x) = n^d s(x / n).
+GridRoot locate_on_grid(const DyadicRoot& root, const fmpz_poly_t grid, int n, GridScratch& w) {
+  GridRoot g;
+  g.sign_right_of_lo = root.sign_right_of_lo;
+  const auto k2 = static_cast<flint_bitcnt_t>(root.k);
+  fmpz* num = w.num.get();
+  fmpz* den = w.den.get();
+  // lo = c / 2^k: floor(lo n), and whether lo n is an integer (lo on the grid).
+  fmpz_mul_ui(num, root.c.get(), static_cast<ulong>(n));
+  fmpz_fdiv_q_2exp(den, num, k2);
+  const long floor_lo = fmpz_get_si(den);
+  const bool lo_on_grid = fmpz_is_zero(num) || fmpz_val2(num) >= k2;
+  fmpz_one(den);
+  fmpz_mul_2exp(den, den, k2);
+  fmpq_set_fmpz_frac(g.lo.get(), root.c.get(), den);
+  if (root.exact) {
+    g.hi = g.lo;
+    g.at_grid = lo_on_grid;
+    g.k = floor_lo;
+    return g;
+  }
+  fmpz_add_ui(num, root.c.get(), 1);
+  fmpq_set_fmpz_frac(g.hi.get(), num, den);
+  // The grid points strictly inside ]lo, hi[ are kl..kr.
+  fmpz_mul_ui(num, num, static_cast<ulong>(n));
+  fmpz_cdiv_q_2exp(num, num, k2);  // ceil(hi n)
+  long kl = floor_lo + 1, kr = fmpz_get_si(num) - 1;
+  while (kl <= kr) {
+    const long mid = kl + (kr - kl) / 2;
+    fmpz_set_si(w.point.get(), mid);
+    fmpz_poly_evaluate_fmpz(w.value.get(), grid, w.point.get());
+    const int sg = fmpz_sgn(w.value.get());
+    if (sg == 0) {  // a root at the grid point: a corner of pixels
+      g.at_grid = true;
+      g.k = mid;
+      g.lo = g.hi = Rational(mid, n);
+      g.sign_right_of_lo = 0;
+      return g;
+    }
+    if (sg == root.sign_right_of_lo)
+      kl = mid + 1;  // s keeps its sign from lo to the root: the root is right of mid / n
+    else
+      kr = mid - 1;
+  }
+  // Inside the side ]k/n, (k+1)/n[: clip ]lo, hi[ to it (same side of the root, same sign at lo).
+  g.k = kl - 1;
+  const Rational side_lo(g.k, n), side_hi(g.k + 1, n);
+  if (side_lo > g.lo) g.lo = side_lo;
+  if (side_hi < g.hi) g.hi = side_hi;
+  return g;
+}
+
+// The certified colour flag of a root (blue, red or undecided): exact Sign_ridge at a rational
+// root; otherwise the sign tests on ]lo, hi[, bisected (exactly, on s) while undecided.
+std::uint8_t colour_of_root(GridRoot& g, const fmpz_poly_t s, int refinements, SignFibre& sign,
+                            IntervalScratch& w, bool& refined) {
+  if (g.lo == g.hi) return colour_at(sign, g.lo.get());
+  std::array<int, 4> sg{2, 2, 2, 2};
+  std::uint8_t flag = colour_on(sign, g.lo.get(), g.hi.get(), sg, w);
+  refined = flag == undecided_flag && refinements > 0;
+  for (int r = 0; r < refinements && flag == undecided_flag; ++r) {
+    const Rational mid = (g.lo + g.hi) / Rational(2);
+    const int sm = sign_at(s, mid);
+    if (sm == 0) {
+      g.lo = g.hi = mid;
+      return colour_at(sign, mid.get());
+    }
+    (sm == g.sign_right_of_lo ? g.lo : g.hi) = mid;
+    flag = colour_on(sign, g.lo.get(), g.hi.get(), sg, w);
+  }
+  return flag;
+}
+
 // Per-thread scratch (no allocation per fibre once warm, apart from the result events).
 struct Worker {
   Poly f, s, grid;  // restriction, square-free part, square-free part scaled to the grid
@@ -242,7 +330,8 @@ struct Worker {
   std::vector<DyadicRoot> roots;
   SignFibre sign;
   IntervalScratch interval;
-  Integer fixed, t0, t1, nz;
+  GridScratch scratch;
+  Integer fixed;
   PlotTimes times;
 };
 
@@ -259,12 +348,6 @@ void scale_to_grid(fmpz_poly_t out, const fmpz_poly_t s, int n) {
   fmpz_clear(np);
 }
 
-int grid_sign(const fmpz_poly_t grid, long k, fmpz_t scratch_point, fmpz_t scratch_value) {
-  fmpz_set_si(scratch_point, k);
-  fmpz_poly_evaluate_fmpz(scratch_value, grid, scratch_point);
-  return fmpz_sgn(scratch_value);
-}
-
 // Processes one fibre: `vertical` (u = idx / n) or horizontal (v = idx / n).
 void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Worker& w, FibreResult& out) {
   const int n = T.n;
@@ -275,11 +358,10 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
 
   const bool colours = !T.sign_v.empty();
   w.sign.reset(vertical ? &T.sign_v : &T.sign_h, w.fixed.get());
-  // Colouring time without the restrictions of a, b, a', b' (counted apart).
-  auto colouring_done = [&] {
-    const double s = since(t);
+  // The restrictions of a, b, a', b' happen while colouring; they are counted apart.
+  auto account_sign_restrictions = [&] {
+    w.times.colouring -= w.sign.seconds;
     w.times.sign_restriction += w.sign.seconds;
-    w.times.colouring += s - w.sign.seconds;
   };
   // The pixel (a, b) with a along the free coordinate's cells and b the fibre's side.
   auto light = [&](long cell, long side_cell, std::uint8_t flag) {
@@ -301,22 +383,16 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
 
   if (fmpz_poly_is_zero(w.f.get())) {  // P vanishes on the fibre: a component, every side is lit
     out.vanishing = true;
-    fmpq_t lo, hi;
-    fmpq_init(lo);
-    fmpq_init(hi);
     for (long k = 0; k < n; ++k) {
       std::uint8_t flag = 0;
-      if (colours) {
-        fmpq_set_si(lo, k, static_cast<ulong>(n));
-        fmpq_set_si(hi, k + 1, static_cast<ulong>(n));
+      if (colours) {  // every point of the side is on the curve: signs on the whole side
         std::array<int, 4> sg{2, 2, 2, 2};
-        flag = colour_on(w.sign, lo, hi, sg, w.interval);
+        flag = colour_on(w.sign, Rational(k, n).get(), Rational(k + 1, n).get(), sg, w.interval);
       }
       light_side(k, flag);
     }
-    fmpq_clear(lo);
-    fmpq_clear(hi);
-    colouring_done();
+    w.times.colouring += since(t);
+    account_sign_restrictions();
     return;
   }
   if (fmpz_poly_degree(w.f.get()) < 1) return;
@@ -330,115 +406,23 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
   scale_to_grid(w.grid.get(), w.s.get(), n);
   out.roots += static_cast<long>(w.roots.size());
 
-  // Each root: exactly at a grid point (value k), or inside the cell ]k/n, (k+1)/n[ with the
-  // interval ]lo, hi[ (rational, inside the cell) isolating it.
-  struct Located {
-    long k;
-    bool at_grid;
-    fmpq_t lo, hi;  // exact root: lo = hi
-    int sign_right_of_lo;
-  };
-  std::vector<Located> located(w.roots.size());
-  fmpz* num = w.t0.get();
-  fmpz* den = w.t1.get();
-  for (std::size_t r = 0; r < w.roots.size(); ++r) {
-    const DyadicRoot& root = w.roots[r];
-    Located& L = located[r];
-    fmpq_init(L.lo);
-    fmpq_init(L.hi);
-    L.sign_right_of_lo = root.sign_right_of_lo;
-    // lo = c / 2^k; its position on the grid: floor(c n / 2^k) and whether c n / 2^k is integral.
-    fmpz_mul_ui(num, root.c.get(), static_cast<ulong>(n));
-    fmpz_fdiv_q_2exp(den, num, static_cast<flint_bitcnt_t>(root.k));  // floor(lo n)
-    const long floor_lo = fmpz_get_si(den);
-    const bool lo_on_grid = fmpz_val2(num) >= static_cast<flint_bitcnt_t>(root.k) || fmpz_is_zero(num);
-    fmpz_one(den);
-    fmpz_mul_2exp(den, den, static_cast<flint_bitcnt_t>(root.k));
-    fmpq_set_fmpz_frac(L.lo, root.c.get(), den);
-    if (root.exact) {
-      fmpq_set(L.hi, L.lo);
-      L.at_grid = lo_on_grid;
-      L.k = floor_lo;
-      if (L.at_grid) ++out.grid_roots;
-      continue;
-    }
-    fmpz_add_ui(num, root.c.get(), 1);
-    fmpq_set_fmpz_frac(L.hi, num, den);
-    // Grid points strictly inside ]lo, hi[: kl..kr. Binary search on the exact signs (3b).
-    fmpz_mul_ui(num, num, static_cast<ulong>(n));
-    fmpz_cdiv_q_2exp(num, num, static_cast<flint_bitcnt_t>(root.k));  // ceil(hi n)
-    long kl = floor_lo + 1, kr = fmpz_get_si(num) - 1;
-    L.at_grid = false;
-    while (kl <= kr) {
-      const long mid = kl + (kr - kl) / 2;
-      const int sg = grid_sign(w.grid.get(), mid, w.nz.get(), num);
-      if (sg == 0) {
-        L.at_grid = true;
-        L.k = mid;
-        break;
-      }
-      if (sg == root.sign_right_of_lo)
-        kl = mid + 1;  // s keeps its sign from lo to the root: the root is right of mid / n
-      else
-        kr = mid - 1;
-    }
-    if (L.at_grid) {
-      fmpq_set_si(L.lo, L.k, static_cast<ulong>(n));
-      fmpq_set(L.hi, L.lo);
-      ++out.grid_roots;
-      continue;
-    }
-    L.k = kl - 1;
-    // Clip ]lo, hi[ to the cell; the sign right of the new lo is unchanged (same side of the root).
-    fmpq_t g;
-    fmpq_init(g);
-    fmpq_set_si(g, L.k, static_cast<ulong>(n));
-    if (fmpq_cmp(g, L.lo) > 0) fmpq_set(L.lo, g);
-    fmpq_set_si(g, L.k + 1, static_cast<ulong>(n));
-    if (fmpq_cmp(g, L.hi) < 0) fmpq_set(L.hi, g);
-    fmpq_clear(g);
-  }
-  w.times.location += since(t);
-
-  fmpq_t mid;
-  fmpq_init(mid);
-  for (Located& L : located) {
+  for (const DyadicRoot& root : w.roots) {
+    GridRoot g = locate_on_grid(root, w.grid.get(), n, w.scratch);
+    if (g.at_grid) ++out.grid_roots;
+    w.times.location += since(t);
     std::uint8_t flag = 0;
     if (colours) {
-      if (fmpq_equal(L.lo, L.hi)) {
-        flag = colour_at(w.sign, L.lo);
-      } else {
-        std::array<int, 4> sg{2, 2, 2, 2};
-        flag = colour_on(w.sign, L.lo, L.hi, sg, w.interval);
-        if (flag == undecided_flag && refinements > 0) ++out.refined;
-        for (int r = 0; r < refinements && flag == undecided_flag; ++r) {
-          // Bisect ]lo, hi[ at its midpoint by the exact sign of s there.
-          fmpq_add(mid, L.lo, L.hi);
-          fmpq_div_2exp(mid, mid, 1);
-          const int sm = sign_at(w.s.get(), fmpq_numref(mid), fmpq_denref(mid));
-          if (sm == 0) {
-            fmpq_set(L.lo, mid);
-            fmpq_set(L.hi, mid);
-            flag = colour_at(w.sign, mid);
-            break;
-          }
-          if (sm == L.sign_right_of_lo)
-            fmpq_set(L.lo, mid);
-          else
-            fmpq_set(L.hi, mid);
-          flag = colour_on(w.sign, L.lo, L.hi, sg, w.interval);
-        }
-      }
+      bool refined = false;
+      flag = colour_of_root(g, w.s.get(), refinements, w.sign, w.interval, refined);
+      out.refined += refined;
     }
-    if (L.at_grid)
-      light_corner(L.k, flag);
+    if (g.at_grid)
+      light_corner(g.k, flag);
     else
-      light_side(L.k, flag);
-    fmpq_clear(L.lo);
-    fmpq_clear(L.hi);
+      light_side(g.k, flag);
+    w.times.colouring += since(t);
   }
-  fmpq_clear(mid);
-  colouring_done();
+  account_sign_restrictions();
 }
 
 CertifiedPlot run_plot(const ZPoly& P, const ZPoly* sign_polys, const PlotOptions& options) {

@@ -8,6 +8,8 @@
 // q_left(x + 1). For a square-free f the bisection terminates (Vincent's theorem).
 #include <jetridge/polysurf_roots.hpp>
 
+#include <flint/nmod_poly.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -44,18 +46,46 @@ int sign_at(const fmpz_poly_t f, const fmpz_t p, const fmpz_t q) {
 
 int sign_at(const fmpz_poly_t f, const Rational& x) { return sign_at(f, x.num(), x.den()); }
 
+namespace {
+
+// Thesis §7.5.3: if f is square-free modulo a prime p that does not divide its leading
+// coefficient, f is square-free (a square factor g^2 of f would stay one modulo p, with the
+// same degree). One gcd in Z/p instead of FLINT's multi-modular gcd over Z, the usual case.
+bool squarefree_modulo_a_prime(const fmpz_poly_t f) {
+  const mp_limb_t p = (UWORD(1) << 62) - 57;  // prime
+  if (fmpz_fdiv_ui(f->coeffs + f->length - 1, p) == 0) return false;
+  nmod_poly_t fp, dfp, g;
+  nmod_poly_init(fp, p);
+  nmod_poly_init(dfp, p);
+  nmod_poly_init(g, p);
+  fmpz_poly_get_nmod_poly(fp, f);
+  nmod_poly_derivative(dfp, fp);
+  nmod_poly_gcd(g, fp, dfp);
+  const bool coprime = nmod_poly_degree(g) == 0;
+  nmod_poly_clear(fp);
+  nmod_poly_clear(dfp);
+  nmod_poly_clear(g);
+  return coprime;
+}
+
+}  // namespace
+
 void squarefree_part(fmpz_poly_t out, const fmpz_poly_t f) {
   if (fmpz_poly_is_zero(f)) throw std::invalid_argument("squarefree_part: zero polynomial");
+  if (fmpz_poly_degree(f) <= 1 || squarefree_modulo_a_prime(f)) {
+    fmpz_poly_primitive_part(out, f);  // also makes the leading coefficient positive
+    return;
+  }
   fmpz_poly_t df, g;
   fmpz_poly_init(df);
   fmpz_poly_init(g);
   fmpz_poly_derivative(df, f);
-  fmpz_poly_gcd(g, f, df);  // modular: cheap when f is already square-free (the usual case)
+  fmpz_poly_gcd(g, f, df);
   if (fmpz_poly_degree(g) > 0)
     fmpz_poly_div(out, f, g);
   else
     fmpz_poly_set(out, f);
-  fmpz_poly_primitive_part(out, out);  // also makes the leading coefficient positive
+  fmpz_poly_primitive_part(out, out);
   fmpz_poly_clear(df);
   fmpz_poly_clear(g);
 }

@@ -11,38 +11,38 @@ namespace jetridge {
 EdgeTopology edge_topology(const MeshView& mesh) {
   const std::size_t nf = mesh.num_faces(), nv = mesh.num_vertices(), ns = 3 * nf;
   const index_t* tri = mesh.triangles.data();
-  auto lo = [&](std::size_t s) {
-    const index_t a = tri[s], b = tri[s - s % 3 + (s % 3 + 1) % 3];
-    return std::min(a, b);
-  };
-  auto hi = [&](std::size_t s) {
-    const index_t a = tri[s], b = tri[s - s % 3 + (s % 3 + 1) % 3];
-    return std::max(a, b);
-  };
-  // Counting sort of the sides by their smaller vertex (stable: side order kept).
-  std::vector<index_t> start(nv + 1, 0), sides(ns);
-  for (std::size_t s = 0; s < ns; ++s) ++start[lo(s) + 1];
+  // Counting sort of the sides by their smaller vertex (stable: side order kept),
+  // each stored with its larger vertex.
+  std::vector<index_t> start(nv + 1, 0), sides(ns), side_hi(ns);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) ++start[std::min(tri[3 * f + i], tri[3 * f + (i + 1) % 3]) + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   {
     std::vector<index_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t s = 0; s < ns; ++s) sides[fill[lo(s)]++] = static_cast<index_t>(s);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int i = 0; i < 3; ++i) {
+        const index_t a = tri[3 * f + i], b = tri[3 * f + (i + 1) % 3];
+        const index_t slot = fill[std::min(a, b)]++;
+        sides[slot] = static_cast<index_t>(3 * f + i);
+        side_hi[slot] = std::max(a, b);
+      }
   }
-  // Per bucket: order by the larger vertex (insertion sort, buckets are short),
-  // count the distinct edges; then number them in (min, max) order.
+  // Per bucket: order by the larger vertex (stable insertion sort, buckets are
+  // short), count the distinct edges; then number them in (min, max) order.
   std::vector<index_t> edges_in(nv + 1, 0);
 #pragma omp parallel for schedule(static, 2048)
   for (std::size_t v = 0; v < nv; ++v) {
     index_t* b = sides.data() + start[v];
+    index_t* h = side_hi.data() + start[v];
     const index_t n = start[v + 1] - start[v];
     for (index_t i = 1; i < n; ++i) {
-      const index_t x = b[i];
-      const index_t hx = hi(x);
+      const index_t x = b[i], hx = h[i];
       index_t j = i;
-      for (; j > 0 && (hi(b[j - 1]) > hx || (hi(b[j - 1]) == hx && b[j - 1] > x)); --j) b[j] = b[j - 1];
-      b[j] = x;
+      for (; j > 0 && h[j - 1] > hx; --j) b[j] = b[j - 1], h[j] = h[j - 1];
+      b[j] = x, h[j] = hx;
     }
     index_t distinct = 0;
-    for (index_t i = 0; i < n; ++i) distinct += i == 0 || hi(b[i]) != hi(b[i - 1]);
+    for (index_t i = 0; i < n; ++i) distinct += i == 0 || h[i] != h[i - 1];
     edges_in[v + 1] = distinct;
   }
   for (std::size_t v = 0; v < nv; ++v) edges_in[v + 1] += edges_in[v];
@@ -55,14 +55,15 @@ EdgeTopology edge_topology(const MeshView& mesh) {
 #pragma omp parallel for schedule(static, 2048)
   for (std::size_t v = 0; v < nv; ++v) {
     const index_t* b = sides.data() + start[v];
+    const index_t* h = side_hi.data() + start[v];
     const index_t n = start[v + 1] - start[v];
     index_t e = edges_in[v] - 1;
     for (index_t i = 0; i < n; ++i) {
       const index_t s = b[i];
-      if (i == 0 || hi(s) != hi(b[i - 1])) {  // a new edge: first side found
+      if (i == 0 || h[i] != h[i - 1]) {  // a new edge: first side found
         ++e;
         t.edge_vertices[2 * e] = static_cast<index_t>(v);
-        t.edge_vertices[2 * e + 1] = hi(s);
+        t.edge_vertices[2 * e + 1] = h[i];
         t.edge_faces[2 * e] = s / 3;
         t.edge_faces[2 * e + 1] = -1;
       } else if (t.edge_faces[2 * e + 1] < 0) {

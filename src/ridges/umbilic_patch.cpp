@@ -149,14 +149,16 @@ bool PatchGrower::grow(index_t t, double size, const UmbilicFaceData* rank) {
   faces_.clear();
   heap_.clear();
   centre_ = t;
-  // The largest grade of the 1-ring (t and the triangles across its edges).
+  // The grades of the 1-ring (the triangles across t's edges), computed once: the
+  // largest sets the limit, the nearest is the shortcut's, all are queued by add(t).
   const double* c = &centroid_[3 * static_cast<std::size_t>(t)];
-  double ring = 0;
+  index_t ring_face[3];
+  double ring_grade[3], ring = 0;
   for (int i = 0; i < 3; ++i) {
     const index_t g = topo_->opposite_face(t, i);
-    if (g < 0) continue;
-    const double* cg = &centroid_[3 * static_cast<std::size_t>(g)];
-    ring = std::max(ring, squared_distance(cg, c));
+    ring_face[i] = g;
+    ring_grade[i] = g < 0 ? 0 : squared_distance(&centroid_[3 * static_cast<std::size_t>(g)], c);
+    if (g >= 0) ring = std::max(ring, ring_grade[i]);
   }
   const double limit = size * size * ring;  // grades are squared distances
   if (rank && size >= 1) {
@@ -166,9 +168,9 @@ bool PatchGrower::grow(index_t t, double size, const UmbilicFaceData* rank) {
     index_t first = -1;
     double best = 0;
     for (int i = 0; i < 3; ++i) {
-      const index_t g = topo_->opposite_face(t, i);
+      const index_t g = ring_face[i];
       if (g < 0) continue;
-      const double d = squared_distance(&centroid_[3 * static_cast<std::size_t>(g)], c);
+      const double d = ring_grade[i];
       if (first < 0 || d < best || (d == best && g < first)) first = g, best = d;
     }
     if (first >= 0) {

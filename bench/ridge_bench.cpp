@@ -24,9 +24,8 @@
 // clean: VmHWM at the end minus VmRSS before reading, from /proc/self/status. The runs of a mesh are
 // interleaved (cgal, jet t1, jet t2, cgal, ...) --reps times; tables give medians and ratios of medians.
 //
-// Meshes: the (4,4) Bézier height field on the 245 x 245 grid (written once to an OFF file with its
-// coordinates rounded to float, so that both readers see the same numbers: jetridge's reader stores
-// floats), CGAL's armadillo, bunny00 and fandisk. Scaling: the Bézier grid at about 15k, 60k, 240k and
+// Meshes: the (4,4) Bézier height field on the 245 x 245 grid (written once to an OFF file in full
+// precision: both readers read doubles and see the same numbers), CGAL's armadillo, bunny00 and fandisk. Scaling: the Bézier grid at about 15k, 60k, 240k and
 // 1M vertices; CGAL only up to --max-cgal-vertices.
 //
 // CGAL is used only here, never by the library.
@@ -632,13 +631,12 @@ void run_row(Row& row, const std::vector<int>& threads, int reps, const fs::path
   }
 }
 
-// The Bézier grid with (n+1)^2 vertices, coordinates rounded to float, written once.
+// The Bézier grid with (n+1)^2 vertices, written once (shortest round-trip decimals: exact doubles).
 std::string bezier_file(int n, const fs::path& work) {
   const fs::path p = work / ("bezier44_" + std::to_string(n + 1) + ".off");
   if (fs::exists(p)) return p.string();
   jetridge::TriMesh g = jetridge::height_field_grid(jetridge::HeightField{jetridge::HeightField::Kind::bezier44}, 0, 1,
                                                     0, 1, n, n);
-  for (double& x : g.positions) x = static_cast<double>(static_cast<float>(x));
   jetridge::write_off(p.string(), view(g));
   return p.string();
 }

@@ -241,7 +241,37 @@ TEST(polysurf_plot, RandomCurvesAgreeWithTheBruteForce) {
   }
 }
 
-// ---- the ridge curve: threads, colours ----
+// ---- the ridge curve: small surfaces, threads, colours ----
+
+TEST(polysurf_plot, RidgeCurvesOfSmallSurfacesAgreeWithTheBruteForce) {
+  // Ridge polynomials of total degree 10-19 on their normalized domains. u^3 + v^3 is symmetric about
+  // u = v, a ridge through every grid corner (k/n, k/n) of the normalized square.
+  const char* surfaces[] = {
+      "domain -1 1 -1 2\nheight u*v + u^3/3\n",
+      "domain -1 1 -1 1\nheight u^2 + 2*v^2 + u^3/5\n",
+      "domain -1 1 -1 1\nheight u^3 + v^3\n",
+      "domain -1 1 -1 1\nheight u^3/3 + u*v^2 - v^3/5 + u^2/2 + 0.3*v^2\n",
+  };
+  for (const char* text : surfaces) {
+    const Surface s = parse_surface(text);
+    const RidgeCurve r = ridge_curve(s);
+    ASSERT_LE(r.P.total_degree(), 19) << text;
+    const ZPoly P = normalize_to_unit_square(r.P, s.domain);
+    for (int n : {10, 16}) {
+      if (n == 16 && r.P.terms() > 100) continue;  // the brute force's Sturm sequences grow fast
+      const CertifiedPlot plot = certified_plot(r, s.domain, at(n));
+      EXPECT_EQ(lit_set(plot), brute_force(P, n)) << text << " n = " << n;
+      EXPECT_FALSE(plot.lit_pixels().empty()) << text;
+      EXPECT_EQ(plot.count(PixelColour::uncoloured), 0) << text;
+    }
+  }
+  const Surface cubic = parse_surface(surfaces[2]);
+  const CertifiedPlot diagonal = certified_plot(ridge_curve(cubic), cubic.domain, at(16));
+  EXPECT_GE(diagonal.grid_roots, 2 * 17);  // each corner (k/16, k/16) on both of its fibres
+  for (int k = 0; k < 16; ++k) EXPECT_TRUE(diagonal.lit(k, k));
+}
+
+
 
 const RidgeCurve& bezier_ridges() {
   static const RidgeCurve r = [] {

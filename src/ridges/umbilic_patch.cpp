@@ -60,6 +60,15 @@ UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeFor
   if (interpolated) d.zero_distance.resize(nf);
   const auto& tri = mesh.triangles;
   const auto& pos = mesh.positions;
+  // k1 - k2 per vertex (NaN when unusable), read once from the large Monge forms:
+  // each vertex is in about six faces.
+  const long nv = static_cast<long>(mesh.num_vertices());
+  std::vector<double> vertex_gap(static_cast<std::size_t>(nv));
+#pragma omp parallel for schedule(static, 4096) num_threads(threads)
+  for (long v = 0; v < nv; ++v) {
+    const MongeForm& m = monge[v];
+    vertex_gap[v] = usable_monge(m) ? m.k1 - m.k2 : std::numeric_limits<double>::quiet_NaN();
+  }
   const long n = static_cast<long>(nf);
 #pragma omp parallel for schedule(static, 4096) num_threads(threads)
   for (long f = 0; f < n; ++f) {
@@ -68,8 +77,7 @@ UmbilicFaceData umbilic_face_data(const MeshView& mesh, std::span<const MongeFor
     for (int i = 0; i < 3; ++i) {
       const index_t v = tri[3 * f + i];
       for (int k = 0; k < 3; ++k) d.centroid[3 * f + k] += pos[3 * static_cast<std::size_t>(v) + k] / 3;
-      const MongeForm& m = monge[v];
-      g = usable_monge(m) ? g + (m.k1 - m.k2) : std::numeric_limits<double>::quiet_NaN();
+      g += vertex_gap[v];  // NaN stays NaN
     }
     d.gap[f] = g / 3;
     if (interpolated)

@@ -12,6 +12,8 @@ void register_ridges_command(CLI::App& app);
 CLI::App* register_polysurf_command(CLI::App& app);
 // `polysurf plot` (cmd_polysurf_plot.cpp), attached to the `polysurf` subcommand.
 void register_polysurf_plot_command(CLI::App* polysurf);
+// `polysurf umbilics` (cmd_polysurf_umbilics.cpp), attached to the `polysurf` subcommand.
+void register_polysurf_umbilics_command(CLI::App* polysurf);
 
 #include <jetridge/mesh.hpp>
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   register_study_command(app);
   CLI::App* polysurf = register_polysurf_command(app);
   register_polysurf_plot_command(polysurf);
+  register_polysurf_umbilics_command(polysurf);
 
   try {
     app.parse(argc, argv);

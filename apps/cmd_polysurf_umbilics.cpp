@@ -1,0 +1,108 @@
+// jetridge polysurf umbilics SURFACE --json UMB.json [--width W]: the exact umbilics of a
+// polynomial parametric surface (thesis §7.3.2), counted, in certified boxes, classified
+// 1-ridge / 3-ridge (polysurf_umbilics.hpp).
+#include "commands.hpp"
+#include "polysurf_cli.hpp"
+
+#include <jetridge/polysurf_umbilics.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+namespace {
+
+namespace ps = jetridge::polysurf;
+
+struct UmbilicArgs {
+  std::string surface, json, width = "1e-6";
+};
+
+// [lo, hi] as two JSON numbers (doubles rounded outward) and as exact rational strings.
+nlohmann::json interval(const ps::Rational& lo, const ps::Rational& hi) {
+  const auto [l, h] = ps::enclosing_doubles(lo, hi);
+  return nlohmann::json::array({l, h});
+}
+nlohmann::json exact_interval(const ps::Rational& lo, const ps::Rational& hi) {
+  return nlohmann::json::array({lo.str(), hi.str()});
+}
+
+void run_umbilics(const UmbilicArgs& a) {
+  const std::optional<ps::Rational> width = ps::Rational::parse(a.width);
+  if (!width || width->sign() <= 0) throw std::invalid_argument("--width must be a positive number, not '" + a.width + "'");
+  polysurf_cli::StepTicker ticker;
+  ps::UmbilicOptions options;
+  options.width = *width;
+  options.progress = ticker.callback();
+  ticker.step("reading " + a.surface);
+  const ps::Surface surface = ps::read_surface_file(a.surface);
+  ps::UmbilicSet u;
+  try {
+    u = ps::umbilics(surface, options);
+  } catch (const ps::SurfaceError& e) {
+    throw ps::SurfaceError(a.surface + ": " + e.what());
+  } catch (const ps::UmbilicError& e) {
+    throw ps::UmbilicError(a.surface + ": " + e.what());
+  }
+  ticker.step("writing " + a.json);
+  nlohmann::json list = nlohmann::json::array();
+  const ps::Rational two(2);
+  for (const ps::Umbilic& m : u.umbilics) {
+    nlohmann::json j;
+    j["u_box"] = interval(m.box.u0, m.box.u1);
+    j["v_box"] = interval(m.box.v0, m.box.v1);
+    j["u"] = ((m.box.u0 + m.box.u1) / two).to_double();
+    j["v"] = ((m.box.v0 + m.box.v1) / two).to_double();
+    if (m.ridges != 0)
+      j["ridges"] = m.ridges;
+    else
+      j["ridges"] = nullptr;  // delta(P3) = 0 to the precision tried: not generic
+    j["u_box_exact"] = exact_interval(m.box.u0, m.box.u1);
+    j["v_box_exact"] = exact_interval(m.box.v0, m.box.v1);
+    list.push_back(std::move(j));
+  }
+  const ps::Domain& d = surface.domain;
+  nlohmann::json out = {{"surface", a.surface},
+                        {"kind", polysurf_cli::kind_name(surface.kind)},
+                        {"domain", {d.u0.str(), d.u1.str(), d.v0.str(), d.v1.str()}},
+                        {"width", width->str()},
+                        {"complex", u.complex_solutions},
+                        {"real", u.real_solutions},
+                        {"in_domain", u.in_domain},
+                        {"umbilics", std::move(list)},
+                        {"method", u.method},
+                        {"resultant_degree", u.resultant_degree},
+                        {"eliminant_degree", u.eliminant_degree},
+                        {"seconds", u.seconds}};
+  polysurf_cli::write_json(a.json, out);
+  ticker.step("");
+  long three = 0;
+  for (const ps::Umbilic& m : u.umbilics) three += m.ridges == 3;
+  std::printf("S_u: %ld complex solutions, %ld real, %ld in the domain (%ld 3-ridge, %ld 1-ridge), %.3f s -> %s\n",
+              u.complex_solutions, u.real_solutions, u.in_domain, three,
+              static_cast<long>(u.umbilics.size()) - three, u.seconds, a.json.c_str());
+}
+
+}  // namespace
+
+void register_polysurf_umbilics_command(CLI::App* polysurf) {
+  auto a = std::make_shared<UmbilicArgs>();
+  CLI::App* c = polysurf->add_subcommand(
+      "umbilics",
+      "Exact umbilics (thesis §7.3.2): the solutions of A - D = B = C = 0 counted (distinct complex, real, "
+      "in the domain), each real one in the domain in a certified box, classified 1-ridge / 3-ridge by the "
+      "sign of the discriminant of its Monge cubic (Prop. 6)");
+  c->footer(
+      "Each box [u_box] x [v_box] contains exactly one umbilic (proved by exact elimination, "
+      "subresultants and Descartes isolation; Arb balls for v), and is at most --width wide in u and v. "
+      "u_box/v_box are doubles rounded outward; u_box_exact/v_box_exact the exact rational box.");
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
+  c->add_option("--json", a->json,
+                "Output JSON: complex, real, in_domain, umbilics [{u_box, v_box, u, v, ridges, u_box_exact, "
+                "v_box_exact}], method, seconds")
+      ->required();
+  c->add_option("--width", a->width, "Largest box width in u and in v (exact decimal or fraction, > 0)")
+      ->capture_default_str();
+  c->callback([a] { run_umbilics(*a); });
+}

@@ -130,32 +130,33 @@ std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span
     const double* b;
     RidgeColor color;
   };
-  // Counting sort of the segments by face (in line order within a face).
-  std::vector<index_t> count(mesh.num_faces() + 1, 0);
   auto counted = [&](const RidgeLine& l, std::size_t i) {
     const index_t f = l.segment_faces[i];
     return f >= 0 && (patch_of_face.empty() || patch_of_face[f] < 0);
   };
+  // Only faces holding segments of both colours can hold a purple point: mark the
+  // colours per face first, then sort only the segments of those faces by face
+  // (a counting sort, line order kept within a face).
+  const std::size_t nf = mesh.num_faces();
+  std::vector<unsigned char> colours(nf, 0);
   for (const RidgeLine& l : lines)
     for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
-      if (counted(l, i)) ++count[l.segment_faces[i] + 1];
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) count[f + 1] += count[f];
+      if (counted(l, i)) colours[l.segment_faces[i]] |= l.color == RidgeColor::blue ? 1 : 2;
+  auto both = [&](const RidgeLine& l, std::size_t i) { return counted(l, i) && colours[l.segment_faces[i]] == 3; };
+  std::vector<index_t> count(nf + 1, 0);
+  for (const RidgeLine& l : lines)
+    for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
+      if (both(l, i)) ++count[l.segment_faces[i] + 1];
+  for (std::size_t f = 0; f < nf; ++f) count[f + 1] += count[f];
   std::vector<std::pair<index_t, Seg>> segs(count.back());
   for (const RidgeLine& l : lines)
     for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
-      if (counted(l, i))
+      if (both(l, i))
         segs[count[l.segment_faces[i]]++] = {l.segment_faces[i], {&l.points[3 * i], &l.points[3 * i + 3], l.color}};
   std::vector<std::array<double, 3>> out;
   for (std::size_t i = 0; i < segs.size();) {
     std::size_t j = i;
     while (j < segs.size() && segs[j].first == segs[i].first) ++j;
-    // Only faces holding both colours can hold a purple point.
-    bool blue = false, red = false;
-    for (std::size_t p = i; p < j; ++p) (segs[p].second.color == RidgeColor::blue ? blue : red) = true;
-    if (!blue || !red) {
-      i = j;
-      continue;
-    }
     const index_t f = segs[i].first;
     // Work in the triangle's plane: coordinates along two of its edges.
     const index_t* t = &mesh.triangles[3 * f];

@@ -1,6 +1,6 @@
 // The certified plot of P = 0 (thesis §7.8, Fig. 7.3), coloured by Sign_ridge (Def. 15).
-// See polysurf_plot.hpp for the rules; everything deciding a pixel is exact integer arithmetic,
-// the colours are Arb enclosures (certified, or "undecided").
+// See polysurf_plot.hpp for the rules. Everything is exact integer arithmetic: the lit pixels,
+// and the colours (Descartes sign tests of a, b, a', b' on the roots' intervals, or "undecided").
 #include <jetridge/polysurf_plot.hpp>
 #include <jetridge/polysurf_roots.hpp>
 

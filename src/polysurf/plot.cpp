@@ -74,7 +74,7 @@ class FibreTable {
   FibreTable& operator=(const FibreTable&) = delete;
 
   // out = n^D p(fixed / n, y) as a polynomial in y (zero when p vanishes on the fibre).
-  void restrict(fmpz_poly_t out, const fmpz_t fixed) const {
+  void on_fibre(fmpz_poly_t out, const fmpz_t fixed) const {
     const slong len = static_cast<slong>(coeffs_.size());
     fmpz_poly_fit_length(out, std::max<slong>(len, 1));
     for (slong k = 0; k < len; ++k) fmpz_poly_evaluate_fmpz(out->coeffs + k, &coeffs_[k], fixed);
@@ -204,7 +204,7 @@ std::uint8_t colour_at(SignFibre& s, const fmpq_t x) {
 const fmpz_poly_struct* SignFibre::get(int k) {
   if (!ready[k]) {
     Clock::time_point t = Clock::now();
-    (*tables)[k]->restrict(p[k].get(), fixed);
+    (*tables)[k]->on_fibre(p[k].get(), fixed);
     ready[k] = true;
     seconds += since(t);
   }
@@ -353,7 +353,7 @@ void process_fibre(const Tables& T, bool vertical, int idx, int refinements, Wor
   const int n = T.n;
   Clock::time_point t = Clock::now();
   fmpz_set_si(w.fixed.get(), idx);
-  (vertical ? T.P_v : T.P_h).restrict(w.f.get(), w.fixed.get());
+  (vertical ? T.P_v : T.P_h).on_fibre(w.f.get(), w.fixed.get());
   w.times.restriction += since(t);
 
   const bool colours = !T.sign_v.empty();

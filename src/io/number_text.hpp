@@ -8,14 +8,18 @@
 
 namespace jetridge::io_detail {
 
-inline void append_number(std::string& out, double v) {
+// Writes v at `at` (room for 25 characters needed); returns the end.
+inline char* format_number(char* at, char* end, double v) {
   if (std::isnan(v)) {
-    out += "nan";
-    return;
+    at[0] = 'n', at[1] = 'a', at[2] = 'n';
+    return at + 3;
   }
+  return std::to_chars(at, end, v).ptr;
+}
+
+inline void append_number(std::string& out, double v) {
   char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, end);
+  out.append(buf, format_number(buf, buf + sizeof buf, v));
 }
 
 inline void append_integer(std::string& out, long long v) {

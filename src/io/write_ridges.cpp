@@ -334,12 +334,17 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
   };
   std::string class_colour[4];
   for (int c = 0; c < 4; ++c) class_colour[c] = colour_text(ridge_class_rgb(c));
+  // One append per vertex line, the numbers formatted in place.
   auto put_vertex = [&](const std::array<double, 3>& p, std::string_view colour) {
-    b += "v ";
+    char line[128];
+    char* at = line;
+    *at++ = 'v';
     for (int k = 0; k < 3; ++k) {
-      append_number(b, p[k]);
-      b += ' ';
+      *at++ = ' ';
+      at = io_detail::format_number(at, line + 80, p[k]);
     }
+    *at++ = ' ';
+    b.append(line, at);
     b += colour;
   };
   long long next = 1;  // OBJ numbers vertices from 1

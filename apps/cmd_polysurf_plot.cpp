@@ -5,8 +5,10 @@
 #include "polysurf_cli.hpp"
 
 #include <jetridge/polysurf_plot.hpp>
+#include <jetridge/polysurf_umbilics.hpp>
 #include <jetridge/render.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -20,6 +22,7 @@ using Clock = std::chrono::steady_clock;
 struct PlotArgs {
   std::string surface, png, json, check = "modular";
   int resolution = 256, threads = 0, pixel_size = 0, refinements = 40;
+  bool umbilics = false;
 };
 
 // Colours of the picture (RGB).
@@ -57,6 +60,68 @@ jetridge::RgbImage picture(const ps::CertifiedPlot& plot, int scale) {
         }
     }
   return img;
+}
+
+// An umbilic of the overlay: its certified box on the normalized domain [0, 1]^2 and the range of
+// pixels the box meets (exact: floors of n times its rational corners).
+struct UmbilicMark {
+  ps::Umbilic umbilic;   // box in the surface's own domain
+  ps::Rational s0, s1, t0, t1;  // the box on [0, 1]^2
+  long i0, i1, j0, j1;
+};
+
+long pixel_index(const ps::Rational& x, int n) {
+  ps::Integer k;
+  fmpz_mul_si(k.get(), x.num(), n);
+  fmpz_fdiv_q(k.get(), k.get(), x.den());
+  return std::clamp<long>(fmpz_get_si(k.get()), 0, n - 1);
+}
+
+std::vector<UmbilicMark> umbilic_marks(const ps::UmbilicSet& set, const ps::Domain& d, int n) {
+  std::vector<UmbilicMark> out;
+  const ps::Rational wu = d.u1 - d.u0, wv = d.v1 - d.v0;
+  for (const ps::Umbilic& m : set.umbilics) {
+    UmbilicMark k{m, (m.box.u0 - d.u0) / wu, (m.box.u1 - d.u0) / wu, (m.box.v0 - d.v0) / wv,
+                  (m.box.v1 - d.v0) / wv, 0, 0, 0, 0};
+    k.i0 = pixel_index(k.s0, n), k.i1 = pixel_index(k.s1, n);
+    k.j0 = pixel_index(k.t0, n), k.j1 = pixel_index(k.t1, n);
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
+// Rings around the umbilics (drawn over the plot; positions rounded for display only): green for
+// 3-ridge umbilics, yellow for 1-ridge ones (the thesis's Fig. 7.4), grey when unclassified.
+void draw_umbilics(jetridge::RgbImage& img, const std::vector<UmbilicMark>& marks) {
+  const double r_out = std::max(5.0, img.width / 90.0), r_in = r_out - std::max(2.0, r_out / 4);
+  for (const UmbilicMark& m : marks) {
+    const Rgb rgb = m.umbilic.ridges == 3 ? Rgb{0, 170, 0} : m.umbilic.ridges == 1 ? Rgb{235, 190, 0} : Rgb{128, 128, 128};
+    const double cx = (m.s0 + m.s1).to_double() / 2 * img.width;
+    const double cy = (1 - (m.t0 + m.t1).to_double() / 2) * img.height;
+    for (int y = std::max(0, static_cast<int>(cy - r_out) - 1); y <= std::min(img.height - 1, static_cast<int>(cy + r_out) + 1); ++y)
+      for (int x = std::max(0, static_cast<int>(cx - r_out) - 1); x <= std::min(img.width - 1, static_cast<int>(cx + r_out) + 1); ++x) {
+        const double dx = x + 0.5 - cx, dy = y + 0.5 - cy, r2 = dx * dx + dy * dy;
+        if (r2 > r_out * r_out || r2 < r_in * r_in) continue;
+        std::uint8_t* p = &img.pixels[3 * (static_cast<std::size_t>(y) * img.width + x)];
+        p[0] = rgb.r, p[1] = rgb.g, p[2] = rgb.b;
+      }
+  }
+}
+
+nlohmann::json umbilics_json(const ps::UmbilicSet& set, const std::vector<UmbilicMark>& marks) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const UmbilicMark& m : marks) {
+    nlohmann::json j = {{"u_box_exact", {m.umbilic.box.u0.str(), m.umbilic.box.u1.str()}},
+                        {"v_box_exact", {m.umbilic.box.v0.str(), m.umbilic.box.v1.str()}},
+                        {"pixels", {{"i", {m.i0, m.i1}}, {"j", {m.j0, m.j1}}}}};
+    if (m.umbilic.ridges != 0)
+      j["ridges"] = m.umbilic.ridges;
+    else
+      j["ridges"] = nullptr;
+    list.push_back(std::move(j));
+  }
+  return {{"complex", set.complex_solutions}, {"real", set.real_solutions}, {"in_domain", set.in_domain},
+          {"list", std::move(list)}};
 }
 
 // The JSON report, with "lit" one [i, j, colour] triple per line (the rest indented as usual).
@@ -130,9 +195,33 @@ void run_plot(const PlotArgs& a) {
   FibreProgress progress;
   po.progress = [&progress](long done, long total) { progress(done, total); };
   const ps::CertifiedPlot plot = ps::certified_plot(r, surface.domain, po);
+
+  // The exact umbilics, overlaid (a failure of their method is reported, the plot still written).
+  ps::UmbilicSet umbilics;
+  std::vector<UmbilicMark> marks;
+  std::string umbilic_error;
+  double seconds_umbilics = 0;
+  if (a.umbilics) {
+    polysurf_cli::StepTicker ticker;
+    ps::UmbilicOptions uo;
+    uo.progress = ticker.callback();
+    try {
+      umbilics = ps::umbilics(surface, uo);
+      marks = umbilic_marks(umbilics, surface.domain, plot.resolution);
+    } catch (const ps::UmbilicError& e) {
+      umbilic_error = e.what();
+      std::fprintf(stderr, "jetridge polysurf plot: %s: umbilics not overlaid: %s\n", a.surface.c_str(), e.what());
+    }
+    ticker.step("");
+    seconds_umbilics = umbilics.seconds;
+  }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
 
-  if (!a.png.empty()) jetridge::write_png(a.png, picture(plot, scale));
+  if (!a.png.empty()) {
+    jetridge::RgbImage img = picture(plot, scale);
+    draw_umbilics(img, marks);
+    jetridge::write_png(a.png, img);
+  }
   if (!a.json.empty()) {
     const ps::PlotTimes& t = plot.seconds;
     nlohmann::json j = {
@@ -167,9 +256,16 @@ void run_plot(const PlotArgs& a) {
           {"sign_restriction", t.sign_restriction},
           {"colouring", t.colouring},
           {"plot_wall", t.wall},
+          {"umbilics", seconds_umbilics},
           {"total", total}}},
         {"seconds_note", "stages summed over threads; plot_wall and total are elapsed"},
     };
+    if (a.umbilics) {
+      if (umbilic_error.empty())
+        j["umbilics"] = umbilics_json(umbilics, marks);
+      else
+        j["umbilics"] = {{"error", umbilic_error}};
+    }
     jetridge::write_file_atomic(a.json, report(std::move(j), plot));
   }
   std::printf("plot %dx%d: %zu lit pixels (blue %ld, red %ld, both %ld, undecided %ld), %ld roots on %ld fibres, "
@@ -205,6 +301,9 @@ void register_polysurf_plot_command(CLI::App* polysurf) {
   c->add_option("--refinements", a->refinements,
                 "Bisections of a root's interval when its colour is undecided, before reporting it undecided")
       ->capture_default_str();
+  c->add_flag("--umbilics", a->umbilics,
+              "Overlay the exact umbilics (as 'polysurf umbilics'): rings on the PNG, green 3-ridge, yellow 1-ridge; "
+              "in the JSON with their exact boxes and the pixels the boxes meet");
   c->add_option("--check", a->check, "Self-check of P's identities: exact, modular (default, fast), none")
       ->check(CLI::IsMember({"exact", "modular", "none"}))
       ->capture_default_str();

@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "io/temp_dir.hpp"
 
@@ -90,6 +91,38 @@ TEST(cli_polysurf_plot, PictureAndPixelsOfTheThesisSurface) {
                 c.at("undecided").get<long>(),
             static_cast<long>(lit.size()));
   EXPECT_EQ(c.at("blue"), plot.count(polysurf::PixelColour::blue));
+}
+
+TEST(cli_polysurf_plot, UmbilicsOverlaid) {
+  // The 8 umbilics of the (4,4) patch (3 of them 3-ridge), each on the ridge curve: a pixel its
+  // certified box meets is lit.
+  TempDir dir;
+  const std::string png = dir.path("u.png"), json = dir.path("u.json");
+  const PlotRun r = run(dir, "polysurf plot " + q(example("bezier44_height.surf")) + " -n 128 --umbilics -o " + q(png) +
+                                 " --json " + q(json));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
+  const nlohmann::json& u = j.at("umbilics");
+  EXPECT_EQ(u.at("complex"), 160);
+  EXPECT_EQ(u.at("real"), 16);
+  EXPECT_EQ(u.at("in_domain"), 8);
+  ASSERT_EQ(u.at("list").size(), 8u);
+  std::set<std::pair<int, int>> lit;
+  for (const nlohmann::json& t : j.at("lit")) lit.insert({t[0].get<int>(), t[1].get<int>()});
+  int three = 0;
+  for (const nlohmann::json& m : u.at("list")) {
+    three += m.at("ridges") == 3;
+    bool met = false;
+    for (int i = m.at("pixels").at("i")[0]; i <= m.at("pixels").at("i")[1].get<int>(); ++i)
+      for (int k = m.at("pixels").at("j")[0]; k <= m.at("pixels").at("j")[1].get<int>(); ++k) met |= lit.count({i, k}) > 0;
+    EXPECT_TRUE(met) << m.dump();
+  }
+  EXPECT_EQ(three, 3);
+  EXPECT_GE(j.at("seconds").at("umbilics").get<double>(), 0.0);
+  // The rings change the picture, not the pixels.
+  const PlotRun plain = run(dir, "polysurf plot " + q(example("bezier44_height.surf")) + " -n 128 -o " + q(dir.path("p.png")));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_NE(testing::read_file(png), testing::read_file(dir.path("p.png")));
 }
 
 TEST(cli_polysurf_plot, ThreadsAndPixelSize) {

@@ -1,6 +1,6 @@
 // The certified plot (polysurf_plot.hpp) against an independent brute force: for every pixel side,
-// the real roots of P on the closed side counted by a Sturm sequence over fmpq_poly (not Descartes,
-// not FLINT's gcd), corners by exact evaluation, then the rules of Fig. 7.3. Also: a circle against
+// the real roots of P on the closed side counted by a Sturm sequence (integer pseudo-remainders, not
+// Descartes), corners by exact evaluation, then the rules of Fig. 7.3. Also: a circle against
 // the exact geometry of pixels, thread-count independence, and certified colours.
 #include <jetridge/polysurf_plot.hpp>
 #include <jetridge/polysurf_roots.hpp>
@@ -46,41 +46,60 @@ void fibre(fmpq_poly_t out, const ZPoly& P, bool vertical, const Rational& t) {
   fmpq_clear(tp);
 }
 
-// The Sturm sequence of f (f, f', -rem, ...), each divided by the last (the gcd), so that it is the
-// Sturm sequence of the square-free part: V(a) - V(b) counts its roots in ]a, b].
+// The Sturm sequence of the square-free part s = f / gcd(f, f') (FLINT's gcd): s, s', then
+// -rem(p_{i-1}, p_i), computed in integers as pseudo-remainders divided by their content, signs
+// kept (a Sturm sequence up to positive factors). V(a) - V(b) counts the roots of f in ]a, b].
 struct Sturm {
-  std::vector<fmpq_poly_struct> seq;
-  explicit Sturm(const fmpq_poly_t f) {
-    seq.emplace_back();
-    fmpq_poly_init(&seq.back());
-    fmpq_poly_set(&seq.back(), f);
-    seq.emplace_back();
-    fmpq_poly_init(&seq.back());
-    fmpq_poly_derivative(&seq.back(), f);
-    while (!fmpq_poly_is_zero(&seq.back())) {
-      fmpq_poly_struct r;
-      fmpq_poly_init(&r);
-      fmpq_poly_rem(&r, &seq[seq.size() - 2], &seq.back());
-      fmpq_poly_neg(&r, &r);
-      seq.push_back(r);
+  std::vector<fmpz_poly_struct> seq;
+  explicit Sturm(const fmpq_poly_t fq) {
+    fmpz_poly_t f, df, g;
+    fmpz_poly_init(f);
+    fmpz_poly_init(df);
+    fmpz_poly_init(g);
+    fmpq_poly_get_numerator(f, fq);
+    fmpz_poly_derivative(df, f);
+    fmpz_poly_gcd(g, f, df);
+    push();
+    fmpz_poly_div(&seq.back(), f, g);  // exact: g divides f
+    push();
+    fmpz_poly_derivative(&seq.back(), &seq[0]);
+    Integer content;
+    while (fmpz_poly_degree(&seq.back()) > 0) {
+      const fmpz_poly_struct& a = seq[seq.size() - 2];
+      const fmpz_poly_struct& b = seq.back();
+      fmpz_poly_t r;
+      fmpz_poly_init(r);
+      ulong e = 0;
+      fmpz_poly_pseudo_rem(r, &e, &a, &b);  // lc(b)^e a = q b + r
+      if (fmpz_poly_is_zero(r)) {
+        fmpz_poly_clear(r);
+        break;
+      }
+      const bool flip = fmpz_sgn(b.coeffs + b.length - 1) < 0 && e % 2 == 1;
+      if (!flip) fmpz_poly_neg(r, r);  // -rem, up to the positive factor lc(b)^e or its absolute value
+      fmpz_poly_content(content.get(), r);
+      fmpz_poly_scalar_divexact_fmpz(r, r, content.get());
+      push();
+      fmpz_poly_swap(&seq.back(), r);
+      fmpz_poly_clear(r);
     }
-    fmpq_poly_clear(&seq.back());
-    seq.pop_back();
-    fmpq_poly_t g;
-    fmpq_poly_init(g);
-    fmpq_poly_set(g, &seq.back());
-    for (auto& p : seq) fmpq_poly_div(&p, &p, g);
-    fmpq_poly_clear(g);
+    fmpz_poly_clear(f);
+    fmpz_poly_clear(df);
+    fmpz_poly_clear(g);
+  }
+  void push() {
+    seq.emplace_back();
+    fmpz_poly_init(&seq.back());
   }
   ~Sturm() {
-    for (auto& p : seq) fmpq_poly_clear(&p);
+    for (auto& p : seq) fmpz_poly_clear(&p);
   }
   int variations(const Rational& x) const {
     int changes = 0, last = 0;
     fmpq_t y;
     fmpq_init(y);
     for (const auto& p : seq) {
-      fmpq_poly_evaluate_fmpq(y, &p, x.get());
+      fmpz_poly_evaluate_fmpq(y, &p, x.get());
       const int s = fmpq_sgn(y);
       if (s != 0 && last != 0 && s != last) ++changes;
       if (s != 0) last = s;
@@ -91,7 +110,7 @@ struct Sturm {
   bool root_at(const Rational& x) const {
     fmpq_t y;
     fmpq_init(y);
-    fmpq_poly_evaluate_fmpq(y, &seq[0], x.get());
+    fmpz_poly_evaluate_fmpq(y, &seq[0], x.get());
     const bool z = fmpq_is_zero(y);
     fmpq_clear(y);
     return z;
@@ -257,8 +276,7 @@ TEST(polysurf_plot, RidgeCurvesOfSmallSurfacesAgreeWithTheBruteForce) {
     const RidgeCurve r = ridge_curve(s);
     ASSERT_LE(r.P.total_degree(), 19) << text;
     const ZPoly P = normalize_to_unit_square(r.P, s.domain);
-    for (int n : {10, 16}) {
-      if (n == 16 && r.P.terms() > 100) continue;  // the brute force's Sturm sequences grow fast
+    for (int n : {10, 16, 33}) {
       const CertifiedPlot plot = certified_plot(r, s.domain, at(n));
       EXPECT_EQ(lit_set(plot), brute_force(P, n)) << text << " n = " << n;
       EXPECT_FALSE(plot.lit_pixels().empty()) << text;
@@ -280,6 +298,17 @@ const RidgeCurve& bezier_ridges() {
     return ridge_curve(read_surface_file(std::string(JETRIDGE_SOURCE_DIR) + "/examples/bezier44_height.surf"), o);
   }();
   return r;
+}
+
+TEST(polysurf_plot, TheThesisSurfaceAgreesWithTheBruteForce) {
+  // The (4,4) patch's P (degree 43 in u and v) on the whole square, at resolutions that are not
+  // powers of two.
+  const RidgeCurve& r = bezier_ridges();
+  for (int n : {7, 30}) {
+    const PixelSet lit = lit_set(certified_plot(r, Domain{}, at(n)));
+    EXPECT_EQ(lit, brute_force(r.P, n)) << n;
+    EXPECT_LT(lit.size(), static_cast<std::size_t>(n) * n);
+  }
 }
 
 TEST(polysurf_plot, DoesNotDependOnTheThreadCount) {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <stdexcept>
 
@@ -188,6 +189,30 @@ void run_plot(const PlotArgs& a) {
   }
   const double seconds_P = std::chrono::duration<double>(Clock::now() - start).count();
 
+  // The exact umbilics (--umbilics), on their own thread while the plot runs; a failure of their
+  // method is reported and the plot still written.
+  struct UmbilicResult {
+    ps::UmbilicSet set;
+    std::string error;
+  };
+  std::unique_ptr<polysurf_cli::StepTicker> umbilic_ticker;  // outlives `pending`, which waits for the thread
+  std::future<UmbilicResult> pending;
+  if (a.umbilics) {
+    umbilic_ticker = std::make_unique<polysurf_cli::StepTicker>();
+    pending = std::async(std::launch::async, [&surface, ticker = umbilic_ticker.get()] {
+      UmbilicResult u;
+      ps::UmbilicOptions uo;
+      uo.progress = ticker->callback();
+      try {
+        u.set = ps::umbilics(surface, uo);
+      } catch (const ps::UmbilicError& e) {
+        u.error = e.what();
+      }
+      ticker->step("");
+      return u;
+    });
+  }
+
   ps::PlotOptions po;
   po.resolution = a.resolution;
   po.threads = a.threads;
@@ -196,25 +221,21 @@ void run_plot(const PlotArgs& a) {
   po.progress = [&progress](long done, long total) { progress(done, total); };
   const ps::CertifiedPlot plot = ps::certified_plot(r, surface.domain, po);
 
-  // The exact umbilics, overlaid (a failure of their method is reported, the plot still written).
   ps::UmbilicSet umbilics;
   std::vector<UmbilicMark> marks;
   std::string umbilic_error;
-  double seconds_umbilics = 0;
-  if (a.umbilics) {
-    polysurf_cli::StepTicker ticker;
-    ps::UmbilicOptions uo;
-    uo.progress = ticker.callback();
-    try {
-      umbilics = ps::umbilics(surface, uo);
+  if (pending.valid()) {
+    UmbilicResult u = pending.get();  // rethrows anything but UmbilicError
+    umbilic_ticker.reset();
+    umbilics = std::move(u.set);
+    umbilic_error = std::move(u.error);
+    if (umbilic_error.empty())
       marks = umbilic_marks(umbilics, surface.domain, plot.resolution);
-    } catch (const ps::UmbilicError& e) {
-      umbilic_error = e.what();
-      std::fprintf(stderr, "jetridge polysurf plot: %s: umbilics not overlaid: %s\n", a.surface.c_str(), e.what());
-    }
-    ticker.step("");
-    seconds_umbilics = umbilics.seconds;
+    else
+      std::fprintf(stderr, "jetridge polysurf plot: %s: umbilics not overlaid: %s\n", a.surface.c_str(),
+                   umbilic_error.c_str());
   }
+  const double seconds_umbilics = umbilics.seconds;
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
 
   if (!a.png.empty()) {
@@ -256,7 +277,7 @@ void run_plot(const PlotArgs& a) {
           {"sign_restriction", t.sign_restriction},
           {"colouring", t.colouring},
           {"plot_wall", t.wall},
-          {"umbilics", seconds_umbilics},
+          {"umbilics", seconds_umbilics},  // on its own thread, during the plot
           {"total", total}}},
         {"seconds_note", "stages summed over threads; plot_wall and total are elapsed"},
     };

@@ -309,6 +309,11 @@ void register_polysurf_plot_command(CLI::App* polysurf) {
       "pixels sharing it, a root at a grid corner the pixels around it). Lit pixels are coloured by a certified "
       "Sign_ridge: blue, red, both (certified roots of both colours on its boundary) or undecided (black: a root "
       "whose colour could not be certified, near umbilics and purple points).");
+  c->footer(
+      "PNG colours: blue, red, magenta (both), black (undecided) on white. N is 1.." +
+      std::to_string(ps::max_plot_resolution) +
+      "; a component of P = 0 inside one pixel, meeting no grid line, is not seen (Def. 19's n > n'). "
+      "The JSON's seconds: ridge_curve (P), then the plot's stages summed over threads, plot_wall and total elapsed.");
   c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
   c->add_option("-n,--resolution", a->resolution, "N: N x N pixels over the domain")->capture_default_str();
   c->add_option("-o,--output", a->png, "PNG picture: white background, u to the right, v upward");

@@ -172,7 +172,7 @@ long UnitIntervalIsolator::isolate(const fmpz_poly_t f, std::vector<DyadicRoot>&
     root.root_at_lo = false;
   }
   while (depth_ > 0) {
-    Node& n = *nodes_[--depth_];  // stays valid: push() below reuses it only after we are done
+    Node& n = *nodes_[--depth_];  // popped; its slot is reused below as the left child
     if (n.root_at_lo) emit(out, n.c, n.k, true, 0);
     // Descartes' bound for the roots of q in (0, 1).
     ++tests;
@@ -194,14 +194,14 @@ long UnitIntervalIsolator::isolate(const fmpz_poly_t f, std::vector<DyadicRoot>&
     fmpz_mul_2exp(left.c, left.c, 1);
     left.k += 1;
     left.root_at_lo = false;  // emitted above
-    // Right child, pushed below the left one so that the left is processed first.
+    // The right child, pushed next; then the two are swapped so that the left one is on top of
+    // the stack, processed first: the roots come out sorted.
     Node& right = push();
     fmpz_poly_set(right.q, left.q);
     _fmpz_poly_taylor_shift(right.q->coeffs, one, d + 1);
     fmpz_add_ui(right.c, left.c, 1);
     right.k = left.k;
     right.root_at_lo = fmpz_is_zero(right.q->coeffs);
-    // Swap so the left child is on top of the stack.
     std::swap(nodes_[depth_ - 1], nodes_[depth_ - 2]);
   }
   {

@@ -253,6 +253,9 @@ void run_plot(const PlotArgs& a) {
          {{"u", {surface.domain.u0.str(), surface.domain.u1.str()}},
           {"v", {surface.domain.v0.str(), surface.domain.v1.str()}}}},
         {"pixel", "(i, j) = [i/n, (i+1)/n] x [j/n, (j+1)/n] of the normalized domain [0,1]^2, i along u, j along v"},
+        {"colours",
+         "blue / red: every root of P on the pixel's boundary certified blue / red (Sign_ridge, Def. 15); both: all "
+         "certified, some blue and some red; undecided: some root's colour not certified"},
         {"fibres", plot.fibres},
         {"vanishing_fibres", plot.vanishing_fibres},
         {"roots", plot.roots},

@@ -56,7 +56,7 @@ inline constexpr int max_plot_resolution = 8192;  // flags of 64 MiB, 2(n+1) fib
 struct PlotTimes {
   double setup = 0;        // normalization and coefficient tables (wall)
   double restriction = 0;  // P restricted to the fibres (Horner in integers)
-  double square_free = 0;  // gcd with the derivative, primitive part
+  double square_free = 0;  // square-free part (a gcd modulo a prime, else over Z), primitive part
   double isolation = 0;    // Descartes / VCA in [0, 1]
   double location = 0;     // roots against the grid points k/n (exact signs)
   double sign_restriction = 0;  // a, b, a', b' restricted to the fibres
@@ -75,7 +75,7 @@ struct CertifiedPlot {
   std::vector<std::uint8_t> flags;
   long fibres = 0;            // 2 (n + 1)
   long vanishing_fibres = 0;  // fibres on which P is identically zero
-  long roots = 0;             // distinct roots of the fibre restrictions in [0, 1]
+  long roots = 0;             // distinct roots in [0, 1] of the fibre restrictions, summed over fibres
   long grid_roots = 0;        // of which exactly at a grid point k/n (counted on each fibre)
   long descartes_tests = 0;   // nodes of all the bisection trees
   long refined_roots = 0;     // roots whose interval was bisected for the colour

@@ -118,6 +118,13 @@ constexpr double kUmbilicPatch = 3;
 
 // Stage timer: wall seconds per named stage, in order.
 // Also the process's peak resident memory (VmHWM, kB) at the end of each stage.
+// --binary-output (passed to the children in the environment): both pipelines write
+// their polylines in binary (jetridge: binary PLY; CGAL: raw doubles) instead of text.
+bool binary_output() {
+  const char* e = std::getenv("RIDGE_BENCH_BINARY");
+  return e && e[0] == '1';
+}
+
 struct Stages {
   std::vector<std::pair<std::string, double>> s;
   json hwm = json::object();
@@ -302,7 +309,30 @@ json run_cgal(const std::string& input, const std::string& output) {
   CGAL::compute_umbilics(m, q.k1, q.k2, q.d1, q.d2, std::back_inserter(umbilics), kUmbilicPatch);
   st.lap("umbilics");
 
-  {
+  if (binary_output()) {
+    // Per line: int32 type, double strength, sharpness, int32 point count, 3 doubles per point;
+    // per umbilic: int32 -1 - type, 3 doubles. Native byte order, built in memory, written at once.
+    std::string b;
+    auto put = [&](auto v) { b.append(reinterpret_cast<const char*>(&v), sizeof v); };
+    for (const CgalRidgeLine* l : lines) {
+      put(static_cast<std::int32_t>(l->line_type()));
+      put(static_cast<double>(l->strength()));
+      put(static_cast<double>(l->sharpness()));
+      put(static_cast<std::int32_t>(l->line()->size()));
+      for (const auto& [h, w] : *l->line()) {
+        const Point x = CGAL::barycenter(m.point(m.source(h)), w, m.point(m.target(h)));
+        put(x.x()), put(x.y()), put(x.z());
+      }
+    }
+    for (const CgalUmbilic* u : umbilics) {
+      put(static_cast<std::int32_t>(-1 - static_cast<int>(u->umbilic_type())));
+      const Point& x = m.point(u->vertex());
+      put(x.x()), put(x.y()), put(x.z());
+    }
+    std::ofstream out(output, std::ios::binary);
+    out.write(b.data(), static_cast<std::streamsize>(b.size()));
+    if (!out) throw std::runtime_error("cannot write " + output);
+  } else {
     std::ofstream out(output);
     out.precision(17);
     for (const CgalRidgeLine* l : lines) {
@@ -386,8 +416,9 @@ json run_jetridge(const std::string& input, const std::string& output, int threa
   st.add("umbilics", t_umb);
   st.restart("ridges+umbilics");
 #ifdef RIDGE_BENCH_HAVE_RIDGE_IO
-  write_ridges_obj(output, report);
-  const char* writer = "write_ridges_obj";
+  if (binary_output()) write_ridges_ply(output, report, /*binary=*/true);
+  else write_ridges_obj(output, report);
+  const char* writer = binary_output() ? "write_ridges_ply (binary)" : "write_ridges_obj";
 #else
   {
     std::ofstream out(output);
@@ -607,14 +638,14 @@ void run_row(Row& row, const std::vector<int>& threads, int reps, const fs::path
     std::string line;
     char buf[128];
     if (row.cgal) {
-      json res = spawn("cgal", row.path, stem + ".cgal.txt", stem + ".result.json", 1);
+      json res = spawn("cgal", row.path, stem + (binary_output() ? ".cgal.bin" : ".cgal.txt"), stem + ".result.json", 1);
       std::snprintf(buf, sizeof buf, " cgal %.3fs", res.contains("error") ? NAN : sum_stages(res));
       line += buf;
       if (res.contains("error")) line += " (" + res["error"].get<std::string>() + ")";
       row.runs["cgal"].push_back(std::move(res));
     }
     for (int t : threads) {
-      json res = spawn("jetridge", row.path, stem + ".jet.obj", stem + ".result.json", t);
+      json res = spawn("jetridge", row.path, stem + (binary_output() ? ".jet.ply" : ".jet.obj"), stem + ".result.json", t);
       std::snprintf(buf, sizeof buf, " jet%d %.3fs", t, res.contains("error") ? NAN : sum_stages(res));
       line += buf;
       if (res.contains("error")) line += " (" + res["error"].get<std::string>() + ")";
@@ -645,7 +676,8 @@ void usage() {
   std::fprintf(stderr,
                "usage: ridge_bench [--reps R] [--threads 1,2] [--meshes armadillo,bunny00,fandisk] [--data DIR]\n"
                "                   [--no-meshes] [--no-scaling] [--scaling 123,245,490,1000] [--scaling-reps R]\n"
-               "                   [--max-cgal-vertices N] [--workdir DIR] [--json FILE] [--no-huge-pages]\n");
+               "                   [--max-cgal-vertices N] [--workdir DIR] [--json FILE] [--no-huge-pages]\n"
+               "                   [--binary-output]\n");
 }
 
 std::string fmt(const char* f, double x) {
@@ -688,6 +720,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-meshes") do_meshes = false;
     else if (a == "--no-scaling") do_scaling = false;
     else if (a == "--no-huge-pages") huge_pages = false;
+    else if (a == "--binary-output") setenv("RIDGE_BENCH_BINARY", "1", 1);
     else if (a == "--scaling") scaling = ints(next());
     else if (a == "--max-cgal-vertices") max_cgal = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--workdir") workdir = next();
@@ -733,6 +766,7 @@ int main(int argc, char** argv) {
   J["cgal_version"] = CGAL_VERSION_STR;
   J["compiler"] = std::string("GCC ") + __VERSION__;
   J["huge_pages"] = huge_pages;
+  J["output"] = binary_output() ? "binary" : "text";
   J["flags"] = RIDGE_BENCH_FLAGS;
   J["cpu"] = cpu;
   J["repetitions"] = reps;

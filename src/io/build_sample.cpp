@@ -32,7 +32,8 @@ void check_finite(const std::vector<double>& values, const char* what) {
 }
 
 // Fan triangulation; every index is checked against the vertex count first.
-std::size_t triangulate(const PolygonSoup& soup, std::vector<index_t>& triangles) {
+// Takes the corners when every polygon is a triangle.
+std::size_t triangulate(PolygonSoup& soup, std::vector<index_t>& triangles) {
   const auto nv = static_cast<long long>(soup.num_vertices());
   std::size_t begin = 0, triangulated = 0;
   for (std::size_t f = 0; f < soup.num_polygons(); ++f) {
@@ -43,9 +44,19 @@ std::size_t triangulate(const PolygonSoup& soup, std::vector<index_t>& triangles
         throw Problem("face " + str(f) + " refers to vertex " + std::to_string(soup.corners[c]) +
                       ", out of range (the file has " + str(soup.num_vertices()) + " vertices, indices 0.." +
                       std::to_string(nv - 1) + ")");
+    triangulated += (end - begin > 3);
+    begin = end;
+  }
+  if (triangulated == 0) {  // all triangles already: the corners are the triangle list
+    triangles = std::move(soup.corners);
+    return 0;
+  }
+  triangles.reserve(3 * (soup.corners.size() - 2 * soup.num_polygons()));
+  begin = 0;
+  for (std::size_t f = 0; f < soup.num_polygons(); ++f) {
+    const std::size_t end = soup.polygon_end[f];
     for (std::size_t c = begin + 1; c + 1 < end; ++c)
       triangles.insert(triangles.end(), {soup.corners[begin], soup.corners[c], soup.corners[c + 1]});
-    triangulated += (end - begin > 3);
     begin = end;
   }
   return triangulated;

@@ -14,6 +14,7 @@ CLI::App* register_polysurf_command(CLI::App& app);
 void register_polysurf_plot_command(CLI::App* polysurf);
 // `polysurf umbilics` (cmd_polysurf_umbilics.cpp), attached to the `polysurf` subcommand.
 void register_polysurf_umbilics_command(CLI::App* polysurf);
+void register_polysurf_study_command(CLI::App* polysurf);
 
 #include <jetridge/mesh.hpp>
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   CLI::App* polysurf = register_polysurf_command(app);
   register_polysurf_plot_command(polysurf);
   register_polysurf_umbilics_command(polysurf);
+  register_polysurf_study_command(polysurf);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,388 @@
+// Internal to polysurf: one variable eliminated from a bivariate system (the eliminant E in x,
+// the other coordinate y = -s10(x) / s11(x) on its roots) and certified boxes around its real
+// solutions (RootBox: exact bisection of E in local coordinates, y in Arb balls). Shared by the
+// umbilics (umbilics.cpp) and the study points (study_points.cpp); moved from umbilics.cpp.
+#pragma once
+
+#include <jetridge/polysurf_roots.hpp>
+#include <jetridge/polysurf_umbilics.hpp>
+
+#include "polysurf/subresultants.hpp"
+
+#include <arb.h>
+#include <arb_fmpz_poly.h>
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace jetridge::polysurf::detail {
+
+class Ball {
+ public:
+  Ball() { arb_init(b_); }
+  ~Ball() { arb_clear(b_); }
+  Ball(const Ball&) = delete;
+  Ball& operator=(const Ball&) = delete;
+  arb_ptr get() { return b_; }
+  arb_srcptr get() const { return b_; }
+
+ private:
+  arb_t b_;
+};
+
+inline void set_interval(arb_t out, const Rational& lo, const Rational& hi, slong prec) {
+  arb_set_fmpq(out, lo.get(), prec);
+  if (lo == hi) return;
+  Ball h;
+  arb_set_fmpq(h.get(), hi.get(), prec);
+  arb_union(out, out, h.get(), prec);
+}
+
+inline Rational lower_bound(const arb_t b, slong prec) {
+  arf_t l;
+  arf_init(l);
+  arb_get_lbound_arf(l, b, prec);
+  Rational r;
+  arf_get_fmpq(r.get(), l);
+  arf_clear(l);
+  return r;
+}
+
+inline Rational upper_bound(const arb_t b, slong prec) {
+  arf_t h;
+  arf_init(h);
+  arb_get_ubound_arf(h, b, prec);
+  Rational r;
+  arf_get_fmpq(r.get(), h);
+  arf_clear(h);
+  return r;
+}
+
+// p(x, y) = sum_j c_j(x) y^j on balls, Horner in y.
+inline void evaluate(arb_t out, const YPoly& p, const arb_t x, const arb_t y, slong prec) {
+  arb_zero(out);
+  Ball c;
+  for (std::size_t j = p.c.size(); j-- > 0;) {
+    arb_mul(out, out, y, prec);
+    arb_fmpz_poly_evaluate_arb(c.get(), p.c[j].get(), x, prec);
+    arb_add(out, out, c.get(), prec);
+  }
+}
+
+// A bivariate polynomial in (u, v) ready for evaluation on boxes.
+struct BoxPoly {
+  YPoly p;  // in v over Z[u]
+  explicit BoxPoly(const ZPoly& q) : p(detail::to_ypoly(q, var_v)) {}
+  void on(arb_t out, const Box& b, slong prec) const {
+    Ball u, v;
+    set_interval(u.get(), b.u0, b.u1, prec);
+    set_interval(v.get(), b.v0, b.v1, prec);
+    evaluate(out, p, u.get(), v.get(), prec);
+  }
+};
+
+inline int sign_of(const arb_t x) {
+  if (arb_is_positive(x)) return 1;
+  if (arb_is_negative(x)) return -1;
+  return 0;
+}
+
+inline int discriminant_sign(const std::array<BoxPoly, 4>& b, const Box& box, long precision) {
+  for (slong prec = precision; prec <= 4 * precision; prec *= 4) {
+    std::array<Ball, 4> c;
+    for (int i = 0; i < 4; ++i) b[static_cast<std::size_t>(i)].on(c[static_cast<std::size_t>(i)].get(), box, prec);
+    // 4 (b1^2 - b0 b2)(b2^2 - b1 b3) - (b0 b3 - b1 b2)^2
+    Ball p, q, r, t;
+    arb_sqr(p.get(), c[1].get(), prec);
+    arb_submul(p.get(), c[0].get(), c[2].get(), prec);
+    arb_sqr(q.get(), c[2].get(), prec);
+    arb_submul(q.get(), c[1].get(), c[3].get(), prec);
+    arb_mul(r.get(), c[0].get(), c[3].get(), prec);
+    arb_submul(r.get(), c[1].get(), c[2].get(), prec);
+    arb_mul(t.get(), p.get(), q.get(), prec);
+    arb_mul_2exp_si(t.get(), t.get(), 2);
+    arb_submul(t.get(), r.get(), r.get(), prec);
+    const int s = sign_of(t.get());
+    if (s != 0) return s;
+  }
+  return 0;
+}
+
+// Primitive, positive leading coefficient.
+inline void normalize(XPoly& p) {
+  if (p.is_zero()) return;
+  fmpz_poly_primitive_part(p.get(), p.get());
+  if (fmpz_sgn(fmpz_poly_lead(p.get())) < 0) fmpz_poly_neg(p.get(), p.get());
+}
+
+// Step 1-3 of the method for one pair (F, G), the third polynomial H and the eliminated y.
+struct Elimination {
+  int x_var = var_u, y_var = var_v;
+  long shear = 0;  // x = u + shear v, y = v (x_var == var_u); 0 otherwise
+  XPoly E;         // square-free; its roots are the x of the solutions, one each
+  XPoly s10, s11;  // y = -s10(x) / s11(x) at the roots of E (s11 nonzero there)
+  long resultant_degree = 0;
+  std::string method;
+};
+
+inline const char* var_name(int var) { return var == var_u ? "u" : "v"; }
+
+inline std::optional<Elimination> eliminate(const ZPoly& F0, const ZPoly& G0, const ZPoly& H, const char* nf, const char* ng,
+                                     const char* nh, int y_var, std::string& why) {
+  YPoly F = detail::to_ypoly(F0, y_var), G = detail::to_ypoly(G0, y_var);
+  const char *pf = nf, *pg = ng;
+  if (F.degree() < G.degree()) {
+    std::swap(F, G);
+    std::swap(pf, pg);
+  }
+  const std::string pair = std::string("(") + pf + ", " + pg + ") in " + var_name(y_var);
+  if (G.degree() < 1 || F.degree() == G.degree()) {
+    why += pair + ": degrees " + std::to_string(F.degree()) + ", " + std::to_string(G.degree()) + "; ";
+    return std::nullopt;
+  }
+  XPoly g;
+  fmpz_poly_gcd(g.get(), F.lead().get(), G.lead().get());
+  if (g.degree() > 0) {
+    why += pair + ": leading coefficients share a root; ";
+    return std::nullopt;
+  }
+  const Subresultants sub = detail::subresultants(F, G);
+  XPoly R = sub.sres(0);
+  if (R.is_zero()) {
+    why += pair + ": common factor; ";
+    return std::nullopt;
+  }
+  Elimination e;
+  e.x_var = y_var == var_u ? var_v : var_u;
+  e.y_var = y_var;
+  e.resultant_degree = R.degree();
+  XPoly gamma;
+  squarefree_part(gamma.get(), R.get());
+  e.s11 = sub.sres(1);
+  if (e.s11.is_zero() || gamma.degree() < 1) {
+    why += pair + ": no first subresultant; ";
+    return std::nullopt;
+  }
+  fmpz_poly_gcd(g.get(), gamma.get(), e.s11.get());
+  if (g.degree() > 0) {
+    why += pair + ": a fibre holds several common points or a tangency; ";
+    return std::nullopt;
+  }
+  const YPoly& S1 = sub.S[1];
+  e.s10 = S1.c[0];
+  // H on the points: sres_1^deg H * H(x, -s10 / sres_1), Horner.
+  const YPoly h = detail::to_ypoly(H, y_var);
+  XPoly acc, pw(e.s11.get()), t, minus_s10;
+  fmpz_poly_neg(minus_s10.get(), e.s10.get());
+  if (!h.is_zero()) {
+    acc = h.c.back();
+    for (long j = h.degree() - 1; j >= 0; --j) {
+      fmpz_poly_mul(acc.get(), acc.get(), minus_s10.get());
+      fmpz_poly_mul(t.get(), h.c[static_cast<std::size_t>(j)].get(), pw.get());
+      fmpz_poly_add(acc.get(), acc.get(), t.get());
+      if (j > 0) fmpz_poly_mul(pw.get(), pw.get(), e.s11.get());
+    }
+  }
+  if (acc.is_zero())
+    e.E = gamma;
+  else
+    fmpz_poly_gcd(e.E.get(), gamma.get(), acc.get());
+  normalize(e.E);
+  e.method = std::string("eliminating ") + var_name(y_var) + " from (" + pf + ", " + pg + ") by subresultants, then " +
+             nh + " on their common points";
+  return e;
+}
+
+enum class Place { inside, outside, undecided };
+
+inline Place place(const Rational& a, const Rational& b, const Rational& lo, const Rational& hi) {
+  if (lo <= a && b <= hi) return Place::inside;
+  if (b < lo || a > hi) return Place::outside;
+  return Place::undecided;
+}
+
+// D^N p(lo + w t) as an integer polynomial in t (lo = A / D, w = W / D, N >= deg p). The
+// eliminant and the parameterization have huge coefficients that cancel on [0, 1]; on a
+// short interval, in t, the coefficients are the (scaled) derivatives and ball evaluation
+// is sharp.
+inline XPoly localize(const XPoly& p, const Rational& lo, const Rational& w, long N) {
+  Integer D, A, W, t;
+  fmpz_lcm(D.get(), lo.den(), w.den());
+  fmpz_divexact(A.get(), D.get(), lo.den());
+  fmpz_mul(A.get(), A.get(), lo.num());
+  fmpz_divexact(W.get(), D.get(), w.den());
+  fmpz_mul(W.get(), W.get(), w.num());
+  XPoly F = p, lin, out;
+  fmpz_one(t.get());
+  for (long i = N; i >= 0; --i) {
+    if (i <= F.degree()) fmpz_mul(F.get()->coeffs + i, F.get()->coeffs + i, t.get());
+    fmpz_mul(t.get(), t.get(), D.get());
+  }
+  fmpz_poly_set_coeff_fmpz(lin.get(), 0, A.get());
+  fmpz_poly_set_coeff_fmpz(lin.get(), 1, W.get());
+  fmpz_poly_compose(out.get(), F.get(), lin.get());
+  return out;
+}
+
+// One real root x0 of the eliminant E and its point (x0, y0), y0 = -s10(x0) / s11(x0),
+// enclosed ever more tightly: x exactly (a rational root) or x = lo + w t with t in an
+// isolating interval of the localized E, bisected with exact signs.
+inline std::vector<const Rational*> x_sides_ptrs(const std::vector<Rational>& v) {
+  std::vector<const Rational*> p;
+  for (const Rational& r : v) p.push_back(&r);
+  return p;
+}
+
+class RootBox {
+ public:
+  // x_sides: domain sides that are values of x (the coordinate is x itself), else empty.
+  RootBox(const Elimination& e, const RealRoot& r, std::vector<Rational> x_sides, slong prec) : e_(e), prec_(prec) {
+    root_ = r;
+    // A domain side that is the root makes it exact (bisection would never reach it).
+    for (const Rational* side : x_sides_ptrs(x_sides))
+      if (!root_.exact() && root_.lo <= *side && *side <= root_.hi && sign_at(e.E.get(), *side) == 0) {
+        root_.lo = root_.hi = *side;
+        root_.sign_right_of_lo = 0;
+      }
+    if (root_.exact()) {
+      set_exact_y();
+      return;
+    }
+    // A few exact bisections in x, then local coordinates.
+    const Rational two(2), start_width(1, 1 << 20);
+    while (!root_.exact() && root_.hi - root_.lo > start_width) bisect_global(two);
+    if (root_.exact()) {
+      set_exact_y();
+      return;
+    }
+    localize_here();
+    update_y();
+  }
+
+  bool x_exact() const { return root_.exact(); }
+  Rational x_lo() const { return root_.exact() ? root_.lo : lo_ + w_ * t_lo_; }
+  Rational x_hi() const { return root_.exact() ? root_.hi : lo_ + w_ * t_hi_; }
+  const Rational& y_lo() const { return y_lo_; }
+  const Rational& y_hi() const { return y_hi_; }
+  bool y_known() const { return y_known_; }
+  const RealRoot& global_root() const { return root_; }
+
+  // Halves the x-interval (exact sign of the localized E at the midpoint), then the y-enclosure.
+  void bisect() {
+    if (root_.exact()) return;
+    const Rational m = (t_lo_ + t_hi_) / Rational(2);
+    const int s = sign_at(E_.get(), m);
+    if (s == 0) {
+      root_.lo = root_.hi = lo_ + w_ * m;
+      root_.sign_right_of_lo = 0;
+      set_exact_y();
+      return;
+    }
+    if (s == sign_right_) t_lo_ = m;
+    else t_hi_ = m;
+    if (++since_localized_ >= 48) {  // keep the local coordinates short
+      root_.lo = x_lo();
+      root_.hi = x_hi();
+      localize_here();
+    }
+    update_y();
+  }
+
+ private:
+  void set_exact_y() {  // s11 does not vanish at a root of E
+    Rational n, d;
+    fmpz_poly_evaluate_fmpq(n.get(), e_.s10.get(), root_.lo.get());
+    fmpz_poly_evaluate_fmpq(d.get(), e_.s11.get(), root_.lo.get());
+    y_lo_ = y_hi_ = -(n / d);
+    y_known_ = true;
+  }
+  void bisect_global(const Rational& two) {
+    const Rational m = (root_.lo + root_.hi) / two;
+    const int s = sign_at(e_.E.get(), m);
+    if (s == 0) {
+      root_.lo = root_.hi = m;
+      root_.sign_right_of_lo = 0;
+    } else if (s == root_.sign_right_of_lo) {
+      root_.lo = m;
+    } else {
+      root_.hi = m;
+    }
+  }
+  void localize_here() {
+    lo_ = root_.lo;
+    w_ = root_.hi - root_.lo;
+    const long N = std::max(e_.s10.degree(), e_.s11.degree());
+    E_ = localize(e_.E, lo_, w_, e_.E.degree());
+    n_ = localize(e_.s10, lo_, w_, N);
+    d_ = localize(e_.s11, lo_, w_, N);
+    t_lo_ = Rational(0);
+    t_hi_ = Rational(1);
+    sign_right_ = root_.sign_right_of_lo;  // D^N > 0 and w > 0 keep the signs
+    since_localized_ = 0;
+  }
+  void update_y() {
+    Ball T, n, d, y;
+    set_interval(T.get(), t_lo_, t_hi_, prec_);
+    arb_fmpz_poly_evaluate_arb(n.get(), n_.get(), T.get(), prec_);
+    arb_fmpz_poly_evaluate_arb(d.get(), d_.get(), T.get(), prec_);
+    y_known_ = false;
+    if (arb_contains_zero(d.get())) return;
+    arb_div(y.get(), n.get(), d.get(), prec_);
+    arb_neg(y.get(), y.get());
+    if (!arb_is_finite(y.get())) return;
+    y_lo_ = lower_bound(y.get(), prec_);
+    y_hi_ = upper_bound(y.get(), prec_);
+    y_known_ = true;
+  }
+
+  const Elimination& e_;
+  slong prec_;
+  RealRoot root_;  // global; exact, or the interval at the last localization
+  Rational lo_, w_;
+  XPoly E_, n_, d_;
+  Rational t_lo_, t_hi_;
+  int sign_right_ = 0, since_localized_ = 0;
+  Rational y_lo_, y_hi_;
+  bool y_known_ = true;
+};
+
+// All real roots of E: those in [-1, 1], and the inverses of the roots of x^n E(1/x) in (-1, 1)
+// (Descartes on [-1, 1] twice is much faster than on a Cauchy-bound interval).
+inline std::vector<RealRoot> all_real_roots(const XPoly& E) {
+  std::vector<RealRoot> roots = real_roots(E.get(), Rational(-1), Rational(1));
+  XPoly rev;
+  fmpz_poly_reverse(rev.get(), E.get(), E.degree() + 1);
+  const Rational zero(0), two(2);
+  for (RealRoot r : real_roots(rev.get(), Rational(-1), Rational(1))) {
+    if (r.exact()) {
+      if (r.lo == Rational(1) || r.lo == Rational(-1)) continue;  // already found
+      const Rational x = Rational(1) / r.lo;
+      roots.push_back({x, x, 0});
+      continue;
+    }
+    // Keep 0 out of the interval (1 / x): bisect (the root is at least 1 / bound from 0).
+    while (r.lo <= zero && zero <= r.hi) {
+      const Rational m = (r.lo + r.hi) / two;
+      const int s = sign_at(rev.get(), m);
+      if (s == 0) {
+        r.lo = r.hi = m;
+        break;
+      }
+      if (s == r.sign_right_of_lo) r.lo = m;
+      else r.hi = m;
+    }
+    RealRoot x;
+    x.lo = Rational(1) / r.hi;
+    x.hi = r.exact() ? x.lo : Rational(1) / r.lo;
+    x.sign_right_of_lo = r.exact() ? 0 : sign_at(E.get(), x.lo);
+    roots.push_back(std::move(x));
+  }
+  std::sort(roots.begin(), roots.end(), [](const RealRoot& a, const RealRoot& b) { return a.lo < b.lo; });
+  return roots;
+}
+
+
+}  // namespace jetridge::polysurf::detail

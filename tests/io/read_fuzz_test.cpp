@@ -91,7 +91,9 @@ TEST(io_fuzz, ValidSeedsReadCleanly) {
     const SurfaceSample s = read_surface(dir.write(seed.filename, seed.bytes));
     EXPECT_EQ(s.is_mesh ? s.mesh.num_vertices() : s.cloud.num_points(), seed.filename == "c.xyz" ? 2u : 4u)
         << seed.filename;
-    if (s.is_mesh) EXPECT_EQ(s.mesh.num_faces(), 2u) << seed.filename;
+    if (s.is_mesh) {
+      EXPECT_EQ(s.mesh.num_faces(), 2u) << seed.filename;
+    }
   }
 }
 

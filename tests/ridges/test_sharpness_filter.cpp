@@ -60,8 +60,9 @@ TEST(SharpnessFilter, RemovesTheCrestsOfACylinderThatTheStrengthFilterKeeps) {
   double strength[3] = {0, 0, 0}, sharpness[3] = {0, 0, 0};
   for (const RidgeLine& l : all.lines) {
     const int c = component(l);
-    if (c > 0 && l.length > 1.5)  // the real crests run along x = 0
+    if (c > 0 && l.length > 1.5) {  // the real crests run along x = 0
       for (std::size_t i = 0; i < l.num_points(); ++i) EXPECT_LT(std::abs(l.points[3 * i]), 0.02) << c;
+    }
     if (c > 0 && l.length < 1.5) continue;
     strength[c] = std::max(strength[c], l.strength);
     sharpness[c] = std::max(sharpness[c], l.sharpness);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/bad_inputs.hpp"
+#include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace jetridge {
@@ -18,27 +19,9 @@ namespace {
 
 using testing::BadInput;
 using testing::TempDir;
-
-struct RunResult {
-  int exit_status = -1;
-  std::string err, out;
-};
-
-// Runs the CLI with `args` (already quoted), capturing both streams.
-RunResult run_cli(const TempDir& dir, const std::string& args) {
-  const std::string err = dir.path("stderr.txt"), out = dir.path("stdout.txt");
-  const std::string command = "'" + std::string(JETRIDGE_CLI) + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  RunResult r;
-  r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = testing::read_file(err);
-  r.out = testing::read_file(out);
-  std::filesystem::remove(err);
-  std::filesystem::remove(out);
-  return r;
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+using testing::CliRun;
+using testing::shell_quoted;
+using testing::run_cli;
 
 class cli_bad_input : public ::testing::TestWithParam<BadInput> {};
 
@@ -50,8 +33,8 @@ TEST_P(cli_bad_input, FailsWithOneLineAndNoOutput) {
   if (bad.kind == BadInput::file) dir.write(bad.filename, bad.bytes);
   const std::string output = dir.path("OUT.csv");
 
-  const RunResult r = run_cli(dir, "curvature " + quoted(input) + " -o " + quoted(output));
-  EXPECT_NE(r.exit_status, 0);
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(input) + " -o " + shell_quoted(output));
+  EXPECT_NE(r.status, 0);
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not exactly one line: " << r.err;
   EXPECT_EQ(r.err.rfind("jetridge: " + input + ": ", 0), 0u) << r.err;
@@ -99,8 +82,8 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 TEST(cli_bad_input, IsolatedVertexRefusedWithoutLenient) {
   TempDir dir;
   const std::string input = dir.write("grid.off", grid_with_isolated_vertex());
-  const RunResult r = run_cli(dir, "curvature " + quoted(input) + " -o " + quoted(dir.path("OUT.csv")));
-  EXPECT_EQ(r.exit_status, 1);
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(input) + " -o " + shell_quoted(dir.path("OUT.csv")));
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("isolated"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("vertex 49"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path("OUT.csv")));
@@ -110,8 +93,8 @@ TEST(cli_bad_input, LenientAcceptsIsolatedVertexAndFlagsIt) {
   TempDir dir;
   const std::string input = dir.write("grid.off", grid_with_isolated_vertex());
   const std::string output = dir.path("OUT.csv");
-  const RunResult r = run_cli(dir, "curvature " + quoted(input) + " -o " + quoted(output) + " --lenient --quiet");
-  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(input) + " -o " + shell_quoted(output) + " --lenient --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = csv_rows(testing::read_file(output));
   ASSERT_EQ(rows.size(), 1u + 50u);
   ASSERT_EQ(rows[0].back(), "flags");

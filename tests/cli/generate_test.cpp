@@ -12,29 +12,15 @@
 #include <filesystem>
 #include <set>
 
+#include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace jetridge {
 namespace {
 
 using testing::TempDir;
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  const int s = std::system(("'" + std::string(JETRIDGE_CLI) + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
-  CliRun r;
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  r.out = testing::read_file(out);
-  r.err = testing::read_file(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
+using testing::CliRun;
+using testing::run_cli;
 
 long euler(const TriMesh& m) {
   std::set<std::pair<index_t, index_t>> edges;
@@ -54,7 +40,7 @@ double max_distance(const TriMesh& m, const ImplicitSurface& s) {
 }
 
 void expect_refused(const TempDir& dir, const std::string& args, const std::string& word, const std::string& output) {
-  const CliRun r = run(dir, args);
+  const CliRun r = run_cli(dir, args);
   EXPECT_NE(r.status, 0) << args;
   // One line of ours ("jetridge: ..."), or CLI11's message and its "Run with --help" line.
   EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
@@ -68,7 +54,7 @@ void expect_refused(const TempDir& dir, const std::string& args, const std::stri
 TEST(CliGenerate, EllipsoidWithAxesAndFrequency) {
   TempDir dir;
   const std::string out = dir.path("e.off");
-  const CliRun r = run(dir, "generate ellipsoid --axes 2 1.5 1 --frequency 10 -o '" + out + "'");
+  const CliRun r = run_cli(dir, "generate ellipsoid --axes 2 1.5 1 --frequency 10 -o '" + out + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("1002 vertices, 2000 faces"), std::string::npos) << r.out;
   const TriMesh m = read_mesh(out);
@@ -78,10 +64,10 @@ TEST(CliGenerate, EllipsoidWithAxesAndFrequency) {
   EXPECT_LT(max_distance(m, Ellipsoid(2, 1.5, 1)), 1e-6);  // float precision of the reader
   EXPECT_GT(max_distance(m, Ellipsoid()), 0.1);            // and not the default ellipsoid
   // The default: about 10k vertices (frequency 32).
-  const CliRun d = run(dir, "generate ellipsoid -o '" + out + "'");
+  const CliRun d = run_cli(dir, "generate ellipsoid -o '" + out + "'");
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_EQ(read_mesh(out).num_vertices(), 10242u);
-  const CliRun v = run(dir, "generate ellipsoid --vertices 2000 -o '" + out + "'");
+  const CliRun v = run_cli(dir, "generate ellipsoid --vertices 2000 -o '" + out + "'");
   ASSERT_EQ(v.status, 0) << v.err;
   EXPECT_EQ(read_mesh(out).num_vertices(), 1962u);  // frequency 14
 }
@@ -89,7 +75,7 @@ TEST(CliGenerate, EllipsoidWithAxesAndFrequency) {
 TEST(CliGenerate, TorusGridAndRadii) {
   TempDir dir;
   const std::string out = dir.path("t.off");
-  const CliRun r = run(dir, "generate torus -R 2 -r 0.5 --around 60 --tube 20 -o '" + out + "'");
+  const CliRun r = run_cli(dir, "generate torus -R 2 -r 0.5 --around 60 --tube 20 -o '" + out + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const TriMesh m = read_mesh(out);
   EXPECT_EQ(m.num_vertices(), 1200u);
@@ -98,7 +84,7 @@ TEST(CliGenerate, TorusGridAndRadii) {
   EXPECT_GT(signed_volume(view(m)), 0);
   // The quartic's gradient is ~8 R^2 r on the surface: distances, not residuals.
   EXPECT_LT(max_distance(m, Torus(2, 0.5)), 1e-6);
-  const CliRun d = run(dir, "generate torus --vertices 5000 -o '" + out + "'");
+  const CliRun d = run_cli(dir, "generate torus --vertices 5000 -o '" + out + "'");
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_NEAR(static_cast<double>(read_mesh(out).num_vertices()), 5000, 100);
 }
@@ -106,9 +92,9 @@ TEST(CliGenerate, TorusGridAndRadii) {
 TEST(CliGenerate, BlendIsClosedAndReproducible) {
   TempDir dir;
   const std::string a = dir.path("a.off"), b = dir.path("b.off");
-  const CliRun r = run(dir, "generate blend --vertices 3000 -o '" + a + "'");
+  const CliRun r = run_cli(dir, "generate blend --vertices 3000 -o '" + a + "'");
   ASSERT_EQ(r.status, 0) << r.err;
-  ASSERT_EQ(run(dir, "generate blend --vertices 3000 -o '" + b + "'").status, 0);
+  ASSERT_EQ(run_cli(dir, "generate blend --vertices 3000 -o '" + b + "'").status, 0);
   EXPECT_EQ(testing::read_file(a), testing::read_file(b));  // same seed, same file
   const TriMesh m = read_mesh(a);
   EXPECT_NEAR(static_cast<double>(m.num_vertices()), 3000, 450);
@@ -117,17 +103,17 @@ TEST(CliGenerate, BlendIsClosedAndReproducible) {
   EXPECT_GT(signed_volume(view(m)), 0);
   EXPECT_LT(max_distance(m, EllipsoidBlend()), 1e-6);
   // Explicit criteria: a coarser radius bound gives fewer vertices.
-  ASSERT_EQ(run(dir, "generate blend --radius 0.03 --angle 25 -o '" + b + "'").status, 0);
+  ASSERT_EQ(run_cli(dir, "generate blend --radius 0.03 --angle 25 -o '" + b + "'").status, 0);
   EXPECT_LT(read_mesh(b).num_vertices(), m.num_vertices() / 2);
 }
 
 TEST(CliGenerate, HeightFieldsStillWork) {
   TempDir dir;
   const std::string out = dir.path("z.off");
-  const CliRun r = run(dir, "generate bezier -n 10 -o '" + out + "'");
+  const CliRun r = run_cli(dir, "generate bezier -n 10 -o '" + out + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read_mesh(out).num_vertices(), 121u);
-  ASSERT_EQ(run(dir, "generate poly -n 4 --perturb 0.5 --seed 3 -o '" + out + "'").status, 0);
+  ASSERT_EQ(run_cli(dir, "generate poly -n 4 --perturb 0.5 --seed 3 -o '" + out + "'").status, 0);
   EXPECT_EQ(read_mesh(out).num_vertices(), 25u);
 }
 
@@ -151,17 +137,17 @@ TEST(CliGenerate, BadParametersAreRefusedWithoutOutput) {
 TEST(CliGenerate, HelpExplainsParametersAndDefaults) {
   TempDir dir;
   for (const std::string surface : {"ellipsoid", "torus", "blend", "bezier"}) {
-    const CliRun r = run(dir, "generate " + surface + " --help");
+    const CliRun r = run_cli(dir, "generate " + surface + " --help");
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.out.find("--output"), std::string::npos) << surface;
   }
-  const CliRun e = run(dir, "generate ellipsoid --help");
+  const CliRun e = run_cli(dir, "generate ellipsoid --help");
   EXPECT_NE(e.out.find("[1,0.8,0.6]"), std::string::npos) << e.out;
   EXPECT_NE(e.out.find("=10242"), std::string::npos) << e.out;
   EXPECT_NE(e.out.find("umbilics"), std::string::npos) << e.out;
-  const CliRun t = run(dir, "generate torus --help");
+  const CliRun t = run_cli(dir, "generate torus --help");
   EXPECT_NE(t.out.find("=0.4"), std::string::npos) << t.out;
-  const CliRun b = run(dir, "generate blend --help");
+  const CliRun b = run_cli(dir, "generate blend --help");
   EXPECT_NE(b.out.find("=40000"), std::string::npos) << b.out;
   EXPECT_NE(b.out.find("0.15^2"), std::string::npos) << b.out;  // the equation itself
   EXPECT_NE(b.out.find("Surface_mesher"), std::string::npos) << b.out;

@@ -10,37 +10,17 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace jetridge {
 namespace {
 
 using testing::TempDir;
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  std::string command = "'";
-  command += JETRIDGE_CLI;
-  command += "' ";
-  command += args;
-  command += " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::read_file(out);
-  r.err = testing::read_file(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
-std::string example(const char* name) { return std::string(JETRIDGE_SOURCE_DIR) + "/examples/" + name; }
+using testing::CliRun;
+using testing::example;
+using testing::shell_quoted;
+using testing::run_cli;
 
 // The one-line output file read back through the surface parser (degree cap lifted).
 polysurf::QPoly read_back(const std::string& path) {
@@ -54,7 +34,7 @@ polysurf::QPoly read_back(const std::string& path) {
 TEST(cli_polysurf, CurveOfTheThesisSurface) {
   TempDir dir;
   const std::string p = dir.path("P.txt"), stats = dir.path("stats.json");
-  const CliRun r = run(dir, "polysurf curve " + q(example("bezier44.surf")) + " -o " + q(p) + " --stats " + q(stats));
+  const CliRun r = run_cli(dir, "polysurf curve " + shell_quoted(example("bezier44.surf")) + " -o " + shell_quoted(p) + " --stats " + shell_quoted(stats));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("1907 terms"), std::string::npos) << r.out;
 
@@ -76,7 +56,7 @@ TEST(cli_polysurf, TurningAndStdout) {
   TempDir dir;
   const std::string surf = dir.write("s.surf", "domain -1 1 -1 1\nheight u^3/3 + u*v^2 - v^3/5 + u^2/2 + 0.3*v^2\n");
   const std::string qtxt = dir.path("Q.txt"), stats = dir.path("q.json");
-  const CliRun r = run(dir, "polysurf turning " + q(surf) + " -o " + q(qtxt) + " --stats " + q(stats));
+  const CliRun r = run_cli(dir, "polysurf turning " + shell_quoted(surf) + " -o " + shell_quoted(qtxt) + " --stats " + shell_quoted(stats));
   ASSERT_EQ(r.status, 0) << r.err;
   const polysurf::RidgeCurve rc = polysurf::ridge_curve(polysurf::read_surface_file(surf));
   const polysurf::TurningCurve t = polysurf::turning_curve(rc);
@@ -86,7 +66,7 @@ TEST(cli_polysurf, TurningAndStdout) {
   EXPECT_EQ(j.at("terms"), t.Q.terms());
   EXPECT_EQ(j.at("total_degree"), t.Q.total_degree());
 
-  const CliRun s = run(dir, "polysurf curve " + q(surf) + " -o - --check modular");
+  const CliRun s = run_cli(dir, "polysurf curve " + shell_quoted(surf) + " -o - --check modular");
   ASSERT_EQ(s.status, 0) << s.err;
   EXPECT_EQ(s.out, rc.P.str() + "\n");
   EXPECT_NE(s.err.find("P: "), std::string::npos);  // the summary goes to stderr then
@@ -105,8 +85,8 @@ TEST_P(cli_polysurf_bad, OneLineAndNoOutput) {
   TempDir dir;
   const std::string surf = dir.write("bad.surf", b.text);
   for (const char* sub : {"curve", "turning"}) {
-    const CliRun r = run(dir, std::string("polysurf ") + sub + " " + q(surf) + " -o " + q(dir.path("OUT.txt")) +
-                               " --stats " + q(dir.path("OUT.json")));
+    const CliRun r = run_cli(dir, std::string("polysurf ") + sub + " " + shell_quoted(surf) + " -o " + shell_quoted(dir.path("OUT.txt")) +
+                               " --stats " + shell_quoted(dir.path("OUT.json")));
     EXPECT_EQ(r.status, 1);
     ASSERT_FALSE(r.err.empty());
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
@@ -129,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, cli_polysurf_bad, ::testing::ValuesIn(bads),
 
 TEST(cli_polysurf, MissingFile) {
   TempDir dir;
-  const CliRun r = run(dir, "polysurf curve " + q(dir.path("none.surf")) + " -o " + q(dir.path("P.txt")));
+  const CliRun r = run_cli(dir, "polysurf curve " + shell_quoted(dir.path("none.surf")) + " -o " + shell_quoted(dir.path("P.txt")));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("cannot read"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path("P.txt")));

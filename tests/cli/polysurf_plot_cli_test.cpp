@@ -11,37 +11,17 @@
 #include <filesystem>
 #include <set>
 
+#include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace jetridge {
 namespace {
 
 using testing::TempDir;
-
-struct PlotRun {
-  int status = -1;
-  std::string out, err;
-};
-
-PlotRun run(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  std::string command = "'";
-  command += JETRIDGE_CLI;
-  command += "' ";
-  command += args;
-  command += " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  PlotRun r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::read_file(out);
-  r.err = testing::read_file(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
-std::string example(const char* name) { return std::string(JETRIDGE_SOURCE_DIR) + "/examples/" + name; }
+using testing::CliRun;
+using testing::example;
+using testing::shell_quoted;
+using testing::run_cli;
 
 // Width and height from a PNG's IHDR chunk.
 std::pair<long, long> png_size(const std::string& bytes) {
@@ -58,7 +38,7 @@ std::pair<long, long> png_size(const std::string& bytes) {
 TEST(cli_polysurf_plot, PictureAndPixelsOfTheThesisSurface) {
   TempDir dir;
   const std::string png = dir.path("plot.png"), json = dir.path("pixels.json");
-  const PlotRun r = run(dir, "polysurf plot " + q(example("bezier44.surf")) + " -n 64 -o " + q(png) + " --json " + q(json));
+  const CliRun r = run_cli(dir, "polysurf plot " + shell_quoted(example("bezier44.surf")) + " -n 64 -o " + shell_quoted(png) + " --json " + shell_quoted(json));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("plot 64x64"), std::string::npos) << r.out;
   EXPECT_EQ(png_size(testing::read_file(png)), (std::pair<long, long>(512, 512)));  // 8 x 8 per pixel
@@ -98,8 +78,8 @@ TEST(cli_polysurf_plot, UmbilicsOverlaid) {
   // certified box meets is lit.
   TempDir dir;
   const std::string png = dir.path("u.png"), json = dir.path("u.json");
-  const PlotRun r = run(dir, "polysurf plot " + q(example("bezier44_height.surf")) + " -n 128 --umbilics -o " + q(png) +
-                                 " --json " + q(json));
+  const CliRun r = run_cli(dir, "polysurf plot " + shell_quoted(example("bezier44_height.surf")) + " -n 128 --umbilics -o " + shell_quoted(png) +
+                                 " --json " + shell_quoted(json));
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
   const nlohmann::json& u = j.at("umbilics");
@@ -120,7 +100,7 @@ TEST(cli_polysurf_plot, UmbilicsOverlaid) {
   EXPECT_EQ(three, 3);
   EXPECT_GE(j.at("seconds").at("umbilics").get<double>(), 0.0);
   // The rings change the picture, not the pixels.
-  const PlotRun plain = run(dir, "polysurf plot " + q(example("bezier44_height.surf")) + " -n 128 -o " + q(dir.path("p.png")));
+  const CliRun plain = run_cli(dir, "polysurf plot " + shell_quoted(example("bezier44_height.surf")) + " -n 128 -o " + shell_quoted(dir.path("p.png")));
   ASSERT_EQ(plain.status, 0) << plain.err;
   EXPECT_NE(testing::read_file(png), testing::read_file(dir.path("p.png")));
 }
@@ -131,8 +111,8 @@ TEST(cli_polysurf_plot, ThreadsAndPixelSize) {
   std::string lit[2];
   for (int threads : {1, 2}) {
     const std::string png = dir.path("p.png"), json = dir.path("p.json");
-    const PlotRun r = run(dir, "polysurf plot " + q(surf) + " --resolution 100 --pixel-size 1 --threads " +
-                               std::to_string(threads) + " -o " + q(png) + " --json " + q(json));
+    const CliRun r = run_cli(dir, "polysurf plot " + shell_quoted(surf) + " --resolution 100 --pixel-size 1 --threads " +
+                               std::to_string(threads) + " -o " + shell_quoted(png) + " --json " + shell_quoted(json));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(png_size(testing::read_file(png)), (std::pair<long, long>(100, 100)));
     const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
@@ -141,7 +121,7 @@ TEST(cli_polysurf_plot, ThreadsAndPixelSize) {
   }
   EXPECT_EQ(lit[0], lit[1]);
   // Only the JSON.
-  const PlotRun r = run(dir, "polysurf plot " + q(surf) + " -n 16 --json " + q(dir.path("only.json")));
+  const CliRun r = run_cli(dir, "polysurf plot " + shell_quoted(surf) + " -n 16 --json " + shell_quoted(dir.path("only.json")));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir.path("only.json")));
 }
@@ -159,8 +139,8 @@ TEST_P(cli_polysurf_plot_bad, OneLineAndNoOutput) {
   const Bad& b = GetParam();
   TempDir dir;
   const std::string surf = b.surface ? dir.write("bad.surf", b.surface) : dir.path("missing.surf");
-  const PlotRun r = run(dir, "polysurf plot " + q(surf) + " " + b.options + " -o " + q(dir.path("OUT.png")) + " --json " +
-                             q(dir.path("OUT.json")));
+  const CliRun r = run_cli(dir, "polysurf plot " + shell_quoted(surf) + " " + b.options + " -o " + shell_quoted(dir.path("OUT.png")) + " --json " +
+                             shell_quoted(dir.path("OUT.json")));
   EXPECT_EQ(r.status, 1);
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;

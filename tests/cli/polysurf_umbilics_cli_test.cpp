@@ -10,42 +10,22 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace jetridge {
 namespace {
 
 using testing::TempDir;
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  std::string command = "'";
-  command += JETRIDGE_CLI;
-  command += "' ";
-  command += args;
-  command += " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::read_file(out);
-  r.err = testing::read_file(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
-std::string example(const char* name) { return std::string(JETRIDGE_SOURCE_DIR) + "/examples/" + name; }
+using testing::CliRun;
+using testing::example;
+using testing::shell_quoted;
+using testing::run_cli;
 
 TEST(cli_polysurf_umbilics, ThesisSurfaceJson) {
   TempDir dir;
   const std::string json = dir.path("umb.json");
-  const CliRun r = run(dir, "polysurf umbilics " + q(example("bezier44.surf")) + " --json " + q(json) + " --width 1e-8");
+  const CliRun r = run_cli(dir, "polysurf umbilics " + shell_quoted(example("bezier44.surf")) + " --json " + shell_quoted(json) + " --width 1e-8");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("160 complex"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
@@ -91,7 +71,7 @@ TEST(cli_polysurf_umbilics, BadInputOneLineNoOutput) {
     TempDir dir;
     const std::string surf = b.text ? dir.write("bad.surf", b.text) : dir.path("none.surf");
     const CliRun r =
-        run(dir, "polysurf umbilics " + q(surf) + " --json " + q(dir.path("OUT.json")) + " " + b.extra);
+        run_cli(dir, "polysurf umbilics " + shell_quoted(surf) + " --json " + shell_quoted(dir.path("OUT.json")) + " " + b.extra);
     EXPECT_EQ(r.status, 1) << b.word;
     ASSERT_FALSE(r.err.empty()) << b.word;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
@@ -103,7 +83,7 @@ TEST(cli_polysurf_umbilics, BadInputOneLineNoOutput) {
 
 TEST(cli_polysurf_umbilics, Help) {
   TempDir dir;
-  const CliRun r = run(dir, "polysurf umbilics --help");
+  const CliRun r = run_cli(dir, "polysurf umbilics --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--width"), std::string::npos);
   EXPECT_NE(r.out.find("exactly one umbilic"), std::string::npos);

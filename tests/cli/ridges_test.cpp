@@ -12,37 +12,18 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace jetridge {
 namespace {
 
 using testing::TempDir;
+using testing::CliRun;
+using testing::shell_quoted;
+using testing::run_cli;
 using testing::read_file;
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  std::string command = "'";
-  command += JETRIDGE_CLI;
-  command += "' ";
-  command += args;
-  command += " >'" + out + "' 2>'" + err + "'";
-  const int s = std::system(command.c_str());
-  CliRun r;
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
-
-std::string q(const std::string& path) { return "'" + path + "'"; }
 
 // An ellipsoid with axes 1, 0.8, 0.6 (frequency 24: 5762 vertices), made once.
 class CliRidges : public ::testing::Test {
@@ -50,7 +31,7 @@ class CliRidges : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     mesh_ = dir_->path("e.off");
-    const CliRun r = run(*dir_, "generate ellipsoid --axes 1 0.8 0.6 --frequency 24 -o " + q(mesh_));
+    const CliRun r = run_cli(*dir_, "generate ellipsoid --axes 1 0.8 0.6 --frequency 24 -o " + shell_quoted(mesh_));
     ASSERT_EQ(r.status, 0) << r.err;
   }
   static void TearDownTestSuite() {
@@ -80,7 +61,7 @@ long ply_count(const std::string& bytes, const std::string& element) {
 TEST_F(CliRidges, AllOutputsAgreeWithTheReport) {
   TempDir out;
   const std::string vtk = out.path("r.vtk"), json = out.path("r.json"), png = out.path("r.png");
-  const CliRun r = run(out, "ridges " + q(mesh_) + " -o " + q(vtk) + " --report " + q(json) + " --png " + q(png) +
+  const CliRun r = run_cli(out, "ridges " + shell_quoted(mesh_) + " -o " + shell_quoted(vtk) + " --report " + shell_quoted(json) + " --png " + shell_quoted(png) +
                                 " --size 400x300");
   ASSERT_EQ(r.status, 0) << r.err;
   // The summary: umbilics by kind, lines by colour and type, timings.
@@ -154,8 +135,8 @@ TEST_F(CliRidges, AllOutputsAgreeWithTheReport) {
 
   // OBJ and binary PLY of the same run: one "l" per run, one edge per segment.
   const std::string obj = out.path("r.obj"), ply = out.path("r.ply");
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q -o " + q(obj)).status, 0);
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q --binary -o " + q(ply)).status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q -o " + shell_quoted(obj)).status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q --binary -o " + shell_quoted(ply)).status, 0);
   const std::string o = read_file(obj);
   EXPECT_EQ(count_lines_starting(o, "l "), runs);
   EXPECT_EQ(count_lines_starting(o, "p "), 4u);
@@ -169,7 +150,7 @@ TEST_F(CliRidges, AllOutputsAgreeWithTheReport) {
 TEST_F(CliRidges, OptionsReachTheReportAndFilterLines) {
   TempDir out;
   const std::string all = out.path("all.json"), strong = out.path("strong.json");
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q --tag 4 --report " + q(all)).status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q --tag 4 --report " + shell_quoted(all)).status, 0);
   const auto a = nlohmann::json::parse(read_file(all));
   EXPECT_EQ(a["options"]["ridges"]["tag"], 4);
   // A threshold between the weakest and the strongest line keeps the lines above it only.
@@ -180,8 +161,8 @@ TEST_F(CliRidges, OptionsReachTheReportAndFilterLines) {
   const double t = 0.5 * (s.front() + s.back());
   const std::size_t above = std::count_if(s.begin(), s.end(), [&](double x) { return x >= t; });
   ASSERT_LT(above, s.size());
-  const CliRun r = run(out, "ridges " + q(mesh_) + " -q --tag 4 --filter strength --threshold " + std::to_string(t) +
-                                " --umbilic-patch 2.5 --report " + q(strong));
+  const CliRun r = run_cli(out, "ridges " + shell_quoted(mesh_) + " -q --tag 4 --filter strength --threshold " + std::to_string(t) +
+                                " --umbilic-patch 2.5 --report " + shell_quoted(strong));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto f = nlohmann::json::parse(read_file(strong));
   EXPECT_EQ(f["options"]["ridges"]["filter"], "strength");
@@ -191,27 +172,27 @@ TEST_F(CliRidges, OptionsReachTheReportAndFilterLines) {
   EXPECT_LT(f["ridge_lines"].size(), a["ridge_lines"].size());
   // Degree 3 with the third-order tag is allowed.
   const std::string d3 = out.path("d3.json");
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q -d 3 --report " + q(d3)).status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q -d 3 --report " + shell_quoted(d3)).status, 0);
   EXPECT_EQ(nlohmann::json::parse(read_file(d3))["options"]["jets"]["degree"], 3);
 }
 
 TEST_F(CliRidges, SameFilesWhateverTheThreads) {
   TempDir out;
   const std::string one = out.path("1.vtk"), two = out.path("2.vtk"), p1 = out.path("1.png"), p2 = out.path("2.png");
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q -t 1 -o " + q(one) + " --png " + q(p1) + " --size 300x200").status, 0);
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q -t 2 -o " + q(two) + " --png " + q(p2) + " --size 300x200").status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q -t 1 -o " + shell_quoted(one) + " --png " + shell_quoted(p1) + " --size 300x200").status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q -t 2 -o " + shell_quoted(two) + " --png " + shell_quoted(p2) + " --size 300x200").status, 0);
   EXPECT_EQ(read_file(one), read_file(two));
   EXPECT_EQ(read_file(p1), read_file(p2));
   // Another view, another picture.
   const std::string p3 = out.path("3.png");
-  ASSERT_EQ(run(out, "ridges " + q(mesh_) + " -q --png " + q(p3) + " --size 300x200 --view -120,-10 --white").status, 0);
+  ASSERT_EQ(run_cli(out, "ridges " + shell_quoted(mesh_) + " -q --png " + shell_quoted(p3) + " --size 300x200 --view -120,-10 --white").status, 0);
   EXPECT_NE(read_file(p1), read_file(p3));
 }
 
 TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
   TempDir out;
   const std::string vtk = out.path("r.vtk"), json = out.path("r.json"), png = out.path("r.png");
-  const std::string outputs = " -o " + q(vtk) + " --report " + q(json) + " --png " + q(png);
+  const std::string outputs = " -o " + shell_quoted(vtk) + " --report " + shell_quoted(json) + " --png " + shell_quoted(png);
   const std::string cloud = out.write("c.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n");
   const std::string empty = out.write("empty.off", "");
   const std::string text = out.write("x.txt", "hello\n");
@@ -219,34 +200,34 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
     std::string args, word;
   };
   const std::vector<Case> cases = {
-      {q(mesh_), "nothing to write"},
-      {q(mesh_) + " -o " + q(out.path("r.stl")), ".vtk, .obj or .ply"},
-      {q(mesh_) + " -o " + q(out.path("no/r.vtk")), "no directory"},
-      {q(mesh_) + " --report " + q(out.path("r.txt")), ".json"},
-      {q(mesh_) + " --png " + q(out.path("r.jpg")), ".png"},
-      {q(out.path("missing.off")) + outputs, "missing.off"},
-      {q(cloud) + outputs, "point cloud"},
-      {q(empty) + outputs, "empty.off"},
-      {q(text) + outputs, "x.txt"},
-      {q(mesh_) + outputs + " -d 2", "third-order"},
-      {q(mesh_) + outputs + " -d 3 --tag 4", "--tag 4"},
-      {q(mesh_) + outputs + " -d 3 --filter sharpness --threshold 1", "sharpness"},
-      {q(mesh_) + outputs + " --tag 5", "--tag"},
-      {q(mesh_) + outputs + " --filter strength", "--threshold"},
-      {q(mesh_) + outputs + " --threshold 1", "--filter"},
-      {q(mesh_) + outputs + " --filter strength --threshold -1", "--threshold"},
-      {q(mesh_) + outputs + " --filter length --threshold 1", "--filter"},
-      {q(mesh_) + outputs + " --umbilic-patch 0", "--umbilic-patch"},
-      {q(mesh_) + outputs + " --view 30", "--view"},
-      {q(mesh_) + outputs + " --view 30,95", "--view"},
-      {q(mesh_) + outputs + " --view a,b", "--view"},
-      {q(mesh_) + outputs + " --size 10x10", "--size"},
-      {q(mesh_) + outputs + " --size 1200", "--size"},
-      {q(mesh_) + " -o " + q(vtk) + " --view 30,35", "--png"},
-      {q(mesh_) + " -o " + q(vtk) + " -d 3 -m 4", "--monge-degree"},
+      {shell_quoted(mesh_), "nothing to write"},
+      {shell_quoted(mesh_) + " -o " + shell_quoted(out.path("r.stl")), ".vtk, .obj or .ply"},
+      {shell_quoted(mesh_) + " -o " + shell_quoted(out.path("no/r.vtk")), "no directory"},
+      {shell_quoted(mesh_) + " --report " + shell_quoted(out.path("r.txt")), ".json"},
+      {shell_quoted(mesh_) + " --png " + shell_quoted(out.path("r.jpg")), ".png"},
+      {shell_quoted(out.path("missing.off")) + outputs, "missing.off"},
+      {shell_quoted(cloud) + outputs, "point cloud"},
+      {shell_quoted(empty) + outputs, "empty.off"},
+      {shell_quoted(text) + outputs, "x.txt"},
+      {shell_quoted(mesh_) + outputs + " -d 2", "third-order"},
+      {shell_quoted(mesh_) + outputs + " -d 3 --tag 4", "--tag 4"},
+      {shell_quoted(mesh_) + outputs + " -d 3 --filter sharpness --threshold 1", "sharpness"},
+      {shell_quoted(mesh_) + outputs + " --tag 5", "--tag"},
+      {shell_quoted(mesh_) + outputs + " --filter strength", "--threshold"},
+      {shell_quoted(mesh_) + outputs + " --threshold 1", "--filter"},
+      {shell_quoted(mesh_) + outputs + " --filter strength --threshold -1", "--threshold"},
+      {shell_quoted(mesh_) + outputs + " --filter length --threshold 1", "--filter"},
+      {shell_quoted(mesh_) + outputs + " --umbilic-patch 0", "--umbilic-patch"},
+      {shell_quoted(mesh_) + outputs + " --view 30", "--view"},
+      {shell_quoted(mesh_) + outputs + " --view 30,95", "--view"},
+      {shell_quoted(mesh_) + outputs + " --view a,b", "--view"},
+      {shell_quoted(mesh_) + outputs + " --size 10x10", "--size"},
+      {shell_quoted(mesh_) + outputs + " --size 1200", "--size"},
+      {shell_quoted(mesh_) + " -o " + shell_quoted(vtk) + " --view 30,35", "--png"},
+      {shell_quoted(mesh_) + " -o " + shell_quoted(vtk) + " -d 3 -m 4", "--monge-degree"},
   };
   for (const Case& c : cases) {
-    const CliRun r = run(out, "ridges " + c.args);
+    const CliRun r = run_cli(out, "ridges " + c.args);
     EXPECT_NE(r.status, 0) << c.args;
     // One line of ours, or CLI11's message and its "Run with --help" line.
     EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << c.args << ": " << r.err;
@@ -262,7 +243,7 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
   EXPECT_EQ(names, std::vector<std::string>({"c.xyz", "empty.off", "x.txt"}));
   // The input is never overwritten (an OBJ mesh and OBJ ridges).
   const std::string obj = out.write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
-  const CliRun r = run(out, "ridges " + q(obj) + " -o " + q(obj));
+  const CliRun r = run_cli(out, "ridges " + shell_quoted(obj) + " -o " + shell_quoted(obj));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("overwrite the input"), std::string::npos) << r.err;
   EXPECT_EQ(read_file(obj).substr(0, 8), "v 0 0 0\n");
@@ -270,7 +251,7 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
 
 TEST_F(CliRidges, HelpExplainsTheOptions) {
   TempDir out;
-  const CliRun r = run(out, "ridges --help");
+  const CliRun r = run_cli(out, "ridges --help");
   ASSERT_EQ(r.status, 0);
   for (const char* opt : {"--output", "--report", "--png", "--view", "--size", "--degree", "--tag", "--umbilic-patch",
                           "--filter", "--threshold", "--crest", "--threads", "--binary", "blue hyperbolic = green",

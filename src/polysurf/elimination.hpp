@@ -7,6 +7,7 @@
 #include <jetridge/polysurf_roots.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
+#include "polysurf/ball.hpp"
 #include "polysurf/subresultants.hpp"
 
 #include <arb.h>
@@ -19,27 +20,6 @@
 #include <vector>
 
 namespace jetridge::polysurf::detail {
-
-class Ball {
- public:
-  Ball() { arb_init(b_); }
-  ~Ball() { arb_clear(b_); }
-  Ball(const Ball&) = delete;
-  Ball& operator=(const Ball&) = delete;
-  arb_ptr get() { return b_; }
-  arb_srcptr get() const { return b_; }
-
- private:
-  arb_t b_;
-};
-
-inline void set_interval(arb_t out, const Rational& lo, const Rational& hi, slong prec) {
-  arb_set_fmpq(out, lo.get(), prec);
-  if (lo == hi) return;
-  Ball h;
-  arb_set_fmpq(h.get(), hi.get(), prec);
-  arb_union(out, out, h.get(), prec);
-}
 
 inline Rational lower_bound(const arb_t b, slong prec) {
   arf_t l;

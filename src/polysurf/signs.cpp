@@ -2,6 +2,8 @@
 // with Arb balls on boxes; exact signs of the directional derivatives of Lemmas 4 and 6.
 #include <jetridge/polysurf.hpp>
 
+#include "polysurf/ball.hpp"
+
 #include <arb.h>
 #include <arb_fmpz_poly.h>
 #include <flint/fmpz_poly.h>
@@ -24,20 +26,9 @@ const char* to_string(RidgeSign s) {
 
 namespace {
 
-class Ball {
- public:
-  Ball() { arb_init(b_); }
-  ~Ball() { arb_clear(b_); }
-  Ball(const Ball&) = delete;
-  Ball& operator=(const Ball&) = delete;
-  arb_ptr get() { return b_; }
-  arb_srcptr get() const { return b_; }
+using detail::Ball;
+using detail::set_interval;
 
- private:
-  arb_t b_;
-};
-
-// p(u, v) = sum_i u^i c_i(v), the c_i dense in v, for Horner evaluation on balls.
 class BallPoly {
  public:
   explicit BallPoly(const ZPoly& p) {
@@ -111,13 +102,6 @@ RidgeSign definition(int ab, int apbp) {
   if ((ab > 0 && apbp >= 0) || (ab >= 0 && apbp > 0)) return RidgeSign::red;
   if (ab == 0 && apbp == 0) return RidgeSign::purple;
   return RidgeSign::mixed;
-}
-
-void set_interval(arb_t out, const Rational& lo, const Rational& hi, slong prec) {
-  Ball h;
-  arb_set_fmpq(out, lo.get(), prec);
-  arb_set_fmpq(h.get(), hi.get(), prec);
-  arb_union(out, out, h.get(), prec);
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ ExpectedCounts check_obj(std::string_view bytes) {
         require_integer_token(t[i].substr(0, t[i].find('/')), n, "vertex index");
     }
   }
-  return {vertices, std::nullopt, std::nullopt};
+  return {vertices, std::nullopt};
 }
 
 namespace {

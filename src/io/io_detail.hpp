@@ -38,10 +38,6 @@ struct PolygonSoup {
 struct ExpectedCounts {
   std::optional<std::size_t> vertices;
   std::optional<std::size_t> faces;
-  // When set, OpenMesh reads this text instead of the file: the same content
-  // with comments, blank lines and extra spaces removed, which its OFF
-  // reader cannot cope with. Unset when the file is already clean.
-  std::optional<std::string> cleaned_text;
 };
 
 // Structure checks run before OpenMesh sees the file, because OpenMesh's
@@ -57,9 +53,8 @@ PolygonSoup read_off(std::string_view bytes, ExpectedCounts& expected);
 
 // Runs OpenMesh's reader for the file's extension into a soup, silencing its
 // console output. Throws Problem when OpenMesh refuses the file.
-// `extension` is lower case without the dot; `text`, when given, replaces the file's content.
-PolygonSoup read_with_openmesh(const std::string& path, const std::string& extension,
-                               const std::optional<std::string>& text);
+// `extension` is lower case without the dot.
+PolygonSoup read_with_openmesh(const std::string& path, const std::string& extension);
 
 // Validates a soup (counts against `expected`, finite coordinates, index
 // ranges, manifoldness, isolated vertices) and turns it into a sample:

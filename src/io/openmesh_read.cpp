@@ -6,14 +6,7 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
 #include <mutex>
-
-#include <unistd.h>
 
 namespace jetridge::io_detail {
 
@@ -45,43 +38,9 @@ class MutedOpenMeshStreams {
   bool err_, log_, out_;
 };
 
-// A private copy of cleaned file content. OpenMesh's stream reading is not an
-// option: it skips the header sniffing that configures its OFF reader (which
-// then reuses the previous file's settings), so the copy is read by name.
-class TemporaryCopy {
- public:
-  TemporaryCopy(const std::string& text, const std::string& extension) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "jetridge-read-XXXXXX.").string() + extension;
-    std::vector<char> name(pattern.begin(), pattern.end());
-    name.push_back('\0');
-    const int fd = ::mkstemps(name.data(), static_cast<int>(extension.size() + 1));
-    if (fd < 0) throw Problem(std::string("cannot create a temporary copy: ") + std::strerror(errno));
-    path_ = name.data();
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-      if (n <= 0) {
-        ::close(fd);
-        ::unlink(path_.c_str());
-        throw Problem("cannot write a temporary copy");
-      }
-      done += static_cast<std::size_t>(n);
-    }
-    ::close(fd);
-  }
-  ~TemporaryCopy() { ::unlink(path_.c_str()); }
-  TemporaryCopy(const TemporaryCopy&) = delete;
-  TemporaryCopy& operator=(const TemporaryCopy&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 }  // namespace
 
-PolygonSoup read_with_openmesh(const std::string& path, const std::string& extension,
-                               const std::optional<std::string>& text) {
+PolygonSoup read_with_openmesh(const std::string& path, const std::string& extension) {
   PolygonSoup soup;
   SoupImporter importer(soup);
   OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal;
@@ -89,12 +48,7 @@ PolygonSoup read_with_openmesh(const std::string& path, const std::string& exten
   {
     std::lock_guard lock(openmesh_mutex);
     MutedOpenMeshStreams muted;
-    if (text) {
-      const TemporaryCopy copy(*text, extension);
-      ok = OpenMesh::IO::IOManager().read(copy.path(), importer, options);
-    } else {
-      ok = OpenMesh::IO::IOManager().read(path, importer, options);
-    }
+    ok = OpenMesh::IO::IOManager().read(path, importer, options);
   }
   if (!ok) throw Problem("OpenMesh could not read this ." + extension + " file");
   // Normals count only when the file declared them.

@@ -113,7 +113,7 @@ PolygonSoup read_off(std::string_view bytes, ExpectedCounts& expected) {
     soup.polygon_end.push_back(soup.corners.size());
   }
   // Whatever follows the faces is ignored.
-  expected = {static_cast<std::size_t>(nv), static_cast<std::size_t>(nf), std::nullopt};
+  expected = {static_cast<std::size_t>(nv), static_cast<std::size_t>(nf)};
   return soup;
 }
 

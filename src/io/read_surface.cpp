@@ -77,8 +77,7 @@ SurfaceSample read_checked(const std::string& path, const ReadOptions& options) 
     soup = io_detail::read_off(bytes, expected);
   } else {
     expected = check_structure(ext, bytes);
-    soup = io_detail::read_with_openmesh(path, ext, expected.cleaned_text);
-    expected.cleaned_text.reset();
+    soup = io_detail::read_with_openmesh(path, ext);
   }
   return io_detail::build_sample(std::move(soup), expected, options);
 }

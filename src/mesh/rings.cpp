@@ -52,7 +52,7 @@ int RingCollector::collect(const Csr& adjacency, std::span<const double> positio
     if (rule.kind == NeighborhoodRule::Kind::exactly && next > want) {
       // Complement from the k-th ring: its points nearest to v, so the patch
       // stays round. One 64-bit key per point: the squared distance rounded to
-      // single precision (the precision meshes are read at) above the label,
+      // single precision above the label,
       // so ties, and distances equal to 7 digits, go to the smaller label.
       const double* p = &positions[3 * v];
       const std::size_t n = next - end, take = want - end;

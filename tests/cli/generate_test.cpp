@@ -32,7 +32,7 @@ long euler(const TriMesh& m) {
   return static_cast<long>(m.num_vertices()) - static_cast<long>(edges.size()) + static_cast<long>(m.num_faces());
 }
 
-// Largest |F| / |grad F| over the vertices (read back in float precision).
+// Largest |F| / |grad F| over the vertices (as read back from the OFF file).
 double max_distance(const TriMesh& m, const ImplicitSurface& s) {
   double d = 0;
   for (std::size_t v = 0; v < m.num_vertices(); ++v) d = std::max(d, s.distance_estimate(&m.positions[3 * v]));
@@ -61,7 +61,7 @@ TEST(CliGenerate, EllipsoidWithAxesAndFrequency) {
   ASSERT_EQ(m.num_vertices(), 1002u);
   EXPECT_EQ(euler(m), 2);
   EXPECT_GT(signed_volume(view(m)), 0);
-  EXPECT_LT(max_distance(m, Ellipsoid(2, 1.5, 1)), 1e-6);  // float precision of the reader
+  EXPECT_LT(max_distance(m, Ellipsoid(2, 1.5, 1)), 1e-6);  // on the asked ellipsoid
   EXPECT_GT(max_distance(m, Ellipsoid()), 0.1);            // and not the default ellipsoid
   // The default: about 10k vertices (frequency 32).
   const CliRun d = run_cli(dir, "generate ellipsoid -o '" + out + "'");

@@ -20,6 +20,7 @@ find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(fmt REQUIRED)  # header-only: Dragonbox's shortest digits for the text writers
 
 # Release flags. The project builds where it runs (setup script, CI), so by
 # default it uses the build machine's vector width; turn off for portable binaries.
@@ -59,7 +60,8 @@ add_library(jetridge STATIC ${JETRIDGE_SOURCES})
 target_include_directories(jetridge PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(jetridge
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG jetridge_blend_mesher)
+  PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG fmt::fmt-header-only
+          jetridge_blend_mesher)
 
 # Exact arithmetic of the polysurf layer (Debian: libflint-dev, libflint-arb-dev, libgmp-dev;
 # no pkg-config files, so found by name). FLINT is public: polysurf's headers expose fmpz_mpoly.

@@ -9,6 +9,7 @@
 
 int main(int argc, char** argv) {
   reexec_with_huge_pages(argv);
+  align_heap_to_huge_page();
   CLI::App app{
       "jetridge: local differential quantities of surfaces by polynomial fitting of osculating jets\n"
       "(normal, principal curvatures and directions, Monge coefficients up to order 4),\n"

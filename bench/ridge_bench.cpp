@@ -514,6 +514,10 @@ json run_check(const std::string& input) {
 
 int child_main(const std::string& kind, const std::string& input, const std::string& output,
                const std::string& result, int threads) {
+  // The same start for both pipelines, as the jetridge CLI makes it for itself: with the
+  // huge-page tunables, the heap aligned to a huge page (before the clock starts).
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb=1")) align_heap_to_huge_page();
   const long rss0 = status_kb("VmRSS:");
   const double w0 = now(), c0 = cpu_now();
   json r;

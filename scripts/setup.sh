@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libtbb-dev libopenmesh-dev libnanoflann-dev libcli11-dev
-  nlohmann-json3-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libfmt-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libflint-dev libflint-arb-dev
   libcgal-dev libcgal-demo
   singular  # polysurf_bench only: Singular computes the ridge polynomial for comparison

@@ -97,11 +97,7 @@ using io_detail::append_integer;
 using io_detail::append_number;
 
 
-void put_short(std::string& out, double v) {  // 6 digits: colours and comments
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  out.append(buf, end);
-}
+void put_short(std::string& out, double v) { io_detail::append_short(out, v); }  // colours, comments
 
 template <class T>
 void put_binary(std::string& out, T value, std::endian order) {

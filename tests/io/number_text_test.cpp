@@ -62,7 +62,9 @@ TEST(NumberText, RoundTripsAndSpellsAsToChars) {
     ASSERT_LE(s.size(), r.size()) << s << " vs " << r;
     // Beyond 2^53 to_chars writes the exact integer in fixed notation; the digits past the
     // shortest ones differ there, both read back the same.
-    if (std::abs(v) < 1e15) ASSERT_EQ(s, r);
+    if (std::abs(v) < 1e15) {
+      ASSERT_EQ(s, r);
+    }
     ++checked;
   };
   for (int i = 0; i < 300000; ++i) {  // every binary exponent

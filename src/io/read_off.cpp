@@ -6,6 +6,9 @@
 #include "io_detail.hpp"
 #include "text_scan.hpp"
 
+#include <charconv>
+#include <cmath>
+
 namespace jetridge::io_detail {
 
 namespace {
@@ -30,6 +33,51 @@ OffHeader parse_magic(std::string_view word) {
 bool colour_size(std::size_t n) { return n == 0 || n == 1 || n == 3 || n == 4; }
 
 std::string at(std::size_t line) { return "line " + std::to_string(line) + ": "; }
+
+// The common lines, read straight from the bytes: "x y z" (plain OFF) and "k i1 .. ik"
+// with nothing else on the line. Anything unusual (signs, colours, non-finite values, an
+// index out of range) returns false and the line goes through the general, checking path,
+// which also words the errors.
+inline bool space(char c) { return c == ' ' || c == '\t'; }
+
+bool fast_vertex(std::string_view line, double* xyz) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (int k = 0; k < 3; ++k) {
+    while (p < end && space(*p)) ++p;
+    const auto [q, ec] = std::from_chars(p, end, xyz[k]);
+    if (ec != std::errc() || q == p || (q < end && !space(*q)) || !std::isfinite(xyz[k])) return false;
+    p = q;
+  }
+  while (p < end && space(*p)) ++p;
+  return p == end;
+}
+
+bool fast_face(std::string_view line, long long nv, std::vector<index_t>& corners) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  auto integer = [&](long long& v) {
+    while (p < end && space(*p)) ++p;
+    const char* first = p;
+    v = 0;
+    while (p < end && *p >= '0' && *p <= '9' && p - first < 12) v = 10 * v + (*p++ - '0');
+    return p > first && (p == end || space(*p));
+  };
+  long long k = 0;
+  if (!integer(k) || k < 3 || k > 64) return false;
+  const std::size_t mark = corners.size();
+  for (long long c = 0; c < k; ++c) {
+    long long i = 0;
+    if (!integer(i) || i >= nv) {
+      corners.resize(mark);
+      return false;
+    }
+    corners.push_back(static_cast<index_t>(i));
+  }
+  while (p < end && space(*p)) ++p;
+  if (p != end) corners.resize(mark);
+  return p == end;
+}
 
 }  // namespace
 
@@ -71,10 +119,12 @@ PolygonSoup read_off(std::string_view bytes, ExpectedCounts& expected) {
   // A vertex line: x y z [nx ny nz] [colour] [u v].
   const std::size_t used = header.normals ? 6 : 3;
   const std::size_t required = used + (header.texcoords ? 2 : 0);
+  const bool plain = !header.normals && !header.colors && !header.texcoords;
   for (long long v = 0; v < nv; ++v) {
     if (!lines.next_nonblank(line))
       throw Problem("file ends after " + std::to_string(v) + " of the " + std::to_string(nv) +
                     " vertices the header promises");
+    if (plain && fast_vertex(line, &soup.positions[3 * v])) continue;
     const std::size_t n = lines.line_number();
     tokens(line, toks);
     if (toks.size() < required)
@@ -95,6 +145,10 @@ PolygonSoup read_off(std::string_view bytes, ExpectedCounts& expected) {
     if (!lines.next_nonblank(line))
       throw Problem("file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
                     " faces the header promises");
+    if (fast_face(line, nv, soup.corners)) {
+      soup.polygon_end.push_back(soup.corners.size());
+      continue;
+    }
     const std::size_t n = lines.line_number();
     tokens(line, toks);
     const long long corners = require_integer_token(toks[0], n, "corner count");

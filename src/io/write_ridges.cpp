@@ -330,18 +330,26 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
   };
   std::string class_colour[4];
   for (int c = 0; c < 4; ++c) class_colour[c] = colour_text(ridge_class_rgb(c));
-  // One append per vertex line, the numbers formatted in place.
-  auto put_vertex = [&](const std::array<double, 3>& p, std::string_view colour) {
-    char line[128];
-    char* at = line;
-    *at++ = 'v';
-    for (int k = 0; k < 3; ++k) {
+  // One append per vertex line, the numbers formatted in place. A run starts on the last
+  // point of the run before it (in another colour): its text is kept and reused.
+  char line_text[192];
+  std::size_t coords_len = 0;
+  std::pair<std::size_t, std::size_t> coords_of{SIZE_MAX, SIZE_MAX};  // (line, point) of line_text
+  auto put_vertex = [&](const std::array<double, 3>& p, std::string_view colour,
+                        std::pair<std::size_t, std::size_t> key = {SIZE_MAX, SIZE_MAX}) {
+    if (key.first == SIZE_MAX || key != coords_of) {
+      char* at = line_text;
+      *at++ = 'v';
+      for (int k = 0; k < 3; ++k) {
+        *at++ = ' ';
+        at = io_detail::format_number(at, line_text + 80, p[k]);
+      }
       *at++ = ' ';
-      at = io_detail::format_number(at, line + 80, p[k]);
+      coords_len = static_cast<std::size_t>(at - line_text);
+      coords_of = key;
     }
-    *at++ = ' ';
-    b.append(line, at);
-    b += colour;
+    std::memcpy(line_text + coords_len, colour.data(), colour.size());  // colours are short (< 64)
+    b.append(line_text, coords_len + colour.size());
   };
   long long next = 1;  // OBJ numbers vertices from 1
   std::vector<long long> ids;
@@ -385,7 +393,8 @@ void write_ridges_obj(const std::string& path, const RidgeReport& r) {
         continue;
       }
       ids.push_back(next++);
-      put_vertex({line.points[3 * p], line.points[3 * p + 1], line.points[3 * p + 2]}, class_colour[cls]);
+      put_vertex({line.points[3 * p], line.points[3 * p + 1], line.points[3 * p + 2]}, class_colour[cls],
+                 {run.line, p});
     }
     b += 'l';
     for (long long id : ids) {

@@ -42,6 +42,7 @@ file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/study/*.cpp
   ${CMAKE_SOURCE_DIR}/src/ridges/*.cpp
   ${CMAKE_SOURCE_DIR}/src/polysurf/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/topology/*.cpp
   ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
 # CGAL's Surface_mesher meshes the blend of two ellipsoids (`jetridge generate blend`):
 # the library's only CGAL code, one translation unit with CGAL's flags (-frounding-math)

@@ -15,6 +15,8 @@ void register_polysurf_plot_command(CLI::App* polysurf);
 // `polysurf umbilics` (cmd_polysurf_umbilics.cpp), attached to the `polysurf` subcommand.
 void register_polysurf_umbilics_command(CLI::App* polysurf);
 void register_polysurf_study_command(CLI::App* polysurf);
+// `polysurf topology` (cmd_polysurf_topology.cpp): the certified graph of the ridge curve.
+void register_polysurf_topology_command(CLI::App* polysurf);
 
 #include <jetridge/mesh.hpp>
 

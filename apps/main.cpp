@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   register_polysurf_plot_command(polysurf);
   register_polysurf_umbilics_command(polysurf);
   register_polysurf_study_command(polysurf);
+  register_polysurf_topology_command(polysurf);
 
   try {
     app.parse(argc, argv);

@@ -6,7 +6,7 @@ PKGS=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libtbb-dev libopenmesh-dev libnanoflann-dev libcli11-dev
   nlohmann-json3-dev libfmt-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libgmp-dev libmpfr-dev libflint-dev libflint-arb-dev
+  libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)
   libcgal-dev libcgal-demo
   singular  # polysurf_bench only: Singular computes the ridge polynomial for comparison
 )

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test program per layer folder; a new test file in a folder joins its program.
-foreach(layer mesh jets io surfaces study ridges polysurf render cli)
+foreach(layer mesh jets io surfaces study ridges polysurf topology render cli)
   file(GLOB layer_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(layer_tests)
     add_executable(test_${layer} ${layer_tests})
@@ -15,3 +15,19 @@ foreach(layer mesh jets io surfaces study ridges polysurf render cli)
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# CGAL's certified curve analysis (Algebraic_kernel_d_2) as the reference for the topology graph:
+# test-only, its own program so that CGAL's flags (-frounding-math) stay there; GMP, MPFR and
+# MPFI (Debian: libcgal-dev, libmpfi-dev). Without them the cross-check is not built.
+find_package(CGAL QUIET)
+find_library(MPFI_LIBRARY mpfi)
+find_path(MPFI_INCLUDE_DIR mpfi.h)
+if(CGAL_FOUND AND MPFI_LIBRARY AND MPFI_INCLUDE_DIR)
+  add_executable(test_topology_cgal topology_cgal/test_cgal_cross_check.cpp)
+  target_include_directories(test_topology_cgal PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${MPFI_INCLUDE_DIR})
+  target_link_libraries(test_topology_cgal PRIVATE jetridge CGAL::CGAL ${MPFI_LIBRARY} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_topology_cgal PRIVATE CGAL_USE_MPFI)
+  gtest_discover_tests(test_topology_cgal DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "CGAL or MPFI not found: the topology cross-check against CGAL is not built")
+endif()

@@ -1,0 +1,185 @@
+// Step 2 (thesis §7.7.4): regularization of the study boxes.
+//
+// A box is regular when the curve meets its border exactly as many times as the study point
+// has half-branches, on the top and bottom sides only. Then the box holds no other arc: any
+// other arc inside would be monotone in v (its critical points would be study points) and
+// add two crossings. Near a critical point the curve is v - v* ~ c (u - u*)^2, so the box
+// must be much flatter than wide: it is shrunk in v, and in u only when an extra arc crosses it.
+//
+// Interior study points (umbilics, purple, critical) are common zeros of f and f_u: the cells
+// of a quadtree of the box where Arb cannot exclude both contain the point, and their hull
+// is the next box (certified: the point is in some surviving cell). Border points are roots
+// of f(u0, v), refined exactly.
+#include "topology/topology_detail.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace jetridge::polysurf::topology {
+
+namespace {
+
+struct Crossings {
+  int top = 0, bottom = 0;
+  bool sides_clear = true;
+};
+
+bool on_left_side(const StudyBox& sb, const Box& d) { return sb.kind == VertexKind::border && sb.box.u0 == d.u0; }
+bool on_right_side(const StudyBox& sb, const Box& d) {
+  return sb.kind == VertexKind::border && !on_left_side(sb, d) && sb.box.u1 == d.u1;
+}
+
+// A side u = q of the box: no root on [v0, v1], or (the border point's side) exactly one,
+// strictly inside.
+bool side_clear(const ZPoly& f, const Rational& q, const Box& b, bool border_side) {
+  const auto roots = fibre_roots(f, var_u, q, b.v0, b.v1);
+  if (!border_side) return roots.empty();
+  if (roots.size() != 1) return false;
+  return f.sign_at(q, b.v0) != 0 && f.sign_at(q, b.v1) != 0;
+}
+
+Crossings crossings(const ZPoly& f, const Box& b, bool left_border, bool right_border) {
+  Crossings c;
+  c.sides_clear = side_clear(f, b.u0, b, left_border) && side_clear(f, b.u1, b, right_border);
+  if (!c.sides_clear) return c;
+  // The corners are not roots (sides clear), so the closed intervals count the open sides.
+  c.top = static_cast<int>(fibre_roots(f, var_v, b.v1, b.u0, b.u1).size());
+  c.bottom = static_cast<int>(fibre_roots(f, var_v, b.v0, b.u0, b.u1).size());
+  return c;
+}
+
+Box split(const Box& b, int k) {
+  const Rational two(2);
+  const Rational um = (b.u0 + b.u1) / two, vm = (b.v0 + b.v1) / two;
+  Box c = b;
+  if (k & 1) c.u0 = um; else c.u1 = um;
+  if (k & 2) c.v0 = vm; else c.v1 = vm;
+  return c;
+}
+
+// The hull of the cells, `depth` halvings deep, where f and f_u may both vanish.
+Box exclusion_hull(const LocalPoly& g, const LocalPoly& gu, const Box& box, int depth) {
+  std::vector<Box> cells{box}, next;
+  for (int level = 0; level < depth && cells.size() <= 256; ++level) {
+    next.clear();
+    for (const Box& c : cells)
+      for (int k = 0; k < 4; ++k) {
+        Box s = split(c, k);
+        if (g.may_vanish(s) && gu.may_vanish(s)) next.push_back(std::move(s));
+      }
+    if (next.empty()) throw TopologyError("a study box holds no point where f = f_u = 0");
+    cells.swap(next);
+  }
+  Box h = cells[0];
+  for (const Box& c : cells) {
+    if (c.u0 < h.u0) h.u0 = c.u0;
+    if (c.u1 > h.u1) h.u1 = c.u1;
+    if (c.v0 < h.v0) h.v0 = c.v0;
+    if (c.v1 > h.v1) h.v1 = c.v1;
+  }
+  return h;
+}
+
+slong local_precision(const ZPoly& f) {
+  slong bits = 0;
+  for (long i = 0; i < f.terms(); ++i) bits = std::max<slong>(bits, fmpz_bits(f.coeff(i)));
+  return bits + 64 + 8 * (f.degree_u() + f.degree_v());
+}
+
+std::string where(const StudyBox& sb) {
+  return std::string(to_string(sb.kind)) + " point near (" + std::to_string(((sb.box.u0 + sb.box.u1) / Rational(2)).to_double()) +
+         ", " + std::to_string(((sb.box.v0 + sb.box.v1) / Rational(2)).to_double()) + ")";
+}
+
+RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v) {
+  const bool left = on_left_side(sb, d);
+  const Rational side = left ? d.u0 : d.u1;
+  UPoly g;
+  restrict_to(g, f, var_u, side);
+  if (fmpz_poly_is_zero(g.get())) throw TopologyError("the curve contains the side u = " + side.str() + " (not generic)");
+  Box cur = sb.box;
+  if (cur.v0 < d.v0) cur.v0 = d.v0;
+  if (cur.v1 > d.v1) cur.v1 = d.v1;
+  auto roots = real_roots(g.get(), cur.v0, cur.v1);
+  if (roots.size() != 1)
+    throw TopologyError(where(sb) + ": its box meets the side in " + std::to_string(roots.size()) + " points, not 1");
+  RealRoot r = roots[0];
+  int side_fail = 0;
+  const Rational two(2), four(4);
+  for (int round = 0; round <= max_rounds; ++round) {
+    const Crossings c = crossings(f, cur, left, !left);
+    const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
+    if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == 1) {
+      RegularBox rb{StudyBox{cur, sb.kind}, c.bottom, c.top, round};
+      return rb;
+    }
+    const bool shrink_u = (c.sides_clear && c.top + c.bottom > 1) || side_fail >= 2;
+    side_fail = c.sides_clear ? 0 : side_fail + 1;
+    // v: the root's interval, at most half the height (an exact root gets a small margin).
+    const Rational h = cur.v1 - cur.v0;
+    refine_root(g.get(), r, h / two);
+    if (r.exact()) {
+      cur.v0 = r.lo - h / four;
+      cur.v1 = r.lo + h / four;
+    } else {
+      cur.v0 = r.lo;
+      cur.v1 = r.hi;
+    }
+    if (shrink_u) {
+      if (left) cur.u1 = cur.u0 + (cur.u1 - cur.u0) / two;
+      else cur.u0 = cur.u1 - (cur.u1 - cur.u0) / two;
+      side_fail = 0;
+    }
+  }
+  throw TopologyError(where(sb) + ": the box did not regularize in " + std::to_string(max_rounds) + " rounds");
+}
+
+}  // namespace
+
+RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v) {
+  if (sb.kind == VertexKind::border) return regularize_border(f, d, sb, max_rounds, force_v);
+  Box cur = sb.box;
+  if (cur.u0 < d.u0) cur.u0 = d.u0;
+  if (cur.u1 > d.u1) cur.u1 = d.u1;
+  if (cur.v0 < d.v0) cur.v0 = d.v0;
+  if (cur.v1 > d.v1) cur.v1 = d.v1;
+  const int expected = expected_degree(sb.kind);
+  const Rational two(2);
+  slong prec = local_precision(f), eval_prec = 192;
+  auto make = [&](std::unique_ptr<LocalPoly>& g, std::unique_ptr<LocalPoly>& gu) {
+    g = std::make_unique<LocalPoly>(f, (cur.u0 + cur.u1) / two, (cur.v0 + cur.v1) / two, prec, eval_prec);
+    gu = std::make_unique<LocalPoly>();
+    g->derivative_u(*gu);
+  };
+  std::unique_ptr<LocalPoly> g, gu;
+  make(g, gu);
+  int side_fail = 0, stalled = 0;
+  for (int round = 0; round <= max_rounds; ++round) {
+    const Crossings c = crossings(f, cur, false, false);
+    const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
+    if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == expected)
+      return RegularBox{StudyBox{cur, sb.kind}, c.bottom, c.top, round};
+    const bool shrink_u = (c.sides_clear && c.top + c.bottom > expected) || side_fail >= 2;
+    side_fail = c.sides_clear ? 0 : side_fail + 1;
+    const Box h = exclusion_hull(*g, *gu, cur, 6);
+    const bool progress = h.v1 - h.v0 < cur.v1 - cur.v0 || (shrink_u && h.u1 - h.u0 < cur.u1 - cur.u0);
+    cur.v0 = h.v0;
+    cur.v1 = h.v1;
+    if (shrink_u) {
+      cur.u0 = h.u0;
+      cur.u1 = h.u1;
+      side_fail = 0;
+    }
+    if (!progress && ++stalled >= 2) {  // Arb could not exclude: more bits, centred on the box
+      prec *= 2;
+      eval_prec *= 2;
+      make(g, gu);
+      stalled = 0;
+    }
+  }
+  throw TopologyError(where(sb) + ": the box did not regularize in " + std::to_string(max_rounds) + " rounds");
+}
+
+}  // namespace jetridge::polysurf::topology

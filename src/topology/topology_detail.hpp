@@ -1,0 +1,99 @@
+// Internal to the topology layer: exact restrictions of f to rational fibres and sides, root
+// counts on intervals, the Arb local polynomial that excludes parts of a study box, and the
+// steps of curve_topology (one file each, named after the thesis's steps).
+#pragma once
+
+#include <jetridge/polysurf_roots.hpp>
+#include <jetridge/polysurf_topology.hpp>
+
+#include <arb_poly.h>
+#include <flint/fmpz_poly.h>
+
+#include <vector>
+
+namespace jetridge::polysurf::topology {
+
+// An owning fmpz_poly.
+class UPoly {
+ public:
+  UPoly() { fmpz_poly_init(p_); }
+  ~UPoly() { fmpz_poly_clear(p_); }
+  UPoly(const UPoly&) = delete;
+  UPoly& operator=(const UPoly&) = delete;
+  fmpz_poly_struct* get() { return p_; }
+  const fmpz_poly_struct* get() const { return p_; }
+
+ private:
+  fmpz_poly_t p_;
+};
+
+// f(u, q) as a polynomial in u (var = var_v fixed to q) or f(q, v) in v (var = var_u), times a
+// positive power of q's denominator: same roots, same signs.
+void restrict_to(UPoly& out, const ZPoly& f, int var, const Rational& q);
+
+// The distinct roots of the restriction on the closed [lo, hi]; TopologyError if the
+// restriction vanishes identically (the curve contains that line: not generic).
+std::vector<RealRoot> fibre_roots(const ZPoly& f, int var, const Rational& q, const Rational& lo, const Rational& hi);
+
+// g(x, y) = f(cu + x, cv + y) with Arb coefficients, to tell where f may vanish on small boxes
+// without the cancellation of f's large coefficients on [0, 1]^2.
+class LocalPoly {
+ public:
+  LocalPoly() = default;
+  // Computed at `prec` bits, then rounded to `eval_prec` bits for the evaluations (the
+  // shifted coefficients no longer cancel, so few bits suffice and keep them fast).
+  LocalPoly(const ZPoly& f, const Rational& cu, const Rational& cv, slong prec, slong eval_prec);
+  ~LocalPoly();
+  LocalPoly(const LocalPoly&) = delete;
+  LocalPoly& operator=(const LocalPoly&) = delete;
+  // The partial derivative in u (in x).
+  void derivative_u(LocalPoly& out) const;
+  // false when f is certified nonzero on the box (absolute coordinates).
+  bool may_vanish(const Box& box) const;
+
+ private:
+  Rational cu_, cv_;
+  slong prec_ = 0;
+  std::vector<arb_poly_struct> g_;  // g_[i]: the coefficient of x^i, a polynomial in y
+};
+
+// Step 2 (§7.7.4). One regularized study box: the crossings of the curve with its top and
+// bottom sides (none on the left and right sides but the border point's own side).
+struct RegularBox {
+  StudyBox study;
+  int below = 0, above = 0;
+  int rounds = 0;
+};
+// Shrinks the box until the curve crosses its border exactly expected_degree(kind) times, on
+// the top and bottom sides only, with the box strictly inside D in v. `force_v` shrinks it in
+// v at least once (to separate it from another box). Throws TopologyError after max_rounds.
+RegularBox regularize_box(const ZPoly& f, const Box& domain, const StudyBox& sb, int max_rounds,
+                          bool force_v = false);
+
+// One fibre of G before the connections: its points by increasing u.
+struct FibrePoint {
+  Box box;
+  VertexKind kind = VertexKind::regular;
+  int below = 1, above = 1;
+};
+struct FibrePoints {
+  Rational v0, v1;
+  bool study = false;
+  std::vector<FibrePoint> points;
+};
+
+// Step 3 (§7.7.5): the study box with the regular points of its strip [box.v0, box.v1].
+FibrePoints study_fibre(const ZPoly& f, const Box& domain, const RegularBox& rb);
+
+// Step 4 (§7.7.6): the points of the rational fibre v = delta (regular, or border on the sides
+// v = v0 and v = v1 of D), coloured later.
+FibrePoints intermediate_fibre(const ZPoly& f, const Box& domain, const Rational& delta);
+
+// The simplest dyadic number strictly between lo < hi.
+Rational dyadic_between(const Rational& lo, const Rational& hi);
+
+// Step 5 (§7.7.7): vertices and edges from the fibres (by increasing v), colours from
+// `coloring` at each edge's end on a rational fibre (its box shrunk while undecided).
+RidgeGraph connect_fibres(const ZPoly& f, std::vector<FibrePoints> fibres, const EdgeColoring& coloring);
+
+}  // namespace jetridge::polysurf::topology

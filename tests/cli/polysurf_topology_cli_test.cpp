@@ -1,0 +1,138 @@
+// `jetridge polysurf topology`: --help, bad input refused with one line on stderr, exit status
+// 1 and no output file, the time limit's message and partial JSON, and the JSON / SVG / OBJ of
+// a complete run (on a surface whose study points polysurf_study can compute).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "cli/cli_run.hpp"
+#include "io/temp_dir.hpp"
+
+namespace jetridge {
+namespace {
+
+using testing::CliRun;
+using testing::example;
+using testing::run_cli;
+using testing::shell_quoted;
+using testing::TempDir;
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(cli_polysurf_topology, HelpExplains) {
+  TempDir dir;
+  const CliRun r = run_cli(dir, "polysurf topology --help");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* word : {"--json", "--svg", "--obj", "--time-limit", "--threads", "umbilic-3", "purple", "critical",
+                           "border", "Sign_ridge", "complete"})
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+}
+
+TEST(cli_polysurf_topology, BadInputOneLineNoOutput) {
+  TempDir dir;
+  const std::string json = dir.path("g.json");
+  const std::string bad_surface = dir.write("bad.surf", "domain 0 1 0 1\nheight u^2 +\n");
+  const std::string flat = dir.write("flat.surf", "domain 0 1 0 1\nheight u + v\n");
+  for (const std::string& args :
+       {"polysurf topology " + shell_quoted(dir.path("missing.surf")) + " --json " + shell_quoted(json),
+        "polysurf topology " + shell_quoted(bad_surface) + " --json " + shell_quoted(json),
+        "polysurf topology " + shell_quoted(flat) + " --json " + shell_quoted(json),
+        "polysurf topology " + shell_quoted(example("bezier44_height.surf")) + " --json " + shell_quoted(json) +
+            " --threads 0",
+        "polysurf topology " + shell_quoted(example("bezier44_height.surf")) + " --json " + shell_quoted(json) +
+            " --time-limit -1"}) {
+    const CliRun r = run_cli(dir, args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("jetridge: ", 0), 0u) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(json)) << args;
+  }
+}
+
+TEST(cli_polysurf_topology, TimeLimitStopsWithWhatWasCertified) {
+  TempDir dir;
+  const std::string json = dir.path("g.json"), svg = dir.path("g.svg");
+  const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(example("bezier44_height.surf")) + " --json " +
+                                    shell_quoted(json) + " --svg " + shell_quoted(svg) + " --time-limit 0.001");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("time limit of"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("reached before the study points"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
+  EXPECT_EQ(j.at("complete"), false);
+  EXPECT_EQ(j.at("stopped_before"), "the study points");
+  EXPECT_GT(j.at("seconds").at("ridge_curve").get<double>(), 0.0);
+  EXPECT_FALSE(std::filesystem::exists(svg));  // only the JSON says what was certified
+}
+
+// A complete run: the schema of GRAPH.json, and the SVG and OBJ consistent with it.
+void check_outputs(const std::string& json, const std::string& svg, const std::string& obj) {
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
+  EXPECT_EQ(j.at("complete"), true);
+  const std::set<std::string> kinds = {"umbilic-1", "umbilic-3", "purple", "critical", "border", "regular"};
+  const auto& vs = j.at("vertices");
+  ASSERT_GT(vs.size(), 0u);
+  for (const auto& x : vs) {
+    EXPECT_TRUE(kinds.count(x.at("kind").get<std::string>())) << x;
+    const double u = x.at("u"), v = x.at("v");
+    EXPECT_LE(x.at("box").at("u")[0].get<double>(), u);
+    EXPECT_GE(x.at("box").at("u")[1].get<double>(), u);
+    EXPECT_LE(x.at("box").at("v")[0].get<double>(), v);
+    EXPECT_GE(x.at("box").at("v")[1].get<double>(), v);
+    EXPECT_EQ(x.at("box").at("u_exact").size(), 2u);
+  }
+  std::vector<int> degree(vs.size(), 0);
+  for (const auto& e : j.at("edges")) {
+    const int a = e.at("a"), b = e.at("b");
+    ASSERT_TRUE(a >= 0 && a < static_cast<int>(vs.size()) && b >= 0 && b < static_cast<int>(vs.size()));
+    ++degree[a];
+    ++degree[b];
+    const std::string c = e.at("color");
+    EXPECT_TRUE(c == "blue" || c == "red") << c;
+  }
+  const std::map<std::string, int> expected = {{"umbilic-1", 2}, {"umbilic-3", 6}, {"purple", 4},
+                                               {"critical", 2},  {"border", 1},    {"regular", 2}};
+  for (std::size_t i = 0; i < vs.size(); ++i) EXPECT_EQ(degree[i], expected.at(vs[i].at("kind"))) << i;
+  EXPECT_TRUE(j.at("degree_violations").empty());
+  for (const char* s : {"S_u", "S_p", "S_c"})
+    for (const char* f : {"complex", "real", "in_domain"}) EXPECT_TRUE(j.at("systems").at(s).contains(f)) << s << f;
+  for (const char* s : {"ridge_curve", "S_u", "S_p", "S_c", "regularize", "study_fibres", "intermediate_fibres", "connect", "total"})
+    EXPECT_TRUE(j.at("seconds").contains(s)) << s;
+  const std::string picture = testing::read_file(svg);
+  EXPECT_EQ(picture.rfind("<?xml", 0), 0u);
+  EXPECT_NE(picture.find("<svg"), std::string::npos);
+  EXPECT_NE(picture.find("</svg>"), std::string::npos);
+  std::size_t line_tags = 0;
+  for (std::size_t p = 0; (p = picture.find("<line ", p)) != std::string::npos; ++p) ++line_tags;
+  EXPECT_EQ(line_tags, j.at("edges").size());
+  std::istringstream o(testing::read_file(obj));
+  std::size_t nv = 0, nl = 0;
+  for (std::string l; std::getline(o, l);) {
+    nv += l.rfind("v ", 0) == 0;
+    nl += l.rfind("l ", 0) == 0;
+  }
+  EXPECT_EQ(nv, vs.size());
+  EXPECT_EQ(nl, j.at("edges").size());
+}
+
+TEST(cli_polysurf_topology, SmallSurfaceOutputs) {
+  TempDir dir;
+  const std::string json = dir.path("g.json"), svg = dir.path("g.svg"), obj = dir.path("g.obj");
+  const std::string surf = dir.write("small.surf", "domain -1 1 -1 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n");
+  const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(json) + " --svg " +
+                                    shell_quoted(svg) + " --obj " + shell_quoted(obj));
+  if (r.status != 0 && r.err.find("study points:") != std::string::npos)
+    GTEST_SKIP() << "polysurf_study cannot compute this surface's study points yet: " << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  check_outputs(json, svg, obj);
+}
+
+}  // namespace
+}  // namespace jetridge

@@ -1,0 +1,69 @@
+// ridge_topology (polysurf_topology.hpp): the graph of the ridge curve from the study points.
+// The thesis's (4,4) patch (Fig. 7.4: 8 umbilics, 3 of them 3-ridge, 17 purple points, 19
+// critical points) needs S_p and S_c on it, which polysurf_study does not handle yet
+// (StudyError): the test is disabled until it does.
+#include <jetridge/polysurf_study.hpp>
+#include <jetridge/polysurf_topology.hpp>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+namespace ps = jetridge::polysurf;
+using ps::VertexKind;
+
+namespace {
+
+std::string example(const char* name) { return std::string(JETRIDGE_SOURCE_DIR) + "/examples/" + name; }
+
+int count(const ps::RidgeGraph& g, VertexKind k) { return ps::count_kinds(g)[static_cast<int>(k)]; }
+
+// Straight edges between consecutive fibres do not cross iff their ends are in the same order
+// on both fibres (each fibre's vertices lie on one line v = const or in one thin strip).
+void expect_no_crossing(const ps::RidgeGraph& g) {
+  for (std::size_t i = 0; i + 1 < g.edges.size(); ++i) {
+    const ps::GraphEdge &e = g.edges[i], &f = g.edges[i + 1];
+    if (g.vertices[e.a].fibre != g.vertices[f.a].fibre) continue;
+    EXPECT_LE(g.vertices[e.a].u, g.vertices[f.a].u) << i;
+    EXPECT_LE(g.vertices[e.b].u, g.vertices[f.b].u) << i;
+  }
+}
+
+// Colours: each edge is blue or red, and a regular vertex's two edges have the same colour
+// (one branch); the colour may change only at umbilics and purple points.
+void expect_colours(const ps::RidgeGraph& g) {
+  std::vector<std::vector<ps::EdgeColor>> at(g.vertices.size());
+  for (const ps::GraphEdge& e : g.edges) {
+    EXPECT_NE(e.color, ps::EdgeColor::none);
+    at[e.a].push_back(e.color);
+    at[e.b].push_back(e.color);
+  }
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    const VertexKind k = g.vertices[i].kind;
+    if (k == VertexKind::regular || k == VertexKind::critical) {
+      ASSERT_EQ(at[i].size(), 2u);
+      EXPECT_EQ(at[i][0], at[i][1]) << ps::to_string(k) << " vertex " << i;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(RidgeTopology, DISABLED_ThesisBezierPatchFigure74) {
+  const ps::Surface s = ps::read_surface_file(example("bezier44_height.surf"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const ps::RidgeCurve r = ps::ridge_curve(s);
+  const ps::StudyPoints st = ps::study_points(s);
+  const ps::RidgeGraph g = ps::ridge_topology(r, s.domain, st);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(count(g, VertexKind::umbilic3) + count(g, VertexKind::umbilic1), 8);
+  EXPECT_EQ(count(g, VertexKind::umbilic3), 3);
+  EXPECT_EQ(count(g, VertexKind::purple), 17);
+  EXPECT_EQ(count(g, VertexKind::critical), 19);
+  EXPECT_EQ(count(g, VertexKind::border), st.S_b.in_domain + static_cast<int>(g.fibres.front().vertices.size()) +
+                                              static_cast<int>(g.fibres.back().vertices.size()));
+  EXPECT_TRUE(ps::degree_violations(g).empty()) << ps::degree_violations(g)[0];
+  expect_no_crossing(g);
+  expect_colours(g);
+  EXPECT_LT(seconds, 120);
+}

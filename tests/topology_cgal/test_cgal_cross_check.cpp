@@ -1,0 +1,206 @@
+// The graph G of curve_topology against CGAL's certified curve analysis (Algebraic_kernel_d_2,
+// Curve_analysis_2; test-only, its own program with CGAL's flags). CGAL sweeps with vertical
+// lines x = const, jetridge with fibres v = const, so CGAL gets the curve with x = v, y = u.
+//
+// Like is compared with like: bounded curves strictly inside D (CGAL analyses the whole
+// plane), and both graphs reduced to their study points (the event points of CGAL with other
+// than one branch on each side) joined by arcs: the same multiset of (below, above) branch
+// counts, the same number of arcs between them, the same number of connected components, and
+// every CGAL event point inside one of G's certified study boxes.
+//
+// Where the curve's study points come from: for the hand-made curves, CGAL's event points
+// (approximated to 2^-40, boxes of 2^-30) are handed to curve_topology, so the test checks
+// steps 2-5 (regularization, fibres, connections); for the ridge curve of a small surface the
+// study points are jetridge's own (study_points), so it checks everything.
+#include <jetridge/polysurf_study.hpp>
+#include <jetridge/polysurf_topology.hpp>
+
+#include <CGAL/Algebraic_kernel_d_2.h>
+#include <CGAL/Gmpz.h>
+#include <CGAL/Polynomial_traits_d.h>
+
+#include <gtest/gtest.h>
+
+#include <flint/fmpq.h>
+
+#include <map>
+#include <numeric>
+#include <vector>
+
+namespace ps = jetridge::polysurf;
+using ps::Rational;
+using ps::VertexKind;
+
+namespace {
+
+using AK = CGAL::Algebraic_kernel_d_2<CGAL::Gmpz>;
+using Poly2 = AK::Polynomial_2;
+using PT = CGAL::Polynomial_traits_d<Poly2>;
+using Curve = AK::Curve_analysis_2;
+using Bound = AK::Bound;
+
+// jetridge's f(u, v) as CGAL's polynomial in (x, y) = (v, u).
+Poly2 to_cgal(const ps::ZPoly& f) {
+  std::vector<std::pair<CGAL::Exponent_vector, CGAL::Gmpz>> monomials;
+  for (long i = 0; i < f.terms(); ++i) {
+    CGAL::Exponent_vector e(static_cast<int>(f.exp_v(i)), static_cast<int>(f.exp_u(i)));
+    char* digits = fmpz_get_str(nullptr, 10, f.coeff(i));
+    monomials.emplace_back(e, CGAL::Gmpz(digits));
+    flint_free(digits);
+  }
+  return PT::Construct_polynomial()(monomials.begin(), monomials.end());
+}
+
+Rational to_rational(const Bound& q) {
+  fmpq_t x;
+  fmpq_init(x);
+  fmpq_set_mpq(x, q.mpq());
+  Rational r = Rational::from_fmpq(x);
+  fmpq_clear(x);
+  return r;
+}
+
+// The graph of CGAL's analysis reduced to its event points of other than (1, 1) branches.
+struct Reduced {
+  std::vector<std::pair<int, int>> branches;  // (below, above) = (left, right) in CGAL's sweep
+  std::vector<ps::Box> boxes;                 // jetridge coordinates, 2^-30 around each
+  long arcs = 0;
+  int components = 0;
+};
+
+Reduced reduce_cgal(const ps::ZPoly& f) {
+  AK ak;
+  const Curve c = ak.construct_curve_2_object()(to_cgal(f));
+  // Nodes: every event point; arcs between consecutive event lines, matched in order of y.
+  std::vector<std::vector<int>> line_nodes;
+  std::vector<std::pair<int, int>> node_branches;
+  Reduced out;
+  const auto approx_x = ak.approximate_absolute_x_2_object();
+  const auto approx_y = ak.approximate_absolute_y_2_object();
+  const Rational r(1, 1 << 30);
+  for (int i = 0; i < static_cast<int>(c.number_of_status_lines_with_event()); ++i) {
+    const auto line = c.status_line_at_event(i);
+    EXPECT_FALSE(line.covers_line());
+    std::vector<int> nodes;
+    for (int j = 0; j < static_cast<int>(line.number_of_events()); ++j) {
+      const auto br = line.number_of_incident_branches(j);
+      nodes.push_back(static_cast<int>(node_branches.size()));
+      node_branches.push_back(br);
+      if (br != std::pair<int, int>(1, 1)) {
+        const auto xy = line.algebraic_real_2(j);
+        const auto x = approx_x(xy, 40), y = approx_y(xy, 40);
+        const Rational v = (to_rational(x.first) + to_rational(x.second)) / Rational(2);
+        const Rational u = (to_rational(y.first) + to_rational(y.second)) / Rational(2);
+        out.boxes.push_back(ps::Box{u - r, u + r, v - r, v + r});
+        out.branches.push_back(br);
+      }
+    }
+    line_nodes.push_back(std::move(nodes));
+  }
+  // Union-find over nodes; an arc joins the k-th right branch of line i to the k-th left of line i+1.
+  std::vector<int> parent(node_branches.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  long edges = 0;
+  for (std::size_t i = 0; i + 1 < line_nodes.size(); ++i) {
+    std::vector<int> right, left;
+    for (int n : line_nodes[i]) right.insert(right.end(), node_branches[n].second, n);
+    for (int n : line_nodes[i + 1]) left.insert(left.end(), node_branches[n].first, n);
+    EXPECT_EQ(right.size(), left.size());
+    for (std::size_t k = 0; k < std::min(right.size(), left.size()); ++k) {
+      parent[find(right[k])] = find(left[k]);
+      ++edges;
+    }
+  }
+  // Arcs between reduced nodes: each (1, 1) node merges two edges into one.
+  long through = 0;
+  for (const auto& b : node_branches) through += b == std::pair<int, int>(1, 1);
+  out.arcs = edges - through;
+  for (std::size_t n = 0; n < parent.size(); ++n) out.components += find(static_cast<int>(n)) == static_cast<int>(n);
+  return out;
+}
+
+VertexKind kind_of(const std::pair<int, int>& b) {
+  const int n = b.first + b.second;
+  return n == 6 ? VertexKind::umbilic3 : n == 4 ? VertexKind::purple : VertexKind::critical;
+}
+
+// G reduced the same way: its study vertices, and arcs = edges minus one per degree-2 regular vertex.
+void compare(const ps::RidgeGraph& g, const Reduced& cg) {
+  std::map<std::pair<int, int>, int> ours, theirs;
+  long regular = 0;
+  std::vector<const ps::GraphVertex*> study;
+  for (const ps::GraphVertex& x : g.vertices) {
+    if (x.kind == VertexKind::regular) {
+      ++regular;
+      continue;
+    }
+    ASSERT_NE(x.kind, VertexKind::border) << "the curve must stay inside D";
+    ++ours[{x.below, x.above}];
+    study.push_back(&x);
+  }
+  for (const auto& b : cg.branches) ++theirs[b];
+  EXPECT_EQ(ours, theirs);
+  EXPECT_EQ(static_cast<long>(g.edges.size()) - regular, cg.arcs);
+  EXPECT_EQ(ps::connected_components(g), cg.components);
+  // Each CGAL event point is in exactly one of G's study boxes (their centres are 2^-40 close).
+  for (const ps::Box& b : cg.boxes) {
+    const Rational u = (b.u0 + b.u1) / Rational(2), v = (b.v0 + b.v1) / Rational(2);
+    int inside = 0;
+    for (const ps::GraphVertex* x : study) {
+      const Rational e(1, 1L << 40);
+      inside += x->box.u0 - e <= u && u <= x->box.u1 + e && x->box.v0 - e <= v && v <= x->box.v1 + e;
+    }
+    EXPECT_EQ(inside, 1) << u.to_double() << " " << v.to_double();
+  }
+}
+
+ps::RidgeGraph with_cgal_points(const ps::ZPoly& f, const ps::Box& d, const Reduced& cg) {
+  std::vector<ps::StudyBox> study;
+  for (std::size_t i = 0; i < cg.boxes.size(); ++i) study.push_back({cg.boxes[i], kind_of(cg.branches[i])});
+  return ps::curve_topology(f, d, study);
+}
+
+ps::ZPoly U() { return ps::ZPoly::u(); }
+ps::ZPoly V() { return ps::ZPoly::v(); }
+ps::ZPoly C(long c) { return ps::ZPoly(c); }
+
+}  // namespace
+
+TEST(CgalCrossCheck, TwoCrossingEllipses) {
+  // u^2 + 4 v^2 = 1 (wide) and 49 (10u - 1)^2 + 25 (7v - 1)^2 = 1225 (tall, off centre): four
+  // nodes, four critical points.
+  const ps::ZPoly e1 = U() * U() + C(4) * V() * V() - C(1);
+  const ps::ZPoly a = C(10) * U() - C(1), b = C(7) * V() - C(1);
+  const ps::ZPoly e2 = C(49) * a * a + C(25) * b * b - C(1225);
+  const ps::ZPoly f = e1 * e2;
+  const ps::Box d{-3, 3, -3, 3};
+  const Reduced cg = reduce_cgal(f);
+  EXPECT_EQ(cg.branches.size(), 8u);
+  EXPECT_EQ(cg.arcs, 12);
+  const ps::RidgeGraph g = with_cgal_points(f, d, cg);
+  EXPECT_TRUE(ps::degree_violations(g).empty());
+  compare(g, cg);
+  EXPECT_EQ(ps::connected_components(g), 1);
+}
+
+TEST(CgalCrossCheck, ShearedTrifoliumAndAnOval) {
+  // The trifolium (U^2 + V^2)^2 = 7 (U^3 - 3 U V^2) in U = 7u + v, V = 7v: a triple point,
+  // and a separate oval.
+  const ps::ZPoly Us = C(7) * U() + V(), Vs = C(7) * V();
+  const ps::ZPoly r2 = Us * Us + Vs * Vs;
+  const ps::ZPoly tri = r2 * r2 - C(7) * (Us * Us * Us - C(3) * Us * Vs * Vs);
+  const ps::ZPoly a = C(4) * U() + C(5), b = C(5) * V() + C(6);  // centre (-5/4, -6/5)
+  const ps::ZPoly oval = a * a + C(3) * b * b - C(1);
+  const ps::ZPoly f = tri * oval;
+  const ps::Box d{-2, 2, -2, 2};
+  const Reduced cg = reduce_cgal(f);
+  const ps::RidgeGraph g = with_cgal_points(f, d, cg);
+  EXPECT_TRUE(ps::degree_violations(g).empty());
+  compare(g, cg);
+  EXPECT_EQ(ps::connected_components(g), 2);
+  EXPECT_EQ(ps::count_kinds(g)[static_cast<int>(VertexKind::umbilic3)], 1);
+}

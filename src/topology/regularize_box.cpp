@@ -4,7 +4,11 @@
 // has half-branches, on the top and bottom sides only. Then the box holds no other arc: any
 // other arc inside would be monotone in v (its critical points would be study points) and
 // add two crossings. Near a critical point the curve is v - v* ~ c (u - u*)^2, so the box
-// must be much flatter than wide: it is shrunk in v, and in u only when an extra arc crosses it.
+// must be much flatter than wide: it is shrunk in v, and in u only when an extra arc crosses it
+// (more crossings than branches). A side crossing is cured by shrinking v alone: the study
+// point's own branches then leave by the top and bottom, and another arc meets the side at
+// some other v, soon outside the box (it then crosses top and bottom: an extra arc). Shrinking u
+// there too would undo the flattening (v - v* ~ (u - u*)^2); it is only a last resort.
 //
 // Interior study points (umbilics, purple, critical) are common zeros of f and f_u: the cells
 // of a quadtree of the box where Arb cannot exclude both contain the point, and their hull
@@ -115,7 +119,7 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
       RegularBox rb{StudyBox{cur, sb.kind}, c.bottom, c.top, round};
       return rb;
     }
-    const bool shrink_u = (c.sides_clear && c.top + c.bottom > 1) || side_fail >= 2;
+    const bool shrink_u = (c.sides_clear && c.top + c.bottom > 1) || side_fail >= 12;
     side_fail = c.sides_clear ? 0 : side_fail + 1;
     // v: the root's interval, at most half the height (an exact root gets a small margin).
     const Rational h = cur.v1 - cur.v0;
@@ -161,7 +165,7 @@ RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int 
     const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
     if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == expected)
       return RegularBox{StudyBox{cur, sb.kind}, c.bottom, c.top, round};
-    const bool shrink_u = (c.sides_clear && c.top + c.bottom > expected) || side_fail >= 2;
+    const bool shrink_u = (c.sides_clear && c.top + c.bottom > expected) || side_fail >= 12;
     side_fail = c.sides_clear ? 0 : side_fail + 1;
     const Box h = exclusion_hull(*g, *gu, cur, 6);
     const bool progress = h.v1 - h.v0 < cur.v1 - cur.v0 || (shrink_u && h.u1 - h.u0 < cur.u1 - cur.u0);

@@ -23,6 +23,7 @@
 
 #include <flint/fmpq.h>
 
+#include <cstdio>
 #include <map>
 #include <numeric>
 #include <vector>
@@ -203,4 +204,67 @@ TEST(CgalCrossCheck, ShearedTrifoliumAndAnOval) {
   compare(g, cg);
   EXPECT_EQ(ps::connected_components(g), 2);
   EXPECT_EQ(ps::count_kinds(g)[static_cast<int>(VertexKind::umbilic3)], 1);
+}
+
+// The ridge curve of a small cubic height function, on D = [-1, 1]^2. jetridge's own study
+// points S_u, S_p, S_b (polysurf_study); S_c, which polysurf_study cannot compute on this
+// surface yet, from CGAL's events with all branches on one side (tangencies to the fibres).
+// Then: every CGAL event inside D with other than (1, 1) branches lies in one of G's study
+// boxes with the same (below, above); G's degree rules; every edge blue or red (Sign_ridge).
+TEST(CgalCrossCheck, RidgeCurveOfACubicSurface) {
+  const ps::Surface s = ps::parse_surface("domain -1 1 -1 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n");
+  const ps::RidgeCurve r = ps::ridge_curve(s);
+  ps::StudyOptions so;
+  so.critical = false;
+  ps::StudyPoints st = ps::study_points(s, so);
+  const Reduced cg = reduce_cgal(r.P);
+  const ps::Box d = ps::to_box(s.domain);
+  auto inside = [&](const ps::Box& b) { return d.u0 < b.u0 && b.u1 < d.u1 && d.v0 < b.v0 && b.v1 < d.v1; };
+  auto meets = [](const ps::Box& a, const ps::Box& b) { return !(a.u1 < b.u0 || b.u1 < a.u0 || a.v1 < b.v0 || b.v1 < a.v0); };
+  std::vector<std::pair<int, int>> in_d;
+  std::vector<ps::Box> in_d_boxes;
+  for (std::size_t i = 0; i < cg.boxes.size(); ++i)
+    if (inside(cg.boxes[i])) {
+      in_d.push_back(cg.branches[i]);
+      in_d_boxes.push_back(cg.boxes[i]);
+    }
+  st.S_c.points.clear();
+  for (std::size_t i = 0; i < in_d.size(); ++i) {
+    if (in_d[i].first + in_d[i].second != 2) continue;  // singular: S_u or S_p
+    bool known = false;
+    for (const auto* sys : {&st.S_u, &st.S_p})
+      for (const ps::StudyPoint& p : sys->points) known = known || meets(p.box, in_d_boxes[i]);
+    if (!known) st.S_c.points.push_back(ps::StudyPoint{in_d_boxes[i], 0});
+  }
+  st.S_c.in_domain = static_cast<long>(st.S_c.points.size());
+  st.S_c.computed = true;
+  const ps::RidgeGraph g = ps::ridge_topology(r, s.domain, st);
+  EXPECT_TRUE(ps::degree_violations(g).empty()) << ps::degree_violations(g)[0];
+  for (const ps::GraphEdge& e : g.edges) EXPECT_NE(e.color, ps::EdgeColor::none);
+  // The CGAL events with other than (1, 1) branches, against G's study vertices of that kind.
+  std::map<std::pair<int, int>, int> ours, theirs;
+  for (const auto& b : in_d) ++theirs[b];
+  for (const ps::GraphVertex& x : g.vertices)
+    if (x.kind != VertexKind::regular && x.kind != VertexKind::border && std::pair(x.below, x.above) != std::pair(1, 1))
+      ++ours[{x.below, x.above}];
+  EXPECT_EQ(ours, theirs);
+  for (std::size_t i = 0; i < in_d.size(); ++i) {
+    int n = 0;
+    for (const ps::GraphVertex& x : g.vertices)
+      if (x.kind != VertexKind::regular && x.kind != VertexKind::border && meets(x.box, in_d_boxes[i])) {
+        ++n;
+        EXPECT_EQ(std::pair(x.below, x.above), in_d[i]);
+      }
+    EXPECT_EQ(n, 1) << i;
+  }
+  // S_p from jetridge alone: its points are CGAL's 4-branch events.
+  int four = 0;
+  for (const auto& b : in_d) four += b.first + b.second == 4;
+  EXPECT_EQ(four, st.S_p.in_domain);
+  EXPECT_EQ(ps::count_kinds(g)[static_cast<int>(VertexKind::purple)], st.S_p.in_domain);
+  EXPECT_GT(g.edges.size(), 0u);
+  const std::vector<int> n = ps::count_kinds(g);
+  std::printf("ridge curve of the cubic: %d umbilic-3, %d umbilic-1, %d purple, %d critical, %d border, %zu vertices, "
+              "%zu edges, %d components; CGAL events in D: %zu\n",
+              n[1], n[0], n[2], n[3], n[4], g.vertices.size(), g.edges.size(), ps::connected_components(g), in_d.size());
 }

@@ -86,3 +86,15 @@ list(JOIN RIDGE_BENCH_MESHES "," ridge_mesh_list)
 target_compile_definitions(ridge_bench PRIVATE CGAL_EIGEN3_ENABLED
   RIDGE_BENCH_DATA_DIR="${JET_BENCH_DATA}" RIDGE_BENCH_MESHES="${ridge_mesh_list}"
   RIDGE_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${opt_flags}")
+
+# topology_bench: jetridge's certified topology of a ridge curve (study points + graph, §7.7)
+# against CGAL's Curve_analysis_2 of the same P (needs MPFI, like the test-only cross-check).
+#   cmake --build build --target topology_bench && build/bench/topology_bench --json topo.json
+find_library(MPFI_LIBRARY mpfi)
+find_path(MPFI_INCLUDE_DIR mpfi.h)
+if(MPFI_LIBRARY AND MPFI_INCLUDE_DIR)
+  add_executable(topology_bench topology_bench.cpp)
+  target_include_directories(topology_bench PRIVATE ${MPFI_INCLUDE_DIR})
+  target_link_libraries(topology_bench PRIVATE jetridge CGAL::CGAL ${MPFI_LIBRARY} nlohmann_json::nlohmann_json)
+  target_compile_definitions(topology_bench PRIVATE CGAL_USE_MPFI TOPOLOGY_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

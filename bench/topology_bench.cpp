@@ -23,6 +23,7 @@
 #include <CGAL/Polynomial_traits_d.h>
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -134,12 +135,13 @@ json run_child(const std::string& kind, const std::string& surface, int threads,
   }
   int status = 0;
   bool timed_out = false;
+  struct rusage ru {};
   while (true) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
+    const pid_t w = wait4(pid, &status, WNOHANG, &ru);
     if (w == pid) break;
     if (now() - t0 > limit) {
       kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
+      wait4(pid, &status, 0, &ru);
       timed_out = true;
       break;
     }
@@ -154,6 +156,8 @@ json run_child(const std::string& kind, const std::string& surface, int threads,
     else r = {{"error", "the child left no result (exit status " + std::to_string(status) + ")"}};
   }
   r["wall_s"] = now() - t0;
+  // CPU time of the whole child (all threads): less disturbed by other jobs than wall time.
+  r["cpu_s"] = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
   fs::remove(result);
   return r;
 }

@@ -31,9 +31,6 @@ struct Crossings {
 };
 
 bool on_left_side(const StudyBox& sb, const Box& d) { return sb.kind == VertexKind::border && sb.box.u0 == d.u0; }
-bool on_right_side(const StudyBox& sb, const Box& d) {
-  return sb.kind == VertexKind::border && !on_left_side(sb, d) && sb.box.u1 == d.u1;
-}
 
 // A side u = q of the box: no root on [v0, v1], or (the border point's side) exactly one,
 // strictly inside.

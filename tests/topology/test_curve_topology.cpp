@@ -42,14 +42,18 @@ void check_structure(const ps::RidgeGraph& g, const ps::Box& d) {
   for (const ps::GraphEdge& e : g.edges) EXPECT_TRUE(seen.insert({e.a, e.b}).second) << "a double edge";
   for (std::size_t k = 0; k < g.fibres.size(); ++k) {
     const ps::GraphFibre& f = g.fibres[k];
-    if (k > 0) EXPECT_LT(g.fibres[k - 1].v1, f.v0);
+    if (k > 0) {
+      EXPECT_LT(g.fibres[k - 1].v1, f.v0);
+    }
     for (std::size_t j = 0; j < f.vertices.size(); ++j) {
       const ps::GraphVertex& x = g.vertices[f.vertices[j]];
       EXPECT_EQ(x.box.v0, f.v0);
       EXPECT_EQ(x.box.v1, f.v1);
       EXPECT_TRUE(d.u0 <= x.box.u0 && x.box.u1 <= d.u1 && d.v0 <= x.box.v0 && x.box.v1 <= d.v1);
       EXPECT_TRUE(x.box.u0 <= x.u && x.u <= x.box.u1);
-      if (j > 0) EXPECT_LE(g.vertices[f.vertices[j - 1]].box.u1, x.box.u0);  // isolating intervals may share an end
+      if (j > 0) {  // isolating intervals may share an end
+        EXPECT_LE(g.vertices[f.vertices[j - 1]].box.u1, x.box.u0);
+      }
     }
   }
   EXPECT_EQ(g.fibres.front().v0, d.v0);

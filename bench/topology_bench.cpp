@@ -18,9 +18,7 @@
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_topology.hpp>
 
-#include <CGAL/Algebraic_kernel_d_2.h>
-#include <CGAL/Gmpz.h>
-#include <CGAL/Polynomial_traits_d.h>
+#include "cgal_curve.hpp"  // tests/topology_cgal: P as CGAL's polynomial
 
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
@@ -75,21 +73,9 @@ json run_jetridge(const std::string& path, int threads) {
 }
 
 // ------------------------------------------------------------------ CGAL
-using AK = CGAL::Algebraic_kernel_d_2<CGAL::Gmpz>;
-using Poly2 = AK::Polynomial_2;
-using PT = CGAL::Polynomial_traits_d<Poly2>;
-
-// P(u, v) as CGAL's polynomial in (x, y) = (v, u).
-Poly2 to_cgal(const ps::ZPoly& f) {
-  std::vector<std::pair<CGAL::Exponent_vector, CGAL::Gmpz>> monomials;
-  for (long i = 0; i < f.terms(); ++i) {
-    CGAL::Exponent_vector e(static_cast<int>(f.exp_v(i)), static_cast<int>(f.exp_u(i)));
-    char* digits = fmpz_get_str(nullptr, 10, f.coeff(i));
-    monomials.emplace_back(e, CGAL::Gmpz(digits));
-    flint_free(digits);
-  }
-  return PT::Construct_polynomial()(monomials.begin(), monomials.end());
-}
+using cgal_curve::AK;
+using cgal_curve::Poly2;
+using cgal_curve::to_cgal;
 
 json run_cgal(const std::string& path) {
   json r;

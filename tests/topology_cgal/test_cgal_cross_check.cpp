@@ -15,9 +15,7 @@
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_topology.hpp>
 
-#include <CGAL/Algebraic_kernel_d_2.h>
-#include <CGAL/Gmpz.h>
-#include <CGAL/Polynomial_traits_d.h>
+#include "cgal_curve.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,23 +32,11 @@ using ps::VertexKind;
 
 namespace {
 
-using AK = CGAL::Algebraic_kernel_d_2<CGAL::Gmpz>;
-using Poly2 = AK::Polynomial_2;
-using PT = CGAL::Polynomial_traits_d<Poly2>;
+using cgal_curve::AK;
+using cgal_curve::Poly2;
+using cgal_curve::to_cgal;
 using Curve = AK::Curve_analysis_2;
 using Bound = AK::Bound;
-
-// jetridge's f(u, v) as CGAL's polynomial in (x, y) = (v, u).
-Poly2 to_cgal(const ps::ZPoly& f) {
-  std::vector<std::pair<CGAL::Exponent_vector, CGAL::Gmpz>> monomials;
-  for (long i = 0; i < f.terms(); ++i) {
-    CGAL::Exponent_vector e(static_cast<int>(f.exp_v(i)), static_cast<int>(f.exp_u(i)));
-    char* digits = fmpz_get_str(nullptr, 10, f.coeff(i));
-    monomials.emplace_back(e, CGAL::Gmpz(digits));
-    flint_free(digits);
-  }
-  return PT::Construct_polynomial()(monomials.begin(), monomials.end());
-}
 
 Rational to_rational(const Bound& q) {
   fmpq_t x;

@@ -4,6 +4,8 @@
 #include <jetridge/polysurf_plot.hpp>
 #include <jetridge/polysurf_roots.hpp>
 
+#include "polysurf/subresultants.hpp"  // detail::XPoly
+
 #include <flint/fmpq_mpoly.h>
 #include <flint/fmpz_poly.h>
 #include <omp.h>
@@ -86,22 +88,9 @@ class FibreTable {
   std::vector<fmpz_poly_struct> coeffs_;
 };
 
-class Poly {  // RAII fmpz_poly for scratch
- public:
-  Poly() { fmpz_poly_init(p_); }
-  ~Poly() { fmpz_poly_clear(p_); }
-  Poly(const Poly&) = delete;
-  Poly& operator=(const Poly&) = delete;
-  fmpz_poly_struct* get() { return p_; }
-  const fmpz_poly_struct* get() const { return p_; }
-
- private:
-  fmpz_poly_t p_;
-};
-
 // Scratch of sign_on_interval.
 struct IntervalScratch {
-  Poly g;
+  detail::XPoly g;
   Integer c, A, W, power, one;
   IntervalScratch() { fmpz_one(one.get()); }
 };
@@ -165,7 +154,7 @@ std::uint8_t colour_flag(int ab, int apbp) {
 // The four polynomials of Sign_ridge (a, b, a', b') restricted to one fibre, each restricted when
 // first needed (a' and b' are needed only where ab is undecided).
 struct SignFibre {
-  std::array<Poly, 4> p;
+  std::array<detail::XPoly, 4> p;
   std::array<bool, 4> ready{};
   const std::vector<std::unique_ptr<FibreTable>>* tables = nullptr;
   const fmpz* fixed = nullptr;
@@ -325,7 +314,7 @@ std::uint8_t colour_of_root(GridRoot& g, const fmpz_poly_t s, int refinements, S
 
 // Per-thread scratch (no allocation per fibre once warm, apart from the result events).
 struct Worker {
-  Poly f, s, grid;  // restriction, square-free part, square-free part scaled to the grid
+  detail::XPoly f, s, grid;  // restriction, square-free part, square-free part scaled to the grid
   UnitIntervalIsolator isolator;
   std::vector<DyadicRoot> roots;
   SignFibre sign;

@@ -8,7 +8,7 @@
 
 namespace jetridge::polysurf::topology {
 
-void restrict_to(UPoly& out, const ZPoly& f, int var, const Rational& q) {
+void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q) {
   // Term c u^i v^j with v = n/d: c n^j d^(D - j) u^i, D = deg_v f (symmetrically for u).
   const int keep = var == var_v ? var_u : var_v;
   const long D = var == var_v ? f.degree_v() : f.degree_u();
@@ -34,7 +34,7 @@ void restrict_to(UPoly& out, const ZPoly& f, int var, const Rational& q) {
 }
 
 std::vector<RealRoot> fibre_roots(const ZPoly& f, int var, const Rational& q, const Rational& lo, const Rational& hi) {
-  UPoly g;
+  XPoly g;
   restrict_to(g, f, var, q);
   if (fmpz_poly_is_zero(g.get()))
     throw TopologyError(std::string("the curve contains the line ") + (var == var_v ? "v = " : "u = ") + q.str() +

@@ -97,7 +97,7 @@ std::string where(const StudyBox& sb) {
 RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v) {
   const bool left = on_left_side(sb, d);
   const Rational side = left ? d.u0 : d.u1;
-  UPoly g;
+  XPoly g;
   restrict_to(g, f, var_u, side);
   if (fmpz_poly_is_zero(g.get())) throw TopologyError("the curve contains the side u = " + side.str() + " (not generic)");
   Box cur = sb.box;

@@ -18,7 +18,7 @@ namespace jetridge::polysurf::topology {
 namespace {
 
 RealRoot refined(const ZPoly& f, const Rational& v, RealRoot r, const Rational& w) {
-  UPoly g;
+  XPoly g;
   restrict_to(g, f, var_v, v);
   refine_root(g.get(), r, w);
   return r;
@@ -100,7 +100,7 @@ FibrePoints study_fibre(const ZPoly& f, const Box& d, const RegularBox& rb) {
 FibrePoints intermediate_fibre(const ZPoly& f, const Box& d, const Rational& delta) {
   FibrePoints fp;
   fp.v0 = fp.v1 = delta;
-  UPoly g;
+  XPoly g;
   restrict_to(g, f, var_v, delta);
   const Rational width = (d.u1 - d.u0) / Rational(1 << 16);  // so that drawings put vertices near their points
   for (RealRoot r : fibre_roots(f, var_v, delta, d.u0, d.u1)) {

@@ -6,6 +6,8 @@
 #include <jetridge/polysurf_roots.hpp>
 #include <jetridge/polysurf_topology.hpp>
 
+#include "polysurf/subresultants.hpp"
+
 #include <arb_poly.h>
 #include <flint/fmpz_poly.h>
 
@@ -13,23 +15,12 @@
 
 namespace jetridge::polysurf::topology {
 
-// An owning fmpz_poly.
-class UPoly {
- public:
-  UPoly() { fmpz_poly_init(p_); }
-  ~UPoly() { fmpz_poly_clear(p_); }
-  UPoly(const UPoly&) = delete;
-  UPoly& operator=(const UPoly&) = delete;
-  fmpz_poly_struct* get() { return p_; }
-  const fmpz_poly_struct* get() const { return p_; }
-
- private:
-  fmpz_poly_t p_;
-};
+// An owning fmpz_poly (the polysurf layer's).
+using detail::XPoly;
 
 // f(u, q) as a polynomial in u (var = var_v fixed to q) or f(q, v) in v (var = var_u), times a
 // positive power of q's denominator: same roots, same signs.
-void restrict_to(UPoly& out, const ZPoly& f, int var, const Rational& q);
+void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q);
 
 // The distinct roots of the restriction on the closed [lo, hi]; TopologyError if the
 // restriction vanishes identically (the curve contains that line: not generic).

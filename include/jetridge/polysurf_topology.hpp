@@ -89,10 +89,14 @@ struct RidgeGraph {
 // One study box: a point of the curve where the fibre is not transverse (umbilic1/3, purple,
 // critical: all solutions of f = f_u = 0), or where the curve meets the side u = u0 or u = u1
 // (border; box.u0 == D.u0 or box.u1 == D.u1 says which side). The box holds exactly that one
-// such point; it is shrunk as needed.
+// such point; it is shrunk as needed. `refine`, when given, returns a box of the same point at
+// most `width` wide in u and v (StudyPoint::refine): regularization then chooses flat boxes
+// around the point itself instead of excluding parts of the box (which stalls near a
+// nearly horizontal branch). Without it (curves given by hand) boxes are shrunk by exclusion.
 struct StudyBox {
   Box box;
   VertexKind kind = VertexKind::critical;
+  std::function<Box(const Rational& width)> refine = nullptr;
 };
 
 // Colour of the curve in a box on a rational fibre holding exactly one curve point;

@@ -52,6 +52,10 @@ struct Umbilic {
   Box box;          // closed, rational (dyadic) corners: exactly one solution of S_u in it
   int ridges = 0;   // 3 (delta(P3) > 0), 1 (delta(P3) < 0); 0 if the sign could not be certified
   bool u_exact = false;  // the box is degenerate in u: the solution's u is box.u0 exactly
+  // A box of this umbilic at most `width` wide in u and in v (or as narrow as the exact
+  // eliminant and the Arb enclosure allow): for the topology's regularization (copies share
+  // one refinement state; not thread-safe).
+  std::function<Box(const Rational& width)> refine = nullptr;
 };
 
 struct UmbilicSet {

@@ -15,6 +15,9 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
+#include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -328,6 +331,25 @@ class RootBox {
   Rational y_lo_, y_hi_;
   bool y_known_ = true;
 };
+
+// A solution's box refined on demand (Umbilic::refine, StudyPoint::refine): bisects the shared
+// RootBox until box_of(x) is at most `width` wide in u and v, or x is exact, or the Arb
+// enclosure of y stops shrinking (a bounded number of bisections: then the best box). Every
+// box returned holds the solution (the RootBox's invariant); the elimination is kept alive.
+inline std::function<Box(const Rational&)> box_refiner(std::shared_ptr<const Elimination> e, std::shared_ptr<RootBox> x,
+                                                      std::function<Box(const RootBox&)> box_of) {
+  return [e = std::move(e), x = std::move(x), box_of = std::move(box_of)](const Rational& width) {
+    for (int i = 0;; ++i) {
+      if (x->y_known()) {
+        Box b = box_of(*x);
+        if ((b.u1 - b.u0 <= width && b.v1 - b.v0 <= width) || x->x_exact() || i >= 4096) return b;
+      } else if (x->x_exact() || i >= 1 << 16) {
+        throw std::logic_error("box_refiner: no enclosure of the second coordinate");
+      }
+      x->bisect();
+    }
+  };
+}
 
 // All real roots of E: those in [-1, 1], and the inverses of the roots of x^n E(1/x) in (-1, 1)
 // (Descartes on [-1, 1] twice is much faster than on a Cauchy-bound interval).

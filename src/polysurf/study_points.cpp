@@ -7,6 +7,7 @@
 #include <flint/fmpq_poly.h>
 
 #include <chrono>
+#include <memory>
 
 namespace jetridge::polysurf {
 
@@ -124,8 +125,10 @@ XPoly on_vertical_side(const ZPoly& P, const Rational& c) {
 }
 
 // Counts and certified boxes of the solutions {E(v) = 0, u = -s10(v) / s11(v)}.
-void fill(StudySystem& out, const Elimination& e, const Domain& dom, const Rational& width,
+void fill(StudySystem& out, const Elimination& e0, const Domain& dom, const Rational& width,
           const std::function<int(RootBox&, Box&)>& kind) {
+  const auto shared = std::make_shared<const Elimination>(e0);  // kept by StudyPoint::refine
+  const Elimination& e = *shared;
   out.complex_solutions = std::max<long>(0, e.E.degree());
   if (e.E.degree() < 1) return;
   const std::vector<RealRoot> roots = all_real_roots(e.E);
@@ -142,7 +145,8 @@ void fill(StudySystem& out, const Elimination& e, const Domain& dom, const Ratio
     return g.degree() > 0 && !real_roots(g.get(), r.x_lo(), r.x_hi()).empty();
   };
   for (const RealRoot& root : roots) {
-    RootBox x(e, root, {dom.v0, dom.v1}, prec);
+    const auto xp = std::make_shared<RootBox>(e, root, std::vector<Rational>{dom.v0, dom.v1}, prec);
+    RootBox& x = *xp;
     Place pu = Place::undecided, pv = Place::undecided;
     bool u_exact_side = false;
     Box box;
@@ -170,6 +174,7 @@ void fill(StudySystem& out, const Elimination& e, const Domain& dom, const Ratio
     StudyPoint sp;
     sp.box = box;
     sp.kind = kind ? kind(x, sp.box) : 0;
+    sp.refine = box_refiner(shared, xp, [](const RootBox& r) { return Box{r.y_lo(), r.y_hi(), r.x_lo(), r.x_hi()}; });
     out.points.push_back(std::move(sp));
   }
   std::sort(out.points.begin(), out.points.end(),
@@ -238,7 +243,7 @@ StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
   out.S_u.complex_solutions = us.complex_solutions;
   out.S_u.real_solutions = us.real_solutions;
   out.S_u.in_domain = us.in_domain;
-  for (const Umbilic& u : us.umbilics) out.S_u.points.push_back({u.box, u.ridges});
+  for (const Umbilic& u : us.umbilics) out.S_u.points.push_back({u.box, u.ridges, u.refine});
   std::sort(out.S_u.points.begin(), out.S_u.points.end(),
             [](const StudyPoint& a, const StudyPoint& b) { return a.box.v0 < b.box.v0; });
   out.S_u.method = us.method + "; in the study fibres: " + eu->method;

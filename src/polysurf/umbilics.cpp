@@ -14,6 +14,7 @@
 #include <array>
 #include <chrono>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 
 namespace jetridge::polysurf {
@@ -128,7 +129,8 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   if (!elim)
     throw UmbilicError("the umbilic system A - D = B = C = 0 is not in generic position for elimination, even after "
                        "shears (" + why.substr(0, why.size() >= 2 ? why.size() - 2 : 0) + ")");
-  const Elimination& e = *elim;
+  const auto shared = std::make_shared<const Elimination>(std::move(*elim));  // kept by Umbilic::refine
+  const Elimination& e = *shared;
 
   UmbilicSet out;
   out.method = e.method;
@@ -155,7 +157,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   const slong prec =
       128 + 2 * std::max(std::labs(fmpz_poly_max_bits(e.s10.get())), std::labs(fmpz_poly_max_bits(e.s11.get())));
   // (u, v) from x and y: u = x - t y, v = y; or u = y, v = x.
-  const auto box_of = [&](const RootBox& r) {
+  const auto box_of = [x_is_u, t](const RootBox& r) {
     if (!x_is_u) return Box{r.y_lo(), r.y_hi(), r.x_lo(), r.x_hi()};
     const Rational tr(t);
     Rational u0 = r.x_lo() - tr * (t > 0 ? r.y_hi() : r.y_lo()), u1 = r.x_hi() - tr * (t > 0 ? r.y_lo() : r.y_hi());
@@ -197,7 +199,8 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   if (t == 0) x_sides = x_is_u ? std::vector<Rational>{dom.u0, dom.u1} : std::vector<Rational>{dom.v0, dom.v1};
 
   for (const RealRoot& r : roots) {
-    RootBox x(e, r, x_sides, prec);
+    const auto xp = std::make_shared<RootBox>(e, r, x_sides, prec);
+    RootBox& x = *xp;
     std::array<Place, 2> at = {Place::undecided, Place::undecided};
     std::array<bool, 2> exact_side = {false, false};
     Box box;
@@ -247,6 +250,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
       for (int k = 0; k < 8; ++k) x.bisect();
     }
     u.u_exact = u.box.u0 == u.box.u1;
+    u.refine = box_refiner(shared, xp, box_of);
     out.umbilics.push_back(std::move(u));
   }
   std::sort(out.umbilics.begin(), out.umbilics.end(),

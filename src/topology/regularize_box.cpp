@@ -10,6 +10,19 @@
 // some other v, soon outside the box (it then crosses top and bottom: an extra arc). Shrinking u
 // there too would undo the flattening (v - v* ~ (u - u*)^2); it is only a last resort.
 //
+// Interior study points whose box the caller can refine (StudyBox::refine, from the exact
+// eliminant of the umbilics and study points) need no exclusion: candidate boxes are built
+// around ever narrower boxes p of the point, widened in u (doubling) and flattened in v
+// (quartering) so that height << |slope| * width for every branch, and narrowed in u again
+// when an extra arc crosses. The certificate is only this, checked on each candidate B:
+//  - B contains p, hence the point (p is certified by the eliminant);
+//  - B is disjoint from every other study point's box, so B holds no other point where f = f_u
+//    = 0 and no border point: every root on its top and bottom is a transverse crossing;
+//  - the exact root counts on the four sides: none on the left and right, expected_degree on
+//    top and bottom. The point's half-branches are monotone in v away from it, so each leaves
+//    by the top or the bottom; any other arc would add two crossings.
+// How p, the widths and heights are chosen only picks the candidates.
+//
 // Interior study points (umbilics, purple, critical) are common zeros of f and f_u: the cells
 // of a quadtree of the box where Arb cannot exclude both contain the point, and their hull
 // is the next box (certified: the point is in some surviving cell). Border points are roots
@@ -113,7 +126,7 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
     const Crossings c = crossings(f, cur, left, !left);
     const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
     if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == 1) {
-      RegularBox rb{StudyBox{cur, sb.kind}, c.bottom, c.top, round};
+      RegularBox rb{StudyBox{cur, sb.kind, sb.refine}, c.bottom, c.top, round};
       return rb;
     }
     const bool shrink_u = (c.sides_clear && c.top + c.bottom > 1) || side_fail >= 12;
@@ -137,10 +150,74 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
   throw TopologyError(where(sb) + ": the box did not regularize in " + std::to_string(max_rounds) + " rounds");
 }
 
+bool meet(const Box& a, const Box& b) { return !(a.u1 < b.u0 || b.u1 < a.u0 || a.v1 < b.v0 || b.v1 < a.v0); }
+
+// One end of a candidate's interval, a short dyadic in [near - 2r, near - r] (r > 0, towards
+// lower values; use -r for the other end), not beyond the domain's `limit`: short numbers keep
+// the exact fibre restrictions small.
+Rational candidate_end(const Rational& near, const Rational& r, const Rational& limit, bool lower) {
+  const Rational a = lower ? near - r - r : near + r, b = lower ? near - r : near + r + r;
+  if (lower ? limit >= b : limit <= a) return limit;
+  return dyadic_between(lower ? std::max(a, limit) : a, lower ? b : std::min(b, limit));
+}
+
+RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v,
+                                const std::vector<StudyBox>& others) {
+  const int expected = expected_degree(sb.kind);
+  const Rational two(2), four(4);
+  std::vector<Box> other(others.size());
+  for (std::size_t k = 0; k < others.size(); ++k) other[k] = others[k].box;
+  Rational W = std::max(sb.box.u1 - sb.box.u0, sb.box.v1 - sb.box.v0);  // half-width in u
+  Rational h = (sb.box.v1 - sb.box.v0) / (force_v ? four : two);         // half-height in v
+  if (W.sign() <= 0) W = (d.u1 - d.u0) / Rational(1 << 20);
+  if (h.sign() <= 0) h = W;
+  bool grow = true;  // until an extra arc or another point's box is met
+  for (int round = 0; round <= max_rounds; ++round) {
+    const Rational w = std::min(W, h) / four;
+    const Box p = sb.refine(w);
+    if (p.u1 - p.u0 > w || p.v1 - p.v0 > w)
+      throw TopologyError(where(sb) + ": its box cannot be refined to width " + std::to_string(w.to_double()));
+    if (p.u0 < d.u0 || d.u1 < p.u1) throw TopologyError(where(sb) + ": on a side of D (not generic)");
+    const Rational um = (p.u0 + p.u1) / two, vm = (p.v0 + p.v1) / two;
+    const Box b{candidate_end(um, W, d.u0, true), candidate_end(um, W, d.u1, false), candidate_end(vm, h, d.v0, true),
+                candidate_end(vm, h, d.v1, false)};
+    if (!(b.u0 <= p.u0 && p.u1 <= b.u1 && b.v0 <= p.v0 && p.v1 <= b.v1))
+      throw std::logic_error("regularize_box: a candidate box misses the point");
+    bool clash = false;
+    for (std::size_t k = 0; k < other.size(); ++k)
+      if (meet(b, other[k])) {
+        clash = true;
+        if (others[k].refine) other[k] = others[k].refine(std::max(other[k].u1 - other[k].u0, other[k].v1 - other[k].v0) / four);
+      }
+    if (clash) {  // narrower and flatter
+      W = W / two;
+      h = h / two;
+      grow = false;
+      continue;
+    }
+    if (!(d.v0 < b.v0 && b.v1 < d.v1)) {
+      h = h / four;
+      continue;
+    }
+    const Crossings c = crossings(f, b, false, false);
+    if (c.sides_clear && c.top + c.bottom == expected) return RegularBox{StudyBox{b, sb.kind, sb.refine}, c.bottom, c.top, round};
+    if (c.sides_clear && c.top + c.bottom > expected) {  // an extra arc crosses: narrower
+      W = W / two;
+      grow = false;
+    } else {  // a branch leaves by a side: flatter, and wider while nothing else is met
+      h = h / four;
+      if (grow) W = W * two;
+    }
+  }
+  throw TopologyError(where(sb) + ": the box did not regularize in " + std::to_string(max_rounds) + " rounds");
+}
+
 }  // namespace
 
-RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v) {
+RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v,
+                          const std::vector<StudyBox>& others) {
   if (sb.kind == VertexKind::border) return regularize_border(f, d, sb, max_rounds, force_v);
+  if (sb.refine) return regularize_refinable(f, d, sb, max_rounds, force_v, others);
   Box cur = sb.box;
   if (cur.u0 < d.u0) cur.u0 = d.u0;
   if (cur.u1 > d.u1) cur.u1 = d.u1;
@@ -161,7 +238,7 @@ RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int 
     const Crossings c = crossings(f, cur, false, false);
     const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
     if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == expected)
-      return RegularBox{StudyBox{cur, sb.kind}, c.bottom, c.top, round};
+      return RegularBox{StudyBox{cur, sb.kind, sb.refine}, c.bottom, c.top, round};
     const bool shrink_u = (c.sides_clear && c.top + c.bottom > expected) || side_fail >= 12;
     side_fail = c.sides_clear ? 0 : side_fail + 1;
     const Box h = exclusion_hull(*g, *gu, cur, 6);

@@ -76,8 +76,17 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
   Clock::time_point t = Clock::now();
   std::vector<RegularBox> boxes;
   boxes.reserve(study.size());
-  for (const StudyBox& sb : study) {
-    boxes.push_back(regularize_box(f, d, sb, options.max_rounds));
+  const auto others = [&](const StudyBox* self) {
+    std::vector<StudyBox> o;
+    for (const RegularBox& rb : boxes)
+      if (&rb.study != self) o.push_back(rb.study);
+    for (std::size_t k = boxes.size(); k < study.size(); ++k) o.push_back(study[k]);
+    return o;
+  };
+  for (std::size_t i = 0; i < study.size(); ++i) {
+    std::vector<StudyBox> o = others(nullptr);
+    o.erase(o.begin() + static_cast<long>(i));  // o[i] is study[i] itself
+    boxes.push_back(regularize_box(f, d, study[i], options.max_rounds, false, o));
     rounds += boxes.back().rounds;
   }
   for (int pass = 0;; ++pass) {
@@ -92,7 +101,7 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
                               std::to_string(boxes[i].study.box.v0.to_double()) +
                               " do not separate in v (one fibre: not handled)");
         for (std::size_t j : {i, i + 1}) {
-          boxes[j] = regularize_box(f, d, boxes[j].study, options.max_rounds, true);
+          boxes[j] = regularize_box(f, d, boxes[j].study, options.max_rounds, true, others(&boxes[j].study));
           rounds += boxes[j].rounds;
         }
       }
@@ -146,10 +155,10 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
     if (!sys->computed) throw TopologyError(std::string("the study points ") + name + " were not computed");
   for (const StudyPoint& p : st.S_u.points) {
     if (p.kind != 1 && p.kind != 3) throw TopologyError("an umbilic with an undecided number of ridges");
-    out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1});
+    out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1, p.refine});
   }
-  for (const StudyPoint& p : st.S_p.points) out.push_back(StudyBox{p.box, VertexKind::purple});
-  for (const StudyPoint& p : st.S_c.points) out.push_back(StudyBox{p.box, VertexKind::critical});
+  for (const StudyPoint& p : st.S_p.points) out.push_back(StudyBox{p.box, VertexKind::purple, p.refine});
+  for (const StudyPoint& p : st.S_c.points) out.push_back(StudyBox{p.box, VertexKind::critical, p.refine});
   for (const StudyPoint& p : st.S_b.points) {
     // A box on the side, into D: [u0, u0 + w] (or [u1 - w, u1]), w its size (at least its height).
     Box b = p.box;
@@ -164,7 +173,7 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
       b.u1 = domain.u1;
       b.u0 = domain.u1 - w;
     }
-    out.push_back(StudyBox{std::move(b), VertexKind::border});
+    out.push_back(StudyBox{std::move(b), VertexKind::border, {}});
   }
   return out;
 }

@@ -57,9 +57,11 @@ struct RegularBox {
 };
 // Shrinks the box until the curve crosses its border exactly expected_degree(kind) times, on
 // the top and bottom sides only, with the box strictly inside D in v. `force_v` shrinks it in
-// v at least once (to separate it from another box). Throws TopologyError after max_rounds.
+// v at least once (to separate it from another box). `others`: the other study points (their
+// boxes, refined when they can be); a box widened around a refinable point stays disjoint
+// from them. Throws TopologyError after max_rounds.
 RegularBox regularize_box(const ZPoly& f, const Box& domain, const StudyBox& sb, int max_rounds,
-                          bool force_v = false);
+                          bool force_v = false, const std::vector<StudyBox>& others = {});
 
 // One fibre of G before the connections: its points by increasing u.
 struct FibrePoint {

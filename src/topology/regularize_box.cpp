@@ -167,11 +167,12 @@ RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb
   const Rational two(2), four(4);
   std::vector<Box> other(others.size());
   for (std::size_t k = 0; k < others.size(); ++k) other[k] = others[k].box;
-  Rational W = std::max(sb.box.u1 - sb.box.u0, sb.box.v1 - sb.box.v0);  // half-width in u
-  Rational h = (sb.box.v1 - sb.box.v0) / (force_v ? four : two);         // half-height in v
+  // A regular box flattened around the point stays regular: force_v keeps its width.
+  Rational W = force_v ? (sb.box.u1 - sb.box.u0) / two : std::max(sb.box.u1 - sb.box.u0, sb.box.v1 - sb.box.v0);
+  Rational h = (sb.box.v1 - sb.box.v0) / (force_v ? four : two);  // W, h: half-width, half-height
   if (W.sign() <= 0) W = (d.u1 - d.u0) / Rational(1 << 20);
   if (h.sign() <= 0) h = W;
-  bool grow = true;  // until an extra arc or another point's box is met
+  bool grow = !force_v;  // until an extra arc or another point's box is met
   for (int round = 0; round <= max_rounds; ++round) {
     const Rational w = std::min(W, h) / four;
     const Box p = sb.refine(w);
@@ -213,6 +214,22 @@ RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb
 }
 
 }  // namespace
+
+// The stretched box holds the old one, hence the point; with no other study point in it the
+// exact counts decide, as for any candidate.
+bool stretch_to_strip(const ZPoly& f, const Box& d, RegularBox& rb, const Rational& a, const Rational& b) {
+  Box x = rb.study.box;
+  if (!(a <= x.v0 && x.v1 <= b && d.v0 < a && b < d.v1)) return false;
+  x.v0 = a;
+  x.v1 = b;
+  const bool border = rb.study.kind == VertexKind::border, left = border && on_left_side(rb.study, d);
+  const Crossings c = crossings(f, x, left, border && !left);
+  if (!c.sides_clear || c.top + c.bottom != expected_degree(rb.study.kind)) return false;
+  rb.study.box = std::move(x);
+  rb.below = c.bottom;
+  rb.above = c.top;
+  return true;
+}
 
 RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int max_rounds, bool force_v,
                           const std::vector<StudyBox>& others) {

@@ -78,21 +78,34 @@ void regular_part(const ZPoly& f, const Rational& a, const Rational& b, const Ra
 
 }  // namespace
 
-FibrePoints study_fibre(const ZPoly& f, const Box& d, const RegularBox& rb) {
-  const Box& B = rb.study.box;
-  const bool left = rb.study.kind == VertexKind::border && B.u0 == d.u0;
-  const bool right = rb.study.kind == VertexKind::border && !left && B.u1 == d.u1;
+FibrePoints study_fibre(const ZPoly& f, const Box& d, const std::vector<RegularBox>& strip) {
+  const Rational &a = strip.front().study.box.v0, &b = strip.front().study.box.v1;
+  const auto border_at = [&](const Rational& side) {
+    for (const RegularBox& rb : strip)
+      if (rb.study.kind == VertexKind::border && (side == d.u0 ? rb.study.box.u0 == d.u0 : rb.study.box.u1 == d.u1))
+        return true;
+    return false;
+  };
+  const bool left = border_at(d.u0), right = border_at(d.u1);
   for (const auto& [side, own] : {std::pair{&d.u0, left}, std::pair{&d.u1, right}})
-    if (!own && !fibre_roots(f, var_u, *side, B.v0, B.v1).empty())
-      throw TopologyError("the curve meets the side u = " + side->str() + " in the strip v in [" + B.v0.str() + ", " +
-                          B.v1.str() + "] (a border point is missing)");
+    if (!own && !fibre_roots(f, var_u, *side, a, b).empty())
+      throw TopologyError("the curve meets the side u = " + side->str() + " in the strip v in [" + a.str() + ", " +
+                          b.str() + "] (a border point is missing)");
   FibrePoints fp;
-  fp.v0 = B.v0;
-  fp.v1 = B.v1;
+  fp.v0 = a;
+  fp.v1 = b;
   fp.study = true;
-  if (!left) regular_part(f, B.v0, B.v1, d.u0, B.u0, fp.points);
-  fp.points.push_back(FibrePoint{B, rb.study.kind, rb.below, rb.above});
-  if (!right) regular_part(f, B.v0, B.v1, B.u1, d.u1, fp.points);
+  // The regular arcs between D's sides and the study boxes (side by side, by increasing u).
+  Rational lo = d.u0;
+  for (const RegularBox& rb : strip) {
+    const Box& B = rb.study.box;
+    if (B.v0 != a || B.v1 != b) throw std::logic_error("study_fibre: the boxes of one strip differ in v");
+    if (!(lo <= B.u0)) throw std::logic_error("study_fibre: the boxes of one strip overlap in u");
+    regular_part(f, a, b, lo, B.u0, fp.points);
+    fp.points.push_back(FibrePoint{B, rb.study.kind, rb.below, rb.above});
+    lo = B.u1;
+  }
+  regular_part(f, a, b, lo, d.u1, fp.points);
   return fp;
 }
 

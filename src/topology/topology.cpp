@@ -71,41 +71,85 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
   TopologySeconds sec;
   long rounds = 0;
 
-  // Step 2: regular boxes, then pairwise disjoint strips (one study point per fibre).
+  // Step 2: regular boxes, then pairwise disjoint strips: one study point each, or several side
+  // by side in one strip when their fibres do not separate (the same v).
   step("regularizing the study boxes", {});
   Clock::time_point t = Clock::now();
-  std::vector<RegularBox> boxes;
-  boxes.reserve(study.size());
-  const auto others = [&](const StudyBox* self) {
+  struct Strip {
+    std::vector<RegularBox> boxes;  // by increasing u, one v-range
+    int forced = 0;                 // times shrunk in v to separate it from a neighbour
+  };
+  std::vector<Strip> strips;
+  strips.reserve(study.size());
+  const auto others = [&](const Strip* a, const Strip* b, std::size_t from) {
     std::vector<StudyBox> o;
-    for (const RegularBox& rb : boxes)
-      if (&rb.study != self) o.push_back(rb.study);
-    for (std::size_t k = boxes.size(); k < study.size(); ++k) o.push_back(study[k]);
+    for (const Strip& s : strips)
+      if (&s != a && &s != b)
+        for (const RegularBox& rb : s.boxes) o.push_back(rb.study);
+    for (std::size_t k = from; k < study.size(); ++k) o.push_back(study[k]);
     return o;
   };
   for (std::size_t i = 0; i < study.size(); ++i) {
-    std::vector<StudyBox> o = others(nullptr);
-    o.erase(o.begin() + static_cast<long>(i));  // o[i] is study[i] itself
-    boxes.push_back(regularize_box(f, d, study[i], options.max_rounds, false, o));
-    rounds += boxes.back().rounds;
+    strips.push_back(Strip{{regularize_box(f, d, study[i], options.max_rounds, false, others(nullptr, nullptr, i + 1))}, 0});
+    rounds += strips.back().boxes.back().rounds;
   }
-  for (int pass = 0;; ++pass) {
-    std::sort(boxes.begin(), boxes.end(), [](const RegularBox& a, const RegularBox& b) { return a.study.box.v0 < b.study.box.v0; });
-    bool separated = true;
-    for (std::size_t i = 0; i + 1 < boxes.size(); ++i)
-      if (!(boxes[i].study.box.v1 < boxes[i + 1].study.box.v0)) {
-        separated = false;
-        if (pass >= 40)
-          throw TopologyError(std::string("two study points (") + to_string(boxes[i].study.kind) + ", " +
-                              to_string(boxes[i + 1].study.kind) + ") near v = " +
-                              std::to_string(boxes[i].study.box.v0.to_double()) +
-                              " do not separate in v (one fibre: not handled)");
-        for (std::size_t j : {i, i + 1}) {
-          boxes[j] = regularize_box(f, d, boxes[j].study, options.max_rounds, true, others(&boxes[j].study));
-          rounds += boxes[j].rounds;
-        }
+  const auto v0_of = [](const Strip& s) { return s.boxes.front().study.box.v0; };
+  // Strips a and b (overlapping) as one: every box stretched to the hull of their v-ranges.
+  const auto merge = [&](Strip& a, Strip& b) {
+    std::vector<RegularBox> all = a.boxes;
+    all.insert(all.end(), b.boxes.begin(), b.boxes.end());
+    std::sort(all.begin(), all.end(), [](const RegularBox& x, const RegularBox& y) { return x.study.box.u0 < y.study.box.u0; });
+    Rational lo = all[0].study.box.v0, hi = all[0].study.box.v1;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      const Box& x = all[k].study.box;
+      if (k > 0 && !(all[k - 1].study.box.u1 < x.u0)) return false;
+      lo = std::min(lo, x.v0);
+      hi = std::max(hi, x.v1);
+    }
+    const std::vector<StudyBox> rest = others(&a, &b, study.size());
+    for (RegularBox& rb : all) {
+      if (!stretch_to_strip(f, d, rb, lo, hi)) return false;
+      for (const StudyBox& o : rest)
+        if (!(rb.study.box.u1 < o.box.u0 || o.box.u1 < rb.study.box.u0 || rb.study.box.v1 < o.box.v0 ||
+              o.box.v1 < rb.study.box.v0))
+          return false;
+    }
+    a.boxes = std::move(all);
+    a.forced = std::max(a.forced, b.forced);
+    return true;
+  };
+  for (bool separated = false; !separated;) {
+    std::sort(strips.begin(), strips.end(), [&](const Strip& a, const Strip& b) { return v0_of(a) < v0_of(b); });
+    separated = true;
+    for (std::size_t i = 0; i + 1 < strips.size() && separated; ++i) {
+      Strip &a = strips[i], &b = strips[i + 1];
+      if (a.boxes.front().study.box.v1 < v0_of(b)) continue;
+      separated = false;  // rescan after each change
+      const int forced = std::max(a.forced, b.forced);
+      if (forced >= 4 && merge(a, b)) {
+        strips.erase(strips.begin() + static_cast<long>(i) + 1);
+        continue;
       }
-    if (separated) break;
+      if (forced >= 40)
+        throw TopologyError(std::string("two study points (") + to_string(a.boxes.front().study.kind) + ", " +
+                            to_string(b.boxes.front().study.kind) + ") near v = " + std::to_string(v0_of(a).to_double()) +
+                            " neither separate in v nor fit side by side in one strip");
+      // Flatter boxes, each its own strip again.
+      std::vector<RegularBox> flat;
+      for (Strip* s : {&a, &b})
+        for (const RegularBox& rb : s->boxes) {
+          flat.push_back(regularize_box(f, d, rb.study, options.max_rounds, true, [&] {
+            std::vector<StudyBox> o = others(&a, &b, study.size());
+            for (Strip* s2 : {&a, &b})
+              for (const RegularBox& x : s2->boxes)
+                if (&x != &rb) o.push_back(x.study);
+            return o;
+          }()));
+          rounds += flat.back().rounds;
+        }
+      strips.erase(strips.begin() + static_cast<long>(i), strips.begin() + static_cast<long>(i) + 2);
+      for (RegularBox& rb : flat) strips.push_back(Strip{{std::move(rb)}, forced + 1});
+    }
   }
   sec.regularize = since(t);
 
@@ -113,18 +157,18 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
   std::vector<FibrePoints> study_fibres;
   {
     std::vector<FibrePoints> done;
-    for (const RegularBox& rb : boxes) {
+    for (const Strip& s : strips) {
       FibrePoints fp;
-      fp.v0 = rb.study.box.v0;
-      fp.v1 = rb.study.box.v1;
+      fp.v0 = v0_of(s);
+      fp.v1 = s.boxes.front().study.box.v1;
       fp.study = true;
-      fp.points.push_back(FibrePoint{rb.study.box, rb.study.kind, rb.below, rb.above});
+      for (const RegularBox& rb : s.boxes) fp.points.push_back(FibrePoint{rb.study.box, rb.study.kind, rb.below, rb.above});
       done.push_back(std::move(fp));
     }
     step("regular points of the study fibres", done);
   }
   t = Clock::now();
-  for (const RegularBox& rb : boxes) study_fibres.push_back(study_fibre(f, d, rb));
+  for (const Strip& s : strips) study_fibres.push_back(study_fibre(f, d, s.boxes));
   sec.study_fibres = since(t);
 
   // Step 4: rational fibres between the strips, and the sides v = v0, v = v1.

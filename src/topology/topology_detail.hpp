@@ -75,8 +75,14 @@ struct FibrePoints {
   std::vector<FibrePoint> points;
 };
 
-// Step 3 (§7.7.5): the study box with the regular points of its strip [box.v0, box.v1].
-FibrePoints study_fibre(const ZPoly& f, const Box& domain, const RegularBox& rb);
+// Two study points whose strips do not separate (the same fibre) share one strip [a, b]: each
+// regular box stretched to it, true (rb updated, counts exact) when it is still regular. The
+// caller checks that the stretched box meets no other study point's box.
+bool stretch_to_strip(const ZPoly& f, const Box& domain, RegularBox& rb, const Rational& a, const Rational& b);
+
+// Step 3 (§7.7.5): the study boxes of one strip (one, or several side by side: the same v-range,
+// disjoint in u, by increasing u) with the regular points of the strip.
+FibrePoints study_fibre(const ZPoly& f, const Box& domain, const std::vector<RegularBox>& strip);
 
 // Step 4 (§7.7.6): the points of the rational fibre v = delta (regular, or border on the sides
 // v = v0 and v = v1 of D), coloured later.

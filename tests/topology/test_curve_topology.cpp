@@ -32,6 +32,18 @@ ps::Box around(Rational u, Rational v, Rational r) { return ps::Box{u - r, u + r
 
 int count(const ps::RidgeGraph& g, VertexKind k) { return ps::count_kinds(g)[static_cast<int>(k)]; }
 
+// StudyBox::refine for a point known exactly: boxes of the asked width, off-centre (as the
+// isolating boxes of an eliminant are); `calls` counts the refinements.
+std::function<ps::Box(const Rational&)> exactly_at(Rational u, Rational v, int* calls = nullptr) {
+  return [u, v, calls](const Rational& w) {
+    if (calls) ++*calls;
+    const Rational a = w / Rational(3), b = w - a;
+    return ps::Box{u - a, u + b, v - b, v + a};
+  };
+}
+
+bool holds(const ps::Box& b, const Rational& u, const Rational& v) { return b.u0 <= u && u <= b.u1 && b.v0 <= v && v <= b.v1; }
+
 // The structure every graph must have: degrees by kind, edges between consecutive fibres, the
 // lower end first, vertex boxes inside D and on their fibre, fibres by increasing v, each
 // fibre's vertices by increasing u with boxes disjoint but for shared ends.
@@ -213,4 +225,89 @@ TEST(CurveTopology, DeadlineStopsBetweenStages) {
     EXPECT_EQ(t.stage, "regularizing the study boxes");
     EXPECT_TRUE(t.partial.edges.empty());
   }
+}
+
+TEST(CurveTopology, RefinablePointsGetFlatBoxesAroundThemselves) {
+  // The triple point and the oval of the test above, each point with an exact refinement: the
+  // boxes are chosen around the point (widened in u, flattened in v), not by exclusion.
+  const ps::ZPoly lines = poly({{1, 3, 0}, {-2, 2, 1}, {-1, 1, 2}, {2, 0, 3}});
+  const ps::ZPoly oval = poly({{100, 2, 0}, {-160, 1, 0}, {400, 0, 2}, {63, 0, 0}});
+  const ps::Box d = box(-1, 1, Rational(-1, 4), Rational(1, 4));
+  int calls = 0;
+  const Rational cu(4, 5), cv(1, 20);
+  const std::vector<ps::StudyBox> study = {
+      {around(0, 0, Rational(1, 64)), VertexKind::umbilic3, exactly_at(0, 0, &calls)},
+      {around(cu, -cv, Rational(1, 200)), VertexKind::critical, exactly_at(cu, -cv, &calls)},
+      {around(cu, cv, Rational(1, 200)), VertexKind::critical, exactly_at(cu, cv, &calls)}};
+  const ps::RidgeGraph g = ps::curve_topology(lines * oval, d, study);
+  check_structure(g, d);
+  EXPECT_GT(calls, 0);
+  EXPECT_EQ(count(g, VertexKind::border), 6);
+  EXPECT_EQ(ps::connected_components(g), 2);
+  int seen = 0;
+  for (const ps::GraphVertex& x : g.vertices) {
+    const ps::Box& b = x.box;
+    if (x.kind == VertexKind::umbilic3) {
+      ++seen;
+      EXPECT_TRUE(holds(b, 0, 0));
+      EXPECT_EQ(x.below, 3);
+      EXPECT_EQ(x.above, 3);
+    } else if (x.kind == VertexKind::critical) {
+      ++seen;
+      const bool top = x.v > 0;
+      EXPECT_TRUE(holds(b, cu, top ? cv : -cv));
+      EXPECT_EQ(x.below, top ? 2 : 0);
+      EXPECT_EQ(x.above, top ? 0 : 2);
+      // v - v* ~ -+5/2 (u - u*)^2: a regular box is much flatter than wide, and wider than the
+      // box it was given (1/100).
+      EXPECT_LT(Rational(8) * (b.v1 - b.v0), b.u1 - b.u0);
+      EXPECT_GT(b.u1 - b.u0, Rational(1, 100));
+    } else {
+      continue;
+    }
+    EXPECT_LT(b.v1 - b.v0, b.u1 - b.u0);
+  }
+  EXPECT_EQ(seen, 3);
+}
+
+// Two circles side by side, centres (-+1/2, 0), radius 1/4: their bottoms are two critical
+// points on the fibre v = -1/4, their tops two on v = 1/4. Each pair shares one strip.
+void expect_two_circles_side_by_side(const ps::RidgeGraph& g, const ps::Box& d) {
+  check_structure(g, d);
+  EXPECT_EQ(count(g, VertexKind::critical), 4);
+  EXPECT_EQ(ps::connected_components(g), 2);
+  EXPECT_EQ(g.vertices.size(), 8u);  // 4 critical, 4 on the fibre between
+  EXPECT_EQ(g.edges.size(), 8u);
+  ASSERT_EQ(g.fibres.size(), 5u);
+  for (int k : {1, 3}) {
+    const ps::GraphFibre& f = g.fibres[k];
+    EXPECT_TRUE(f.study);
+    ASSERT_EQ(f.vertices.size(), 2u);
+    const Rational v = k == 1 ? Rational(-1, 4) : Rational(1, 4);
+    EXPECT_TRUE(f.v0 < v && v < f.v1);
+    for (int j = 0; j < 2; ++j) {
+      const ps::GraphVertex& x = g.vertices[f.vertices[j]];
+      EXPECT_EQ(x.kind, VertexKind::critical);
+      EXPECT_TRUE(holds(x.box, j == 0 ? Rational(-1, 2) : Rational(1, 2), v));
+      EXPECT_EQ(x.below, k == 1 ? 0 : 2);
+      EXPECT_EQ(x.above, k == 1 ? 2 : 0);
+    }
+    EXPECT_LT(g.vertices[f.vertices[0]].box.u1, g.vertices[f.vertices[1]].box.u0);
+  }
+  // Each circle is one cycle: its bottom, its two points on v = 0, its top.
+  for (const ps::GraphEdge& e : g.edges) EXPECT_EQ(g.vertices[e.a].u < 0, g.vertices[e.b].u < 0);
+}
+
+TEST(CurveTopology, TwoCriticalPointsOnOneFibreShareAStrip) {
+  // (16 (u + 1/2)^2 + 16 v^2 - 1)(16 (u - 1/2)^2 + 16 v^2 - 1)
+  const ps::ZPoly left = poly({{16, 2, 0}, {16, 1, 0}, {16, 0, 2}, {3, 0, 0}});
+  const ps::ZPoly right = poly({{16, 2, 0}, {-16, 1, 0}, {16, 0, 2}, {3, 0, 0}});
+  const ps::Box d = box(-1, 1, -1, 1);
+  std::vector<ps::StudyBox> study;
+  for (const Rational& u : {Rational(-1, 2), Rational(1, 2)})
+    for (const Rational& v : {Rational(-1, 4), Rational(1, 4)}) study.push_back({around(u, v, Rational(1, 100)), VertexKind::critical});
+  // By exclusion (boxes inside the given ones), then around exactly known points.
+  expect_two_circles_side_by_side(ps::curve_topology(left * right, d, study), d);
+  for (ps::StudyBox& sb : study) sb.refine = exactly_at((sb.box.u0 + sb.box.u1) / Rational(2), (sb.box.v0 + sb.box.v1) / Rational(2));
+  expect_two_circles_side_by_side(ps::curve_topology(left * right, d, study), d);
 }

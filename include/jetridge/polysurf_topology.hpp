@@ -6,8 +6,10 @@
 // every point of D where the fibres are not transverse to the curve (critical points
 // f = f_u = 0, singular points) or where the curve meets the sides u = u0, u = u1, each in a
 // box with the number of half-branches it carries ("study boxes"). Then:
-//   regularize_box      shrink each box until the curve meets its border exactly as many times
-//                       as it has branches, on the top and bottom sides only (exact roots);
+//   regularize_box      a box of each point (around it when the point can be refined, else
+//                       shrunk) that the curve meets exactly as many times as it has branches,
+//                       on the top and bottom sides only (exact roots); points whose fibres do
+//                       not separate share one strip, their boxes side by side;
 //   study_fibre         the regular points of the strip of each study box: simple roots of the
 //                       box's bottom and top rational fibres outside the box, matched in order
 //                       (no critical point in the strip but the box's, so every other arc
@@ -42,8 +44,9 @@
 
 namespace jetridge::polysurf {
 
-// Input the algorithm does not handle (a non-generic curve, two study points on one fibre
-// that do not separate, a study box that does not regularize): the message says which.
+// Input the algorithm does not handle (a non-generic curve, two study points that neither
+// separate in v nor fit side by side in one strip, a study box that does not regularize): the
+// message says which.
 struct TopologyError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -178,7 +178,11 @@ RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb
     const Box p = sb.refine(w);
     if (p.u1 - p.u0 > w || p.v1 - p.v0 > w)
       throw TopologyError(where(sb) + ": its box cannot be refined to width " + std::to_string(w.to_double()));
-    if (p.u0 < d.u0 || d.u1 < p.u1) throw TopologyError(where(sb) + ": on a side of D (not generic)");
+    if (p.u0 < d.u0 || d.u1 < p.u1) {  // near a side of D: a narrower box of the point
+      W = W / two;
+      h = h / two;
+      continue;
+    }
     const Rational um = (p.u0 + p.u1) / two, vm = (p.v0 + p.v1) / two;
     const Box b{candidate_end(um, W, d.u0, true), candidate_end(um, W, d.u1, false), candidate_end(vm, h, d.v0, true),
                 candidate_end(vm, h, d.v1, false)};

@@ -1,8 +1,9 @@
 // Step 3 (thesis §7.7.5): the regular points of a study fibre.
 //
 // The fibre v = alpha of the study point is known only inside the strip [a, b] of its regular
-// box. Outside the box the curve has no critical point in the strip (every critical point is a
-// study point, and the strips are disjoint) and does not meet the sides of D (border points
+// box (or boxes: points on one fibre share a strip, side by side). Outside the boxes the curve
+// has no critical point in the strip (every critical point is a study point, and the strips
+// are disjoint) and does not meet the sides of D (border points
 // are study points too), so each arc there is monotone in v and crosses the strip from the
 // bottom fibre v = a to the top fibre v = b; arcs do not cross, so the k-th root of f(u, a)
 // left of the box and the k-th root of f(u, b) are the ends of one arc. This needs only exact

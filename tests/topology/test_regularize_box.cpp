@@ -1,7 +1,8 @@
 // regularize_box (step 2, thesis §7.7.4) on the umbilics of the thesis's (4,4) patch, whose
 // boxes the umbilics module refines on demand (Umbilic::refine): each box becomes regular with
 // the umbilic's half-branches (6 for the 3-ridge ones, 2 for the 1-ridge ones) leaving by the
-// top and bottom sides only, and still holds the umbilic.
+// top and bottom sides only, and still holds the umbilic. The other study boxes are the other
+// umbilics' (S_p and S_c are not computed on this patch yet).
 #include <jetridge/polysurf_topology.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 

@@ -9,6 +9,13 @@ add_executable(polysurf_bench polysurf_bench.cpp)
 target_link_libraries(polysurf_bench PRIVATE jetridge nlohmann_json::nlohmann_json)
 target_compile_definitions(polysurf_bench PRIVATE JETRIDGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# study_singular: the study-point polynomials (A-D, B, C, a, b, a', b', P, P_u) of a surface as
+# Singular input, for bench/study_singular.sh (Singular's Gröbner bases on the study systems).
+#   cmake --build build --target study_singular && bench/study_singular.sh
+add_executable(study_singular study_singular.cpp)
+target_link_libraries(study_singular PRIVATE jetridge)
+target_compile_definitions(study_singular PRIVATE JETRIDGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 find_package(CGAL QUIET)
 if(NOT CGAL_FOUND)
   message(STATUS "jet_bench: CGAL not found, the benchmark is skipped")

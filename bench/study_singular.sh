@@ -14,7 +14,7 @@
 #
 # Jobs (default: all, in this order):
 #   Su_dp Su_lp Su_slimgb      S_u = <A-D, B, C> over Q: std in dp / std in lp / slimgb in dp; vdim
-#   Sp_dp Sp_slimgb            S_p = <a, b, a', b'> over Q: std / slimgb in dp; vdim
+#   Sp_dp Sp_slimgb Sp_modstd  S_p = <a, b, a', b'> over Q: std / slimgb / modStd in dp; vdim
 #   Sc_dp Sc_slimgb Sc_modstd  S_c = <P, P_u> over Q: std / slimgb / modStd (modstd.lib, setcores(1)) in dp; vdim
 #   Su_p Sp_p Sc_p             the same systems over Z/p, p = 2147483647 (std, dp), with the distinct and localized
 #                              counts: radical; sat(I, S_u) (elim.lib) and for S_c then sat(., <a, b, a', b'>)
@@ -40,7 +40,7 @@ while getopts "s:t:o:" opt; do
 done
 shift $((OPTIND - 1))
 JOBS=("$@")
-[ ${#JOBS[@]} -eq 0 ] && JOBS=(Su_dp Su_lp Su_slimgb Su_p Sp_p Sc_p Sp_dp Sp_slimgb Sc_dp Sc_slimgb Sc_modstd)
+[ ${#JOBS[@]} -eq 0 ] && JOBS=(Su_dp Su_lp Su_slimgb Su_p Sp_p Sc_p Sp_dp Sp_slimgb Sp_modstd Sc_dp Sc_slimgb Sc_modstd)
 
 DIR=$(dirname "$OUT")/work
 mkdir -p "$DIR"
@@ -91,7 +91,7 @@ job_body() {
     Sc_*) sys="P, Pu" ;;
   esac
   case $1 in
-    Su_dp|Su_lp|Su_slimgb|Sp_dp|Sp_slimgb|Sc_dp|Sc_slimgb|Sc_modstd|Su_p|Sp_p|Sc_p) ;;
+    Su_dp|Su_lp|Su_slimgb|Su_modstd|Sp_dp|Sp_slimgb|Sp_modstd|Sc_dp|Sc_slimgb|Sc_modstd|Su_p|Sp_p|Sc_p) ;;
     *) echo "unknown job $1" >&2; return 1 ;;
   esac
   cat <<SING

@@ -8,7 +8,7 @@ PKGS=(
   nlohmann-json3-dev libfmt-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)
   libcgal-dev libcgal-demo
-  singular  # polysurf_bench only: Singular computes the ridge polynomial for comparison
+  singular  # benchmarks only (polysurf_bench, study_singular.sh): Singular, for comparison
 )
 missing=()
 for p in "${PKGS[@]}"; do

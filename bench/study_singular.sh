@@ -13,17 +13,17 @@
 # and a row "job  process  wall  user+sys  exit" from /usr/bin/time (exit 124 = the time limit).
 #
 # Jobs (default: all, in this order):
-#   Su_dp Su_lp Su_slimgb      S_u = <A-D, B, C> over Q: std in dp / std in lp / slimgb in dp; vdim
+#   Su_dp Su_lp Su_slimgb Su_modstd  S_u = <A-D, B, C> over Q: std in dp / std in lp / slimgb / modStd in dp; vdim
 #   Sp_dp Sp_slimgb Sp_modstd  S_p = <a, b, a', b'> over Q: std / slimgb / modStd in dp; vdim
 #   Sc_dp Sc_slimgb Sc_modstd  S_c = <P, P_u> over Q: std / slimgb / modStd (modstd.lib, setcores(1)) in dp; vdim
 #   Su_p Sp_p Sc_p             the same systems over Z/p, p = 2147483647 (std, dp), with the distinct and localized
 #                              counts: radical; sat(I, S_u) (elim.lib) and for S_c then sat(., <a, b, a', b'>)
 # vdim of a standard basis is the number of complex solutions with multiplicity. The distinct ones are vdim of
 # the radical, by Seidenberg's lemma for these zero-dimensional ideals: I + <sqfree(f_u), sqfree(f_v)>, f_x the
-# generator of I ∩ K[x] (finduni on the reduced basis; sqfree(f) = f / gcd(f, f')). Over Q that (finduni), zeroRadical and
-# the saturations did not finish on the (4,4) patch in minutes even for S_u (the univariate eliminants have
-# degree 160..3570 and huge coefficients), so they are run over Z/p only: the same counts as over Q for all but
-# finitely many p (not a proof; jetridge's exact counts are).
+# generator of I ∩ K[x] (finduni on the reduced basis; sqfree(f) = f / gcd(f, f')). Over Q, finduni and
+# zeroRadical did not finish on the (4,4) patch in minutes even for S_u (the univariate eliminants have degree
+# 160..3570 and huge coefficients), so radicals and saturations are run over Z/p only: the same counts as over Q
+# for all but finitely many p (not a proof; jetridge's exact counts are).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SURFACE=examples/bezier44_height.surf
@@ -40,7 +40,7 @@ while getopts "s:t:o:" opt; do
 done
 shift $((OPTIND - 1))
 JOBS=("$@")
-[ ${#JOBS[@]} -eq 0 ] && JOBS=(Su_dp Su_lp Su_slimgb Su_p Sp_p Sc_p Sp_dp Sp_slimgb Sp_modstd Sc_dp Sc_slimgb Sc_modstd)
+[ ${#JOBS[@]} -eq 0 ] && JOBS=(Su_dp Su_lp Su_slimgb Su_modstd Su_p Sp_p Sc_p Sp_dp Sp_slimgb Sp_modstd Sc_dp Sc_slimgb Sc_modstd)
 
 DIR=$(dirname "$OUT")/work
 mkdir -p "$DIR"

@@ -26,6 +26,7 @@
 
 #include <jetridge/polysurf.hpp>
 
+#include <chrono>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,9 @@ struct StudyOptions {
   Rational width{1, 1000000};  // every box at most this wide in u and in v
   bool critical = true;        // compute S_c (the largest system)
   int threads = 1;             // threads for the modular subresultants
+  // Stop cleanly at the first stage boundary after this time: the systems computed so far keep
+  // computed = true, the others false, and StudyPoints::stopped says where it stopped.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::function<void(std::string_view step)> progress;
 };
 
@@ -65,6 +69,7 @@ struct StudySystem {
 struct StudyPoints {
   StudySystem S_u, S_p, S_c, S_b;
   double ridge_seconds = 0;  // computing P, a, b, a', b'
+  std::string stopped;       // empty when complete; else "time limit reached at S_c" (etc.)
 };
 
 // Throws StudyError (a fibre configuration not handled yet, or a non-generic system),

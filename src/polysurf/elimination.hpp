@@ -12,6 +12,7 @@
 
 #include <arb.h>
 #include <arb_fmpz_poly.h>
+#include <arb_poly.h>
 
 #include <algorithm>
 #include <array>
@@ -187,36 +188,32 @@ inline Place place(const Rational& a, const Rational& b, const Rational& lo, con
   return Place::undecided;
 }
 
-// D^N p(lo + w t) as an integer polynomial in t (lo = A / D, w = W / D, N >= deg p). The
-// eliminant and the parameterization have huge coefficients that cancel on [0, 1]; on a
-// short interval, in t, the coefficients are the (scaled) derivatives and ball evaluation
-// is sharp.
-inline XPoly localize(const XPoly& p, const Rational& lo, const Rational& w, long N) {
-  Integer D, A, W, t;
-  fmpz_lcm(D.get(), lo.den(), w.den());
-  fmpz_divexact(A.get(), D.get(), lo.den());
-  fmpz_mul(A.get(), A.get(), lo.num());
-  fmpz_divexact(W.get(), D.get(), w.den());
-  fmpz_mul(W.get(), W.get(), w.num());
-  XPoly F = p, lin, out;
-  fmpz_one(t.get());
-  for (long i = N; i >= 0; --i) {
-    if (i <= F.degree()) fmpz_mul(F.get()->coeffs + i, F.get()->coeffs + i, t.get());
-    fmpz_mul(t.get(), t.get(), D.get());
-  }
-  fmpz_poly_set_coeff_fmpz(lin.get(), 0, A.get());
-  fmpz_poly_set_coeff_fmpz(lin.get(), 1, W.get());
-  fmpz_poly_compose(out.get(), F.get(), lin.get());
-  return out;
-}
-
 // One real root x0 of the eliminant E and its point (x0, y0), y0 = -s10(x0) / s11(x0),
-// enclosed ever more tightly: x exactly (a rational root) or x = lo + w t with t in an
-// isolating interval of the localized E, bisected with exact signs.
+// enclosed ever more tightly: x exactly (a rational root) or in an isolating interval of E,
+// bisected with exact signs; y by the centred form of s10 and s11 at a point of the interval.
+//
+// Everything exact stays at the size of E's coefficients: the signs of E at the dyadic midpoints
+// are decided in balls at a precision that grows with the depth (exact arithmetic only when the
+// balls cannot tell), and the Taylor expansions n(c + s), d(c + s) are computed in balls, so their
+// coefficients are the derivatives at c and their enclosures on the interval are sharp however
+// much s10's and s11's large coefficients cancel. (Exact local coordinates D^N p(lo + w t) grow by
+// deg p bits per bisection: at depth 100 on a degree-2000 eliminant they take megabytes.)
 inline std::vector<const Rational*> x_sides_ptrs(const std::vector<Rational>& v) {
   std::vector<const Rational*> p;
   for (const Rational& r : v) p.push_back(&r);
   return p;
+}
+
+// The exact sign of p at the rational t: balls at prec, 4 prec, then exact arithmetic.
+inline int sign_at_adaptive(const XPoly& p, const Rational& t, slong prec) {
+  for (slong q = prec; q <= 4 * prec; q *= 4) {
+    Ball T, y;
+    arb_set_fmpq(T.get(), t.get(), q);
+    arb_fmpz_poly_evaluate_arb(y.get(), p.get(), T.get(), q);
+    if (arb_is_positive(y.get())) return 1;
+    if (arb_is_negative(y.get())) return -1;
+  }
+  return sign_at(p.get(), t);
 }
 
 class RootBox {
@@ -224,6 +221,9 @@ class RootBox {
   // x_sides: domain sides that are values of x (the coordinate is x itself), else empty.
   RootBox(const Elimination& e, const RealRoot& r, std::vector<Rational> x_sides, slong prec) : e_(e), prec_(prec) {
     root_ = r;
+    slong bits = 0;
+    for (const XPoly* q : {&e.E, &e.s10, &e.s11}) bits = std::max(bits, std::labs(fmpz_poly_max_bits(q->get())));
+    bits_ = bits;
     // A domain side that is the root makes it exact (bisection would never reach it).
     for (const Rational* side : x_sides_ptrs(x_sides))
       if (!root_.exact() && root_.lo <= *side && *side <= root_.hi && sign_at(e.E.get(), *side) == 0) {
@@ -234,43 +234,34 @@ class RootBox {
       set_exact_y();
       return;
     }
-    // A few exact bisections in x, then local coordinates.
-    const Rational two(2), start_width(1, 1 << 20);
-    while (!root_.exact() && root_.hi - root_.lo > start_width) bisect_global(two);
-    if (root_.exact()) {
-      set_exact_y();
-      return;
-    }
-    localize_here();
     update_y();
   }
+  RootBox(const RootBox&) = delete;
+  RootBox& operator=(const RootBox&) = delete;
+  ~RootBox() { clear_expansion(); }
 
   bool x_exact() const { return root_.exact(); }
-  Rational x_lo() const { return root_.exact() ? root_.lo : lo_ + w_ * t_lo_; }
-  Rational x_hi() const { return root_.exact() ? root_.hi : lo_ + w_ * t_hi_; }
+  const Rational& x_lo() const { return root_.lo; }
+  const Rational& x_hi() const { return root_.hi; }
   const Rational& y_lo() const { return y_lo_; }
   const Rational& y_hi() const { return y_hi_; }
   bool y_known() const { return y_known_; }
   const RealRoot& global_root() const { return root_; }
 
-  // Halves the x-interval (exact sign of the localized E at the midpoint), then the y-enclosure.
+  // Halves the x-interval (exact sign of E at the midpoint), then the y-enclosure.
   void bisect() {
     if (root_.exact()) return;
-    const Rational m = (t_lo_ + t_hi_) / Rational(2);
-    const int s = sign_at(E_.get(), m);
+    const Rational m = (root_.lo + root_.hi) / Rational(2);
+    ++depth_;
+    const int s = sign_at_adaptive(e_.E, m, 64 + bits_ + 2 * depth_);
     if (s == 0) {
-      root_.lo = root_.hi = lo_ + w_ * m;
+      root_.lo = root_.hi = m;
       root_.sign_right_of_lo = 0;
       set_exact_y();
       return;
     }
-    if (s == sign_right_) t_lo_ = m;
-    else t_hi_ = m;
-    if (++since_localized_ >= 48) {  // keep the local coordinates short
-      root_.lo = x_lo();
-      root_.hi = x_hi();
-      localize_here();
-    }
+    if (s == root_.sign_right_of_lo) root_.lo = m;
+    else root_.hi = m;
     update_y();
   }
 
@@ -282,52 +273,65 @@ class RootBox {
     y_lo_ = y_hi_ = -(n / d);
     y_known_ = true;
   }
-  void bisect_global(const Rational& two) {
-    const Rational m = (root_.lo + root_.hi) / two;
-    const int s = sign_at(e_.E.get(), m);
-    if (s == 0) {
-      root_.lo = root_.hi = m;
-      root_.sign_right_of_lo = 0;
-    } else if (s == root_.sign_right_of_lo) {
-      root_.lo = m;
-    } else {
-      root_.hi = m;
-    }
+  void clear_expansion() {
+    if (!expanded_) return;
+    arb_poly_clear(n_);
+    arb_poly_clear(d_);
+    expanded_ = false;
   }
-  void localize_here() {
-    lo_ = root_.lo;
+  // n(c + s), d(c + s) at the interval's midpoint c, in balls at precision q.
+  void expand(slong q) {
+    clear_expansion();
+    arb_poly_init(n_);
+    arb_poly_init(d_);
+    expanded_ = true;
+    c_ = (root_.lo + root_.hi) / Rational(2);
     w_ = root_.hi - root_.lo;
-    const long N = std::max(e_.s10.degree(), e_.s11.degree());
-    E_ = localize(e_.E, lo_, w_, e_.E.degree());
-    n_ = localize(e_.s10, lo_, w_, N);
-    d_ = localize(e_.s11, lo_, w_, N);
-    t_lo_ = Rational(0);
-    t_hi_ = Rational(1);
-    sign_right_ = root_.sign_right_of_lo;  // D^N > 0 and w > 0 keep the signs
-    since_localized_ = 0;
+    q_ = q;
+    Ball c;
+    arb_set_fmpq(c.get(), c_.get(), q);
+    arb_poly_set_fmpz_poly(n_, e_.s10.get(), q);
+    arb_poly_set_fmpz_poly(d_, e_.s11.get(), q);
+    arb_poly_taylor_shift(n_, n_, c.get(), q);
+    arb_poly_taylor_shift(d_, d_, c.get(), q);
+  }
+  bool enclose_y() {
+    Ball S, n, d, y;
+    set_interval(S.get(), root_.lo - c_, root_.hi - c_, q_);
+    arb_poly_evaluate(n.get(), n_, S.get(), q_);
+    arb_poly_evaluate(d.get(), d_, S.get(), q_);
+    if (arb_contains_zero(d.get())) return false;
+    arb_div(y.get(), n.get(), d.get(), q_);
+    arb_neg(y.get(), y.get());
+    if (!arb_is_finite(y.get())) return false;
+    y_lo_ = lower_bound(y.get(), q_);
+    y_hi_ = upper_bound(y.get(), q_);
+    return true;
   }
   void update_y() {
-    Ball T, n, d, y;
-    set_interval(T.get(), t_lo_, t_hi_, prec_);
-    arb_fmpz_poly_evaluate_arb(n.get(), n_.get(), T.get(), prec_);
-    arb_fmpz_poly_evaluate_arb(d.get(), d_.get(), T.get(), prec_);
-    y_known_ = false;
-    if (arb_contains_zero(d.get())) return;
-    arb_div(y.get(), n.get(), d.get(), prec_);
-    arb_neg(y.get(), y.get());
-    if (!arb_is_finite(y.get())) return;
-    y_lo_ = lower_bound(y.get(), prec_);
-    y_hi_ = upper_bound(y.get(), prec_);
-    y_known_ = true;
+    // A new expansion when the interval is far narrower than the one it was made for (the
+    // centre may then be far from the root, relative to the width).
+    const bool stale = !expanded_ || (root_.hi - root_.lo) * Rational(1L << 30) < w_;
+    if (stale) expand(std::max<slong>(prec_, 64 + bits_ + 2 * depth_));
+    for (;;) {
+      y_known_ = enclose_y();
+      if (y_known_) return;
+      // Undecided: the interval is too wide (d has a root near x0: bisect on), or d(c) is
+      // not certified nonzero at this precision (more bits, at the same centre).
+      Ball d0;
+      arb_poly_get_coeff_arb(d0.get(), d_, 0);
+      if (!arb_contains_zero(d0.get()) || q_ > (1L << 18)) return;
+      expand(2 * q_);
+    }
   }
 
   const Elimination& e_;
-  slong prec_;
-  RealRoot root_;  // global; exact, or the interval at the last localization
-  Rational lo_, w_;
-  XPoly E_, n_, d_;
-  Rational t_lo_, t_hi_;
-  int sign_right_ = 0, since_localized_ = 0;
+  slong prec_, bits_ = 0, q_ = 0;
+  long depth_ = 0;
+  RealRoot root_;  // exact, or an isolating interval
+  bool expanded_ = false;
+  arb_poly_t n_, d_;
+  Rational c_, w_;
   Rational y_lo_, y_hi_;
   bool y_known_ = true;
 };
@@ -365,16 +369,22 @@ inline std::vector<RealRoot> all_real_roots(const XPoly& E) {
       roots.push_back({x, x, 0});
       continue;
     }
-    // Keep 0 out of the interval (1 / x): bisect (the root is at least 1 / bound from 0).
-    while (r.lo <= zero && zero <= r.hi) {
-      const Rational m = (r.lo + r.hi) / two;
-      const int s = sign_at(rev.get(), m);
-      if (s == 0) {
-        r.lo = r.hi = m;
-        break;
-      }
-      if (s == r.sign_right_of_lo) r.lo = m;
-      else r.hi = m;
+    // Keep 0 out of the interval (1 / x) without bisecting towards it (a root of rev near 0 is a
+    // huge root of E: as many bisections as bits, each an exact sign at a longer dyadic): rev(0)
+    // is E's leading coefficient c0 != 0, so every root has |x| > |c0| / (|c0| + max |c_j|) > b.
+    if (r.lo <= zero && zero <= r.hi) {
+      slong top = static_cast<slong>(fmpz_bits(rev.get()->coeffs));
+      for (slong j = 1; j < rev.get()->length; ++j)
+        top = std::max<slong>(top, static_cast<slong>(fmpz_bits(rev.get()->coeffs + j)));
+      const slong e = top - static_cast<slong>(fmpz_bits(rev.get()->coeffs)) + 2;
+      Integer p2;
+      fmpz_one(p2.get());
+      fmpz_mul_2exp(p2.get(), p2.get(), static_cast<flint_bitcnt_t>(e));
+      const Rational b = Rational(1) / Rational::from_fmpz(p2.get());
+      // The side of 0 the root is on, by exact signs of rev (square-free: it changes sign there).
+      const bool right = r.lo == zero || (r.hi != zero && sign_at(rev.get(), r.lo) == fmpz_sgn(rev.get()->coeffs));
+      if (right) r.lo = b;
+      else r.hi = -b;
     }
     RealRoot x;
     x.lo = Rational(1) / r.hi;

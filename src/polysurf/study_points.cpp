@@ -3,11 +3,16 @@
 
 #include "polysurf/bivariate_solve.hpp"
 #include "polysurf/elimination.hpp"
+#include "polysurf/fibres.hpp"
 
 #include <flint/fmpq_poly.h>
 
+#include <array>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 
 namespace jetridge::polysurf {
 
@@ -16,96 +21,13 @@ namespace {
 using namespace detail;
 using Clock = std::chrono::steady_clock;
 
+struct DeadlinePassed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// One pair (F, G) with u eliminated: on the roots of Phi = R* / gcd(R*, s11) exactly one common
-// point, u = -s10(v) / s11(v); Gamma = gcd(R*, s11 L) holds the other fibres (L = gcd of the
-// leading coefficients in u: where both vanish the subresultants do not specialize).
-struct Pair {
-  std::string name;
-  XPoly Rs, s10, s11, Gamma, Phi;
-};
-
-Pair solve_pair(const ZPoly& F0, const ZPoly& G0, const std::string& name, int threads) {
-  YPoly F = to_ypoly(F0, var_u), G = to_ypoly(G0, var_u);
-  if (F.degree() < G.degree()) std::swap(F, G);
-  if (F.degree() == G.degree() || G.degree() < 1)
-    throw StudyError("pair " + name + ": degrees in u " + std::to_string(F.degree()) + ", " +
-                     std::to_string(G.degree()) + " (need distinct, >= 1)");
-  // Where both leading coefficients vanish the subresultants say nothing: such fibres join Gamma.
-  const XPoly L = gcd(F.lead(), G.lead());
-  std::vector<YPoly> S;
-  try {
-    S = modular_subresultants(F, G, 1, nullptr, threads);
-  } catch (const NotNormal& e) {
-    throw StudyError("pair " + name + ": " + e.what() + " (not handled yet)");
-  }
-  Pair p;
-  p.name = name;
-  if (S[0].is_zero()) throw StudyError("pair " + name + ": a common factor (not zero-dimensional)");
-  squarefree_part(p.Rs.get(), S[0].c[0].get());
-  if (S[1].degree() < 1) throw StudyError("pair " + name + ": no first subresultant");
-  p.s10 = S[1].c[0];
-  p.s11 = S[1].c[1];
-  XPoly bad;
-  fmpz_poly_mul(bad.get(), p.s11.get(), L.get());
-  p.Gamma = gcd(p.Rs, bad);
-  p.Phi = exact_quotient(p.Rs, p.Gamma);
-  make_primitive(p.Phi);
-  return p;
-}
-
-// s10 t11 - t10 s11: zero at v0 (a root of both Phi) iff the two pairs' points coincide.
-XPoly cross(const XPoly& s10, const XPoly& s11, const XPoly& t10, const XPoly& t11) {
-  XPoly a, b;
-  fmpz_poly_mul(a.get(), s10.get(), t11.get());
-  fmpz_poly_mul(b.get(), t10.get(), s11.get());
-  fmpz_poly_sub(a.get(), a.get(), b.get());
-  return a;
-}
-
 XPoly gcd3(const XPoly& a, const XPoly& b, const XPoly& c) { return gcd(gcd(a, b), c); }
-
-// RAII fmpq_poly.
-struct QX {
-  fmpq_poly_t p;
-  QX() { fmpq_poly_init(p); }
-  ~QX() { fmpq_poly_clear(p); }
-  QX(const QX&) = delete;
-  QX& operator=(const QX&) = delete;
-};
-
-// The roots v0 of the square-free B (coprime to s11) at which the polynomials vanish at the
-// point (u, v) = (-s10(v0) / s11(v0), v0): exact arithmetic in Q[v] / B (B of small degree).
-XPoly vanishing_at_point(const XPoly& B, const XPoly& s10, const XPoly& s11, const std::vector<const ZPoly*>& polys) {
-  QX b, n, d, g, sinv, t, rho, acc, c;
-  fmpq_poly_set_fmpz_poly(b.p, B.get());
-  fmpq_poly_set_fmpz_poly(n.p, s10.get());
-  fmpq_poly_rem(n.p, n.p, b.p);
-  fmpq_poly_set_fmpz_poly(d.p, s11.get());
-  fmpq_poly_rem(d.p, d.p, b.p);
-  fmpq_poly_xgcd(g.p, sinv.p, t.p, d.p, b.p);  // sinv d = 1 mod B
-  if (fmpq_poly_degree(g.p) != 0) throw std::logic_error("study points: s11 not invertible on the fibres");
-  fmpq_poly_mul(rho.p, n.p, sinv.p);
-  fmpq_poly_neg(rho.p, rho.p);
-  fmpq_poly_rem(rho.p, rho.p, b.p);
-  XPoly out = B;
-  for (const ZPoly* h : polys) {
-    const YPoly y = to_ypoly(*h, var_u);
-    fmpq_poly_zero(acc.p);
-    for (std::size_t j = y.c.size(); j-- > 0;) {
-      fmpq_poly_mul(acc.p, acc.p, rho.p);
-      fmpq_poly_set_fmpz_poly(c.p, y.c[j].get());
-      fmpq_poly_add(acc.p, acc.p, c.p);
-      fmpq_poly_rem(acc.p, acc.p, b.p);
-    }
-    XPoly num;
-    fmpq_poly_get_numerator(num.get(), acc.p);
-    if (!num.is_zero()) out = gcd(out, num);
-  }
-  make_primitive(out);
-  return out;
-}
 
 // P(c, v) * den(c)^deg_u P, an integer polynomial in v.
 XPoly on_vertical_side(const ZPoly& P, const Rational& c) {
@@ -124,28 +46,113 @@ XPoly on_vertical_side(const ZPoly& P, const Rational& c) {
   return out;
 }
 
-// Counts and certified boxes of the solutions {E(v) = 0, u = -s10(v) / s11(v)}.
-void fill(StudySystem& out, const Elimination& e0, const Domain& dom, const Rational& width,
-          const std::function<int(RootBox&, Box&)>& kind) {
-  const auto shared = std::make_shared<const Elimination>(e0);  // kept by StudyPoint::refine
-  const Elimination& e = *shared;
-  out.complex_solutions = std::max<long>(0, e.E.degree());
-  if (e.E.degree() < 1) return;
-  const std::vector<RealRoot> roots = all_real_roots(e.E);
-  out.real_solutions = static_cast<long>(roots.size());
-  const slong prec =
-      128 + 2 * std::max(std::labs(fmpz_poly_max_bits(e.s10.get())), std::labs(fmpz_poly_max_bits(e.s11.get())));
-  // u = -s10 / s11 == c on the root: gcd(E, s10 + c s11) has a root in the v-interval.
-  const auto u_on_side = [&](const RootBox& r, const Rational& c) {
-    XPoly lin, g;
-    fmpz_poly_scalar_mul_fmpz(lin.get(), e.s10.get(), c.den());
-    fmpz_poly_scalar_addmul_fmpz(lin.get(), e.s11.get(), c.num());
-    if (lin.is_zero()) return true;
-    fmpz_poly_gcd(g.get(), e.E.get(), lin.get());
-    return g.degree() > 0 && !real_roots(g.get(), r.x_lo(), r.x_hi()).empty();
+// Counts and certified boxes of a system's solutions (its pieces): every real root of every
+// piece's polynomial in v isolated, the intervals made pairwise disjoint (the pieces are coprime
+// factors of one square-free resultant), then each point boxed: u from the parameterization
+// (RootBox) or from the fibre's roots over the number field (field pieces).
+void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width,
+          const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
+  out.complex_solutions = pieces.count();
+  struct VRoot {
+    const XPoly* poly;
+    std::size_t piece;
+    bool field;
+    RealRoot r;
   };
-  for (const RealRoot& root : roots) {
-    const auto xp = std::make_shared<RootBox>(e, root, std::vector<Rational>{dom.v0, dom.v1}, prec);
+  std::vector<VRoot> roots;
+  if (const char* dump = std::getenv("JETRIDGE_DUMP_PIECES")) {
+    static int n = 0;
+    for (std::size_t i = 0; i < pieces.params.size(); ++i) {
+      FILE* fp = std::fopen((std::string(dump) + "/" + std::to_string(n) + "_param" + std::to_string(i) + ".txt").c_str(), "w");
+      fmpz_poly_fprint(fp, pieces.params[i].E.get());
+      std::fprintf(fp, "\n");
+      fmpz_poly_fprint(fp, pieces.params[i].n.get());
+      std::fprintf(fp, "\n");
+      fmpz_poly_fprint(fp, pieces.params[i].d.get());
+      std::fclose(fp);
+      XPoly g;
+      fmpz_poly_gcd(g.get(), pieces.params[i].E.get(), pieces.params[i].d.get());
+      std::fprintf(stderr, "piece %zu: deg E %ld, deg gcd(E, d) %ld\n", i, pieces.params[i].E.degree(), g.degree());
+    }
+    ++n;
+  }
+  for (std::size_t i = 0; i < pieces.params.size(); ++i)
+    for (RealRoot& r : all_real_roots(pieces.params[i].E)) roots.push_back({&pieces.params[i].E, i, false, r});
+  for (std::size_t i = 0; i < pieces.fields.size(); ++i)
+    for (RealRoot& r : all_real_roots(pieces.fields[i].f)) roots.push_back({&pieces.fields[i].f, i, true, r});
+  const Rational two(2);
+  const auto bisect = [&](VRoot& x) {
+    if (x.r.exact()) return;
+    const Rational m = (x.r.lo + x.r.hi) / two;
+    const int s = sign_at(x.poly->get(), m);
+    if (s == 0) x.r.lo = x.r.hi = m, x.r.sign_right_of_lo = 0;
+    else if (s == x.r.sign_right_of_lo) x.r.lo = m;
+    else x.r.hi = m;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::sort(roots.begin(), roots.end(), [](const VRoot& a, const VRoot& b) { return a.r.lo < b.r.lo; });
+    for (std::size_t i = 0; i < roots.size(); ++i)
+      for (std::size_t j = i + 1; j < roots.size() && roots[j].r.lo <= roots[i].r.hi; ++j) {
+        bisect(roots[i]);
+        bisect(roots[j]);
+        changed = true;
+      }
+  }
+  std::vector<std::shared_ptr<const Elimination>> elims;  // kept alive by StudyPoint::refine
+  for (const ParamPiece& p : pieces.params) {
+    Elimination e;
+    e.x_var = var_v;
+    e.y_var = var_u;
+    e.E = p.E;
+    // s10 and s11 share a factor (of degree 385 for (P, P_u) on the (4,4) surface) whose roots
+    // sit next to some roots of E (fibres near the points at infinity): u = -s10 / s11 there is
+    // a 0/0 that takes hundreds of bisections to enclose. Dividing it out (it does not vanish on
+    // E's roots, as s11 does not) leaves the same u.
+    const XPoly g = gcd(p.n, p.d);
+    e.s10 = g.degree() > 0 ? exact_quotient(p.n, g) : p.n;
+    e.s11 = g.degree() > 0 ? exact_quotient(p.d, g) : p.d;
+    elims.push_back(std::make_shared<const Elimination>(std::move(e)));
+  }
+  for (const VRoot& vr : roots) {
+    if (vr.field) {
+      const FieldPiece& fp = pieces.fields[vr.piece];
+      const std::vector<FieldPoint> pts = field_points_on_fibre(fp, vr.r, width, dom);
+      out.real_solutions += static_cast<long>(pts.size());
+      for (const FieldPoint& q : pts) {
+        if (place(q.box.u0, q.box.u1, dom.u0, dom.u1) != Place::inside ||
+            place(q.box.v0, q.box.v1, dom.v0, dom.v1) != Place::inside)
+          continue;
+        ++out.in_domain;
+        StudyPoint sp;
+        sp.box = q.box;
+        sp.kind = field_kind ? field_kind(sp.box) : 0;
+        out.points.push_back(std::move(sp));
+      }
+      continue;
+    }
+    ++out.real_solutions;  // u = -n(v) / d(v) is real with v
+    if (place(vr.r.lo, vr.r.hi, dom.v0, dom.v1) == Place::outside) continue;
+    const Elimination& e = *elims[vr.piece];
+    const slong prec =
+        128 + 2 * std::max(std::labs(fmpz_poly_max_bits(e.s10.get())), std::labs(fmpz_poly_max_bits(e.s11.get())));
+    // u = -s10 / s11 == c on the root: gcd(E, s10 + c s11) has a root in the v-interval. The gcd
+    // (degree-1000 polynomials) is computed once per side; the interval test is cheap.
+    std::array<std::optional<XPoly>, 2> side_gcd;
+    const auto u_on_side = [&](const RootBox& r, int side) {
+      const Rational& c = side == 0 ? dom.u0 : dom.u1;
+      if (!side_gcd[side]) {
+        XPoly lin, g;
+        fmpz_poly_scalar_mul_fmpz(lin.get(), e.s10.get(), c.den());
+        fmpz_poly_scalar_addmul_fmpz(lin.get(), e.s11.get(), c.num());
+        if (lin.is_zero()) fmpz_poly_set(g.get(), e.E.get());
+        else fmpz_poly_gcd(g.get(), e.E.get(), lin.get());
+        side_gcd[side] = std::move(g);
+      }
+      const XPoly& g = *side_gcd[side];
+      return g.degree() > 0 && !real_roots(g.get(), r.x_lo(), r.x_hi()).empty();
+    };
+    const auto xp = std::make_shared<RootBox>(e, vr.r, std::vector<Rational>{dom.v0, dom.v1}, prec);
     RootBox& x = *xp;
     Place pu = Place::undecided, pv = Place::undecided;
     bool u_exact_side = false;
@@ -156,8 +163,10 @@ void fill(StudySystem& out, const Elimination& e0, const Domain& dom, const Rati
         pv = place(box.v0, box.v1, dom.v0, dom.v1);
         pu = u_exact_side ? Place::inside : place(box.u0, box.u1, dom.u0, dom.u1);
         if (pu == Place::undecided && round >= 8 && round % 8 == 0)
-          for (const Rational& sd : {dom.u0, dom.u1})
-            if (box.u0 <= sd && sd <= box.u1 && u_on_side(x, sd)) u_exact_side = true;
+          for (int side = 0; side < 2; ++side) {
+            const Rational& sd = side == 0 ? dom.u0 : dom.u1;
+            if (box.u0 <= sd && sd <= box.u1 && u_on_side(x, side)) u_exact_side = true;
+          }
         if (u_exact_side) pu = Place::inside;
         if (pu == Place::outside || pv == Place::outside) break;
         if (pu == Place::inside && pv == Place::inside && box.u1 - box.u0 <= width && box.v1 - box.v0 <= width) break;
@@ -167,14 +176,21 @@ void fill(StudySystem& out, const Elimination& e0, const Domain& dom, const Rati
         throw std::logic_error("study points: no enclosure of u at an exact root");
       }
       if (round > 20000) throw std::logic_error("study points: a box could not be decided");
+      if (std::getenv("JETRIDGE_DEBUG_FILL") && round % 50 == 49)
+        std::fprintf(stderr, "  round %d: x [%.17g, %.17g] (w %g) y known %d [%g, %g] pu %d pv %d\n", round,
+                     x.x_lo().to_double(), x.x_hi().to_double(), (x.x_hi() - x.x_lo()).to_double(), int(x.y_known()),
+                     x.y_known() ? x.y_lo().to_double() : 0.0, x.y_known() ? x.y_hi().to_double() : 0.0, int(pu), int(pv));
       x.bisect();
     }
+    if (std::getenv("JETRIDGE_DEBUG_FILL"))
+      std::fprintf(stderr, "root v in [%g, %g]: box u [%g, %g] v [%g, %g] pu %d pv %d\n", vr.r.lo.to_double(), vr.r.hi.to_double(),
+                   box.u0.to_double(), box.u1.to_double(), box.v0.to_double(), box.v1.to_double(), int(pu), int(pv));
     if (pu != Place::inside || pv != Place::inside) continue;
     ++out.in_domain;
     StudyPoint sp;
     sp.box = box;
     sp.kind = kind ? kind(x, sp.box) : 0;
-    sp.refine = box_refiner(shared, xp, [](const RootBox& r) { return Box{r.y_lo(), r.y_hi(), r.x_lo(), r.x_hi()}; });
+    sp.refine = box_refiner(elims[vr.piece], xp, [](const RootBox& r) { return Box{r.y_lo(), r.y_hi(), r.x_lo(), r.x_hi()}; });
     out.points.push_back(std::move(sp));
   }
   std::sort(out.points.begin(), out.points.end(),
@@ -194,26 +210,13 @@ int refine_sign(const ZPoly& p, RootBox& x, Box& box) {
   return 0;
 }
 
-Elimination as_elimination(const XPoly& E, const Pair& p, const std::string& method) {
-  Elimination e;
-  e.x_var = var_v;
-  e.y_var = var_u;
-  e.E = E;
-  make_primitive(e.E);
-  e.s10 = p.s10;
-  e.s11 = p.s11;
-  e.method = method;
-  return e;
-}
-
-}  // namespace
-
-StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
-  if (options.width.sign() <= 0) throw std::invalid_argument("study points: the box width must be positive");
+void study_points_into(const Surface& surface, const StudyOptions& options, StudyPoints& out) {
   const auto step = [&](std::string_view name) {
     if (options.progress) options.progress(name);
   };
-  StudyPoints out;
+  const auto check_deadline = [&](const char* stage) {
+    if (Clock::now() > options.deadline) throw DeadlinePassed(stage);
+  };
   const Domain& dom = surface.domain;
   auto t = Clock::now();
   step("ridge curve: P, a, b, a', b'");
@@ -250,94 +253,74 @@ StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
   out.S_u.seconds = since(t);
   out.S_u.computed = true;
 
-  // S_p: pairs (a, a'), (a, b), (a, b'); their common points on fibres good for all three,
-  // minus the umbilics.
-  t = Clock::now();
-  step("S_p: subresultants of (a, a')");
-  const Pair X = solve_pair(r.a, r.ap, "(a, a')", options.threads);
-  step("S_p: subresultants of (a, b)");
-  const Pair Y = solve_pair(r.a, r.b, "(a, b)", options.threads);
-  step("S_p: subresultants of (a, b')");
-  const Pair Z = solve_pair(r.a, r.bp, "(a, b')", options.threads);
-  step("S_p: gcds");
-  // Fibres of possible solutions (roots of every R*) that are bad for some pair: solved on the
-  // point of a pair good there, exactly modulo their (small) polynomial.
-  const XPoly all = gcd3(X.Rs, Y.Rs, Z.Rs);
-  XPoly Bfib(all);
+  // S_p: pairs (a, a'), (a, b), (a, b'). On a fibre where (a, a') has one common point, the
+  // others are imposed by coincidence with their own single points (or exactly on their special
+  // fibres); the fibres special for (a, a') are solved in number fields. Minus the umbilics.
+  Pieces su;
+  su.params.push_back({eu->E, eu->s10, eu->s11});
+  const std::vector<const ZPoly*> umb_polys = {&T, &r.w.B, &r.w.C};
+  const std::vector<const ZPoly*> purple_polys = {&r.a, &r.ap, &r.b, &r.bp};
+  Pieces sp;
   {
-    XPoly good = all;
-    for (const Pair* p : {&X, &Y, &Z}) good = exact_quotient(good, gcd(good, p->Gamma));
-    Bfib = exact_quotient(all, good);
-    make_primitive(Bfib);
+    t = Clock::now();
+    check_deadline("S_p");
+    step("S_p: subresultants of (a, a')");
+    const PairFibres X = decompose_pair(r.a, r.ap, "(a, a')", 1, options.threads);
+    check_deadline("S_p");
+    step("S_p: subresultants of (a, b)");
+    const PairFibres Y = decompose_pair(r.a, r.b, "(a, b)", 1, options.threads);
+    check_deadline("S_p");
+    step("S_p: subresultants of (a, b')");
+    const PairFibres Z = decompose_pair(r.a, r.bp, "(a, b')", 1, options.threads);
+    check_deadline("S_p");
+    step("S_p: gcds and special fibres");
+    for (const ParamPiece& x : X.singles) {
+      step("S_p: impose (a, b)");
+      ParamPiece p0 = impose(x, Y, purple_polys);
+      step("S_p: impose (a, b')");
+      ParamPiece p = impose(p0, Z, purple_polys);
+      step("S_p: imposed");
+      if (p.E.degree() > 0) sp.params.push_back(std::move(p));
+    }
+    const XPoly B = gcd3(X.special, Y.Rs, Z.Rs);
+    step("S_p: solve on fibres " + std::to_string(B.degree()));
+    sp.fields = solve_on_fibres(B, purple_polys);
+    step("S_p: remove umbilics");
+    remove_points(sp, su, umb_polys);
+    long field_fibres = 0;
+    for (const FieldPiece& f : sp.fields) field_fibres += f.f.degree();
+    out.S_p.method = "u eliminated from (a, a'), (a, b), (a, b') by modular subresultants; common points by gcds in v; " +
+                     std::to_string(B.degree()) + " special fibres of (a, a') solved in number fields (" +
+                     std::to_string(field_fibres) + " hold solutions); umbilics removed by gcds";
+    step("S_p: real roots and boxes");
+    const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
+    const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
+    fill(out.S_p, sp, dom, options.width, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
+         [&](Box& b) { return box_sign(deltaP2, b); });
+    out.S_p.seconds = since(t);
+    out.S_p.computed = true;
   }
-  std::vector<std::pair<XPoly, const Pair*>> extra;  // (factor of solutions' v, the pair giving u)
-  if (Bfib.degree() > 0) {
-    const Pair* base = nullptr;
-    for (const Pair* p : {&X, &Y, &Z})
-      if (!base && gcd(Bfib, p->Gamma).degree() == 0) base = p;
-    if (!base)
-      throw StudyError("S_p: " + std::to_string(Bfib.degree()) +
-                       " fibres of possible solutions hold several common points of every pair (not handled yet)");
-    step("S_p: " + std::to_string(Bfib.degree()) + " special fibres, on the points of " + base->name);
-    XPoly sol = vanishing_at_point(Bfib, base->s10, base->s11, {&r.a, &r.ap, &r.b, &r.bp});
-    if (sol.degree() > 0) extra.emplace_back(std::move(sol), base);
-  }
-  XPoly W = gcd3(X.Phi, Y.Phi, Z.Phi);
-  W = gcd(W, cross(X.s10, X.s11, Y.s10, Y.s11));
-  W = gcd(W, cross(X.s10, X.s11, Z.s10, Z.s11));
-  std::vector<std::pair<XPoly, const Pair*>> parts = {{W, &X}};
-  for (auto& e : extra) parts.push_back(std::move(e));
-  // The umbilics among them: same v and same u (both parameterizations are unique there).
-  std::vector<Elimination> purple;
-  for (const auto& [V, pair] : parts) {
-    const XPoly U = gcd3(V, eu->E, cross(pair->s10, pair->s11, eu->s10, eu->s11));
-    const XPoly Ep = exact_quotient(V, U);
-    if (Ep.degree() > 0)
-      purple.push_back(as_elimination(Ep, *pair, "u eliminated from (a, a'), (a, b), (a, b') by modular subresultants; "
-                                                 "common points by gcds in v; umbilics removed by gcd"));
-  }
-  out.S_p.method = "u eliminated from (a, a'), (a, b), (a, b') by modular subresultants; common points by gcds in v (" +
-                   std::to_string(Bfib.degree()) + " special fibres exactly modulo their polynomial); umbilics removed by gcd";
-  step("S_p: real roots and boxes");
-  const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
-  const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
-  for (const Elimination& ep : purple) {
-    StudySystem part;
-    fill(part, ep, dom, options.width, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); });
-    out.S_p.complex_solutions += part.complex_solutions;
-    out.S_p.real_solutions += part.real_solutions;
-    out.S_p.in_domain += part.in_domain;
-    for (StudyPoint& q : part.points) out.S_p.points.push_back(std::move(q));
-  }
-  std::sort(out.S_p.points.begin(), out.S_p.points.end(),
-            [](const StudyPoint& a, const StudyPoint& b) { return a.box.v0 < b.box.v0; });
-  out.S_p.seconds = since(t);
-  out.S_p.computed = true;
 
-  // S_c: pair (P, P_u), minus the umbilics and the purple points.
+  // S_c: pair (P, P_u) (fibres R_1, and R_2 where the fibre gcd is a square: the umbilics),
+  // special fibres in number fields; minus the umbilics and V(a, b, a', b').
   if (options.critical) {
     t = Clock::now();
+    check_deadline("S_c");
     step("S_c: subresultants of (P, P_u)");
-    const Pair C = solve_pair(r.P, r.P.du(), "(P, P_u)", options.threads);
-    step("S_c: gcds");
-    // Fibres with several common points of (P, P_u): not handled yet unless none.
-    if (C.Gamma.degree() > 0)
-      throw StudyError("S_c: " + std::to_string(C.Gamma.degree()) +
-                       " fibres v = v0 hold several common points of (P, P_u) (umbilics are double roots of the "
-                       "fibre gcd); not handled yet");
-    const XPoly Uc = gcd3(C.Phi, eu->E, cross(C.s10, C.s11, eu->s10, eu->s11));
-    const XPoly rest = exact_quotient(C.Phi, Uc);
-    XPoly crit = rest;
-    for (const Elimination& ep : purple) {
-      const XPoly Pc = gcd3(crit, ep.E, cross(C.s10, C.s11, ep.s10, ep.s11));
-      crit = exact_quotient(crit, Pc);
-    }
-    const Elimination ec = as_elimination(crit, C,
-                                          "u eliminated from (P, P_u) by modular subresultants; umbilics and purple "
-                                          "points removed by gcds");
-    out.S_c.method = ec.method;
+    const ZPoly Pu = r.P.du();
+    const PairFibres C = decompose_pair(r.P, Pu, "(P, P_u)", 2, options.threads);
+    check_deadline("S_c");
+    step("S_c: gcds and special fibres");
+    Pieces sc;
+    sc.params = C.singles;
+    sc.fields = solve_on_fibres(C.special, {&r.P, &Pu});
+    remove_points(sc, su, umb_polys);
+    remove_points(sc, sp, purple_polys);
+    out.S_c.method = "u eliminated from (P, P_u) by modular subresultants (fibres R_1, R_2), " +
+                     std::to_string(C.special.degree()) +
+                     " special fibres solved in number fields; umbilics and V(a, b, a', b') removed by gcds";
     step("S_c: real roots and boxes");
-    fill(out.S_c, ec, dom, options.width, nullptr);
+    fill(out.S_c, sc, dom, options.width, nullptr, nullptr);
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }
@@ -365,6 +348,18 @@ StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
   out.S_b.method = "square-free part of P(u0, v) and P(u1, v), Descartes";
   out.S_b.seconds = since(t);
   out.S_b.computed = true;
+}
+
+}  // namespace
+
+StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
+  if (options.width.sign() <= 0) throw std::invalid_argument("study points: the box width must be positive");
+  StudyPoints out;
+  try {
+    study_points_into(surface, options, out);
+  } catch (const DeadlinePassed& e) {
+    out.stopped = std::string("time limit reached at ") + e.what();
+  }
   return out;
 }
 

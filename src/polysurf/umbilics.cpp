@@ -4,6 +4,7 @@
 #include <jetridge/polysurf_roots.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
+#include "polysurf/centred_form.hpp"
 #include "polysurf/elimination.hpp"
 #include "polysurf/subresultants.hpp"
 
@@ -80,7 +81,8 @@ int box_sign(const ZPoly& p, const Box& box, long precision) {
     b.on(x.get(), box, prec);
     if (const int s = sign_of(x.get())) return s;
   }
-  return 0;
+  // Near a point where p's large coefficients cancel the naive enclosure is far too wide.
+  return centred_sign(p, box);
 }
 
 UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {

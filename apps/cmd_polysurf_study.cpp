@@ -38,7 +38,7 @@ nlohmann::json system_json(const ps::StudySystem& s, const char* kind_key) {
     if (kind_key) j[kind_key] = p.kind;
     pts.push_back(std::move(j));
   }
-  return {{"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain},
+  return {{"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides},
           {"points", std::move(pts)},       {"method", s.method},         {"seconds", s.seconds}};
 }
 
@@ -87,8 +87,10 @@ void run_study(const StudyArgs& a) {
   ticker.step("");
   for (auto [name, s] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
     if (s->computed)
-      std::printf("%s: %ld complex, %ld real, %ld in the domain, %.2f s\n", name, s->complex_solutions,
-                  s->real_solutions, s->in_domain, s->seconds);
+      std::printf("%s: %ld complex, %ld real, %ld in the domain%s, %.2f s\n", name, s->complex_solutions,
+                  s->real_solutions, s->in_domain,
+                  s->on_sides ? (" (+" + std::to_string(s->on_sides) + " on its sides u = u0, u1: border points)").c_str() : "",
+                  s->seconds);
   std::printf("-> %s\n", a.json.c_str());
 }
 

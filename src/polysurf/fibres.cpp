@@ -460,9 +460,7 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
       out.push_back(std::move(fp));
       continue;
     }
-    fprintf(stderr, "fibre factor deg %ld\n", fp.f.degree());
-    if (no_points_on_fibres(K, polys)) { fprintf(stderr, " excluded\n"); continue; }
-    fprintf(stderr, " not excluded\n");
+    if (no_points_on_fibres(K, polys)) continue;  // no point at all on these conjugate fibres
     // Smallest degree first: the gcd shrinks fastest.
     std::vector<KPoly> hs;
     for (const ZPoly* p : polys) {

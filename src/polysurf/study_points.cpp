@@ -9,8 +9,6 @@
 
 #include <array>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -60,22 +58,6 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     RealRoot r;
   };
   std::vector<VRoot> roots;
-  if (const char* dump = std::getenv("JETRIDGE_DUMP_PIECES")) {
-    static int n = 0;
-    for (std::size_t i = 0; i < pieces.params.size(); ++i) {
-      FILE* fp = std::fopen((std::string(dump) + "/" + std::to_string(n) + "_param" + std::to_string(i) + ".txt").c_str(), "w");
-      fmpz_poly_fprint(fp, pieces.params[i].E.get());
-      std::fprintf(fp, "\n");
-      fmpz_poly_fprint(fp, pieces.params[i].n.get());
-      std::fprintf(fp, "\n");
-      fmpz_poly_fprint(fp, pieces.params[i].d.get());
-      std::fclose(fp);
-      XPoly g;
-      fmpz_poly_gcd(g.get(), pieces.params[i].E.get(), pieces.params[i].d.get());
-      std::fprintf(stderr, "piece %zu: deg E %ld, deg gcd(E, d) %ld\n", i, pieces.params[i].E.degree(), g.degree());
-    }
-    ++n;
-  }
   for (std::size_t i = 0; i < pieces.params.size(); ++i)
     for (RealRoot& r : all_real_roots(pieces.params[i].E)) roots.push_back({&pieces.params[i].E, i, false, r});
   for (std::size_t i = 0; i < pieces.fields.size(); ++i)
@@ -176,16 +158,13 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         throw std::logic_error("study points: no enclosure of u at an exact root");
       }
       if (round > 20000) throw std::logic_error("study points: a box could not be decided");
-      if (std::getenv("JETRIDGE_DEBUG_FILL") && round % 50 == 49)
-        std::fprintf(stderr, "  round %d: x [%.17g, %.17g] (w %g) y known %d [%g, %g] pu %d pv %d\n", round,
-                     x.x_lo().to_double(), x.x_hi().to_double(), (x.x_hi() - x.x_lo()).to_double(), int(x.y_known()),
-                     x.y_known() ? x.y_lo().to_double() : 0.0, x.y_known() ? x.y_hi().to_double() : 0.0, int(pu), int(pv));
       x.bisect();
     }
-    if (std::getenv("JETRIDGE_DEBUG_FILL"))
-      std::fprintf(stderr, "root v in [%g, %g]: box u [%g, %g] v [%g, %g] pu %d pv %d\n", vr.r.lo.to_double(), vr.r.hi.to_double(),
-                   box.u0.to_double(), box.u1.to_double(), box.v0.to_double(), box.v1.to_double(), int(pu), int(pv));
     if (pu != Place::inside || pv != Place::inside) continue;
+    if (u_exact_side) {  // on a side u = u0, u1 of D: a border point of S_b (the thesis's D is open)
+      ++out.on_sides;
+      continue;
+    }
     ++out.in_domain;
     StudyPoint sp;
     sp.box = box;

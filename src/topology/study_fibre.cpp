@@ -119,10 +119,23 @@ FibrePoints intermediate_fibre(const ZPoly& f, const Box& d, const Rational& del
   const Rational width = (d.u1 - d.u0) / Rational(1 << 16);  // so that drawings put vertices near their points
   for (RealRoot r : fibre_roots(f, var_v, delta, d.u0, d.u1)) {
     refine_root(g.get(), r, width);
-    if (r.lo == d.u0 || r.hi == d.u1)
-      if (f.sign_at(r.lo == d.u0 ? d.u0 : d.u1, delta) == 0)
-        throw TopologyError("the curve passes through the corner-like point (" + (r.lo == d.u0 ? d.u0 : d.u1).str() +
-                            ", " + delta.str() + ") of a side (not generic)");
+    if (r.lo == d.u0 || r.hi == d.u1) {
+      const Rational& side = r.lo == d.u0 ? d.u0 : d.u1;
+      if (f.sign_at(side, delta) == 0) {
+        if (delta != d.v0 && delta != d.v1)  // on a side u = const: a border point, whose strip holds it
+          throw TopologyError("the curve meets the side u = " + side.str() + " at v = " + delta.str() +
+                              " outside the border points' strips (a border point is missing)");
+        // A corner (transversal, checked by curve_topology): the arc's tangent (f_v, -f_u) points
+        // into D from the bottom-left and top-right corners iff f_u, f_v differ in sign, from the
+        // other two iff they agree. Otherwise the curve only touches D there (an isolated point).
+        const int su = f.du().sign_at(side, delta), sv = f.dv().sign_at(side, delta);
+        const bool rising = su != sv;  // dv/du = -f_u / f_v > 0
+        const bool into = (side == d.u0) == (delta == d.v0) ? rising : !rising;
+        if (!into)
+          throw TopologyError("the curve touches D only at its corner (" + side.str() + ", " + delta.str() +
+                              ") (an isolated point of the curve in D: not handled)");
+      }
+    }
     FibrePoint p;
     p.box = Box{r.lo, r.hi, delta, delta};
     p.kind = delta == d.v0 || delta == d.v1 ? VertexKind::border : VertexKind::regular;

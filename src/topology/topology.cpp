@@ -60,10 +60,14 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
                           const EdgeColoring& coloring) {
   if (f.is_zero()) throw TopologyError("the curve polynomial is zero");
   if (!(d.u0 < d.u1 && d.v0 < d.v1)) throw TopologyError("empty domain");
+  // A corner on the curve is a vertex of the side fibre v = v0 or v1 (intermediate_fibre), when
+  // the curve crosses it transversally to both sides; tangent to a side there is not generic.
+  const ZPoly fu = f.du(), fv = f.dv();
   for (const Rational* u : {&d.u0, &d.u1})
     for (const Rational* v : {&d.v0, &d.v1})
-      if (f.sign_at(*u, *v) == 0)
-        throw TopologyError("the curve passes through the corner (" + u->str() + ", " + v->str() + ") of D (not generic)");
+      if (f.sign_at(*u, *v) == 0 && (fu.sign_at(*u, *v) == 0 || fv.sign_at(*u, *v) == 0))
+        throw TopologyError("the curve passes through the corner (" + u->str() + ", " + v->str() +
+                            ") of D tangent to a side or singular (not generic)");
   auto step = [&](const char* name, const std::vector<FibrePoints>& done) {
     if (options.deadline && Clock::now() > *options.deadline) throw TopologyTimeout(name, partial_graph(done));
     if (options.progress) options.progress(name);
@@ -204,6 +208,8 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
   for (const StudyPoint& p : st.S_p.points) out.push_back(StudyBox{p.box, VertexKind::purple, p.refine});
   for (const StudyPoint& p : st.S_c.points) out.push_back(StudyBox{p.box, VertexKind::critical, p.refine});
   for (const StudyPoint& p : st.S_b.points) {
+    // A border point at a corner is a vertex of the side fibre v = v0 or v1 (intermediate_fibre).
+    if (p.box.v0 == p.box.v1 && (p.box.v0 == domain.v0 || p.box.v0 == domain.v1)) continue;
     // A box on the side, into D: [u0, u0 + w] (or [u1 - w, u1]), w its size (at least its height).
     Box b = p.box;
     Rational w = std::max(b.u1 - b.u0, b.v1 - b.v0);

@@ -123,33 +123,33 @@ TEST(StudyPoints, SmallSurfacesAgreeWithSingular) {
   }
 }
 
-// Table 7.1 (the (4,4) Bezier surface of §7.9.1). S_c is the largest system (about a minute).
-// Disabled: on this surface 19 fibres hold several common points of every pair (the roots shared by the
-// leading coefficients or higher subresultant fibres), not handled yet; run with --gtest_also_run_disabled_tests.
-TEST(StudyPoints, DISABLED_ThesisBezierSurfaceTable71) {
+// Table 7.1 (the (4,4) Bezier surface of §7.9.1); S_c is the largest system (minutes).
+// Complex counts are distinct solutions after localization (notes/study-point-counts.md). Real
+// counts: S_p has 31 real points after removing the umbilics; the thesis's 47 is 31 + the 16 real
+// umbilics, i.e. the real solutions of <a, b, a', b'> before localization. In D: S_c has 20 real
+// points in the closed square, one of them exactly on the side u = 0 (at v = 1/2, a border point of
+// S_b); the thesis's 19 is the open square.
+TEST(StudyPoints, ThesisBezierSurfaceTable71) {
   const ps::Surface s = ps::read_surface_file(example("bezier44_height.surf"));
   ps::StudyOptions o;
   o.threads = 2;
-  ps::StudyPoints st;
-  try {
-    st = ps::study_points(s, o);
-  } catch (const ps::StudyError& e) {
-    o.critical = false;  // S_c not handled on this surface yet: check the rest
-    st = ps::study_points(s, o);
-    ADD_FAILURE() << e.what();
-  }
+  const ps::StudyPoints st = ps::study_points(s, o);
   EXPECT_EQ(st.S_u.complex_solutions, 160);
   EXPECT_EQ(st.S_u.real_solutions, 16);
   EXPECT_EQ(st.S_u.in_domain, 8);
   EXPECT_EQ(st.S_p.complex_solutions, 749);
-  EXPECT_EQ(st.S_p.real_solutions, 47);
+  EXPECT_EQ(st.S_p.real_solutions, 31);
   EXPECT_EQ(st.S_p.in_domain, 17);
   for (const ps::StudyPoint& p : st.S_p.points) EXPECT_EQ(p.kind, 1);  // delta(P2) > 0
   const ps::RidgeCurve r = ps::ridge_curve(s);
   check_boxes(s, st.S_p, {&r.a, &r.b, &r.ap, &r.bp}, Rational(1, 1000000));
-  if (st.S_c.computed) {
-    EXPECT_EQ(st.S_c.complex_solutions, 1432);
-    EXPECT_EQ(st.S_c.real_solutions, 44);
-    EXPECT_EQ(st.S_c.in_domain, 19);
-  }
+  ASSERT_TRUE(st.S_c.computed);
+  EXPECT_EQ(st.S_c.complex_solutions, 1432);
+  EXPECT_EQ(st.S_c.real_solutions, 44);
+  EXPECT_EQ(st.S_c.in_domain, 19);
+  EXPECT_EQ(st.S_c.on_sides, 1);
+  const ps::ZPoly Pu = r.P.du();
+  check_boxes(s, st.S_c, {&r.P, &Pu}, Rational(1, 1000000));
+  // The side point is a border point: P(0, 1/2) = 0.
+  EXPECT_EQ(r.P.sign_at(Rational(0), Rational(1, 2)), 0);
 }

@@ -210,8 +210,28 @@ TEST(CurveTopology, MissingStudyPointsAreReported) {
                                   {{around(Rational(3, 4), Rational(-1, 2), Rational(1, 100)), VertexKind::critical},
                                    {around(Rational(3, 4), Rational(1, 2), Rational(1, 100)), VertexKind::critical}}),
                ps::TopologyError);
-  // A curve through a corner of D.
-  EXPECT_THROW(ps::curve_topology(poly({{1, 1, 0}, {-1, 0, 1}}), box(0, 1, 0, 1), {}), ps::TopologyError);
+}
+
+// A curve through a corner of D, transversal to both sides, is a vertex of the side fibre there
+// (the (4,4) patch's ridge curve passes through (0, 0) and (0, 1)); one that only touches D at
+// a corner, or is tangent to a side there, is refused.
+TEST(CurveTopology, CornersOnTheCurve) {
+  const ps::Box d = box(0, 1, 0, 1);
+  const ps::RidgeGraph g = ps::curve_topology(poly({{1, 1, 0}, {-1, 0, 1}}), d, {});  // u = v: (0, 0) and (1, 1)
+  check_structure(g, d);
+  ASSERT_EQ(g.vertices.size(), 2u);
+  ASSERT_EQ(g.edges.size(), 1u);
+  EXPECT_EQ(count(g, VertexKind::border), 2);
+  EXPECT_EQ(g.vertices[g.edges[0].a].u, Rational(0));
+  EXPECT_EQ(g.vertices[g.edges[0].b].u, Rational(1));
+  // u + v = 1 through (1, 0) and (0, 1): falling, into D from those two corners.
+  const ps::RidgeGraph h = ps::curve_topology(poly({{1, 1, 0}, {1, 0, 1}, {-1, 0, 0}}), d, {});
+  ASSERT_EQ(h.edges.size(), 1u);
+  EXPECT_EQ(h.vertices[h.edges[0].a].u, Rational(1));
+  EXPECT_EQ(h.vertices[h.edges[0].b].u, Rational(0));
+  // u + v = 0 meets D at (0, 0) only; v = u^2 is tangent to v = 0 at (0, 0).
+  EXPECT_THROW(ps::curve_topology(poly({{1, 1, 0}, {1, 0, 1}}), d, {}), ps::TopologyError);
+  EXPECT_THROW(ps::curve_topology(poly({{1, 0, 1}, {-1, 2, 0}}), d, {}), ps::TopologyError);
 }
 
 TEST(CurveTopology, DeadlineStopsBetweenStages) {

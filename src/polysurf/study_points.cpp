@@ -44,12 +44,45 @@ XPoly on_vertical_side(const ZPoly& P, const Rational& c) {
   return out;
 }
 
+// Certifies that F and G have no common zero in [u0, u1] x [v_lo, v_hi] (a thin strip): every
+// piece of a bisection of [u0, u1] has F or G certified nonzero on it (balls). False if undecided.
+bool no_common_zero_in_strip(const ZPoly& F, const ZPoly& G, const Domain& dom, const Rational& v_lo,
+                             const Rational& v_hi) {
+  const BoxPoly bf(F), bg(G);
+  slong bits = 0;
+  for (const ZPoly* p : {&F, &G})
+    for (long i = 0; i < p->terms(); ++i) bits = std::max<slong>(bits, static_cast<slong>(fmpz_bits(p->coeff(i))));
+  const slong prec = 2 * bits + 64;
+  struct Piece {
+    Rational a, b;
+    int depth;
+  };
+  std::vector<Piece> stack = {{dom.u0, dom.u1, 0}};
+  const Rational two(2);
+  for (long nodes = 0; !stack.empty(); ++nodes) {
+    if (nodes > 20000) return false;
+    const Piece q = std::move(stack.back());
+    stack.pop_back();
+    const Box B{q.a, q.b, v_lo, v_hi};
+    Ball y;
+    bf.on(y.get(), B, prec);
+    if (!arb_contains_zero(y.get())) continue;
+    bg.on(y.get(), B, prec);
+    if (!arb_contains_zero(y.get())) continue;
+    if (q.depth >= 40) return false;
+    const Rational m = (q.a + q.b) / two;
+    stack.push_back({m, q.b, q.depth + 1});
+    stack.push_back({q.a, m, q.depth + 1});
+  }
+  return true;
+}
+
 // Counts and certified boxes of a system's solutions (its pieces): every real root of every
 // piece's polynomial in v isolated, the intervals made pairwise disjoint (the pieces are coprime
 // factors of one square-free resultant), then each point boxed: u from the parameterization
 // (RootBox) or from the fibre's roots over the number field (field pieces).
-void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width,
-          const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
+void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width, const ZPoly& F,
+          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
   out.complex_solutions = pieces.count();
   struct VRoot {
     const XPoly* poly;
@@ -158,10 +191,19 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         throw std::logic_error("study points: no enclosure of u at an exact root");
       }
       if (round > 20000) throw std::logic_error("study points: a box could not be decided");
+      // u = -s10 / s11 still unknown: s10 and s11 nearly vanish together here (a cluster of their
+      // roots next to this root of E, near a fibre with a point at infinity). Deciding it needs
+      // the v-interval far below the cluster's size; first try to show that no common zero of
+      // (F, G) lies over [u0, u1] in this thin strip, so the point is outside D.
+      if (!x.y_known() && round > 0 && round % 48 == 0 && no_common_zero_in_strip(F, G, dom, x.x_lo(), x.x_hi())) {
+        pu = Place::outside;
+        break;
+      }
       x.bisect();
     }
     if (pu != Place::inside || pv != Place::inside) continue;
-    if (u_exact_side) {  // on a side u = u0, u1 of D: a border point of S_b (the thesis's D is open)
+    if (u_exact_side || (box.u0 == box.u1 && (box.u0 == dom.u0 || box.u0 == dom.u1))) {
+      // On a side u = u0, u1 of D: a border point of S_b (the thesis's D is open).
       ++out.on_sides;
       continue;
     }
@@ -274,7 +316,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     step("S_p: real roots and boxes");
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
     const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
-    fill(out.S_p, sp, dom, options.width, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
+    fill(out.S_p, sp, dom, options.width, r.a, r.ap, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
          [&](Box& b) { return box_sign(deltaP2, b); });
     out.S_p.seconds = since(t);
     out.S_p.computed = true;
@@ -299,7 +341,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
                      std::to_string(C.special.degree()) +
                      " special fibres solved in number fields; umbilics and V(a, b, a', b') removed by gcds";
     step("S_c: real roots and boxes");
-    fill(out.S_c, sc, dom, options.width, nullptr, nullptr);
+    fill(out.S_c, sc, dom, options.width, r.P, Pu, nullptr, nullptr);
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }

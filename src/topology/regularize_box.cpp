@@ -133,7 +133,7 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
     side_fail = c.sides_clear ? 0 : side_fail + 1;
     // v: the root's interval, at most half the height (an exact root gets a small margin).
     const Rational h = cur.v1 - cur.v0;
-    refine_root(g.get(), r, h / two);
+    if (!r.exact()) refine_root(g.get(), r, h / two);
     if (r.exact()) {
       cur.v0 = r.lo - h / four;
       cur.v1 = r.lo + h / four;

@@ -216,6 +216,11 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
     if (w.is_zero()) w = (domain.u1 - domain.u0) / Rational(1 << 20);
     const Rational half = (domain.u1 - domain.u0) / Rational(2);
     if (half < w) w = half;
+    if (b.v0 == b.v1) {  // an exact (rational) root: a box of height w around it, inside D
+      const Rational v = b.v0, m = w / Rational(2);
+      b.v0 = std::max(domain.v0, v - m);
+      b.v1 = std::min(domain.v1, v + m);
+    }
     if (p.kind == 0) {
       b.u0 = domain.u0;
       b.u1 = domain.u0 + w;

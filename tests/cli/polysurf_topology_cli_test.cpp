@@ -128,8 +128,6 @@ TEST(cli_polysurf_topology, SmallSurfaceOutputs) {
   const std::string surf = dir.write("small.surf", "domain -1 1 -1 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n");
   const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(json) + " --svg " +
                                     shell_quoted(svg) + " --obj " + shell_quoted(obj));
-  if (r.status != 0 && r.err.find("study points:") != std::string::npos)
-    GTEST_SKIP() << "polysurf_study cannot compute this surface's study points yet: " << r.err;
   ASSERT_EQ(r.status, 0) << r.err;
   check_outputs(json, svg, obj);
 }

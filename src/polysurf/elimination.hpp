@@ -309,13 +309,19 @@ class RootBox {
     return true;
   }
   void update_y() {
-    // A new expansion when the interval is far narrower than the one it was made for (the
-    // centre may then be far from the root, relative to the width).
-    const bool stale = !expanded_ || (root_.hi - root_.lo) * Rational(1L << 30) < w_;
-    if (stale) expand(std::max<slong>(prec_, 64 + bits_ + 2 * depth_));
+    // The expansion at c stays valid on every later (narrower) interval, and sharp while the
+    // terms d_j (x - c)^j do not cancel much; a new one (re-centred) only when it no longer
+    // decides and the interval is far narrower than the one it was made for. (An expansion is a
+    // Taylor shift of a degree-3000 polynomial at thousands of bits: seconds.)
+    if (!expanded_) expand(std::max<slong>(prec_, 64 + bits_ + 2 * depth_));
     for (;;) {
       y_known_ = enclose_y();
       if (y_known_) return;
+      if ((root_.hi - root_.lo) * Rational(1L << 30) < w_) {
+        expand(std::max<slong>(prec_, 64 + bits_ + 2 * depth_));
+        y_known_ = enclose_y();
+        if (y_known_) return;
+      }
       // Undecided: the interval is too wide (d has a root near x0: bisect on), or d(c) is
       // not certified nonzero at this precision (more bits, at the same centre).
       Ball d0;

@@ -12,7 +12,8 @@ foreach(layer mesh jets io surfaces study ridges polysurf topology render cli)
       JETRIDGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
       JETRIDGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_dependencies(test_${layer} jetridge_cli)
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # 1800 s: the (4,4) patch's Table 7.1 and Fig. 7.4 tests take about 5 minutes each on one core.
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
   endif()
 endforeach()
 

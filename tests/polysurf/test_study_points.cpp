@@ -123,16 +123,16 @@ TEST(StudyPoints, SmallSurfacesAgreeWithSingular) {
   }
 }
 
-// Table 7.1 (the (4,4) Bezier surface of §7.9.1); S_c is the largest system (minutes).
-// Complex counts are distinct solutions after localization (notes/study-point-counts.md). Real
-// counts: S_p has 31 real points after removing the umbilics; the thesis's 47 is 31 + the 16 real
-// umbilics, i.e. the real solutions of <a, b, a', b'> before localization. In D: S_c has 20 real
-// points in the closed square, one of them exactly on the side u = 0 (at v = 1/2, a border point of
-// S_b); the thesis's 19 is the open square.
+// Table 7.1 (the (4,4) Bezier surface of §7.9.1), S_u and S_p; S_c (minutes) is checked with the
+// graph in RidgeTopology.ThesisBezierPatchFigure74, which needs it anyway. Complex counts are
+// distinct solutions after localization (notes/study-point-counts.md). S_p has 31 real points
+// after removing the umbilics; the thesis's 47 is 31 + the 16 real umbilics, i.e. the real
+// solutions of <a, b, a', b'> before localization.
 TEST(StudyPoints, ThesisBezierSurfaceTable71) {
   const ps::Surface s = ps::read_surface_file(example("bezier44_height.surf"));
   ps::StudyOptions o;
   o.threads = 2;
+  o.critical = false;
   const ps::StudyPoints st = ps::study_points(s, o);
   EXPECT_EQ(st.S_u.complex_solutions, 160);
   EXPECT_EQ(st.S_u.real_solutions, 16);
@@ -143,13 +143,5 @@ TEST(StudyPoints, ThesisBezierSurfaceTable71) {
   for (const ps::StudyPoint& p : st.S_p.points) EXPECT_EQ(p.kind, 1);  // delta(P2) > 0
   const ps::RidgeCurve r = ps::ridge_curve(s);
   check_boxes(s, st.S_p, {&r.a, &r.b, &r.ap, &r.bp}, Rational(1, 1000000));
-  ASSERT_TRUE(st.S_c.computed);
-  EXPECT_EQ(st.S_c.complex_solutions, 1432);
-  EXPECT_EQ(st.S_c.real_solutions, 44);
-  EXPECT_EQ(st.S_c.in_domain, 19);
-  EXPECT_EQ(st.S_c.on_sides, 1);
-  const ps::ZPoly Pu = r.P.du();
-  check_boxes(s, st.S_c, {&r.P, &Pu}, Rational(1, 1000000));
-  // The side point is a border point: P(0, 1/2) = 0.
-  EXPECT_EQ(r.P.sign_at(Rational(0), Rational(1, 2)), 0);
+  EXPECT_FALSE(st.S_c.computed);
 }

@@ -2,6 +2,7 @@
 // the thesis's (4,4) patch (Fig. 7.4: 8 umbilics, 3 of them 3-ridge, 17 purple points, 19
 // critical points). Takes minutes (S_c).
 #include <jetridge/polysurf_study.hpp>
+#include <jetridge/polysurf_umbilics.hpp>
 #include <jetridge/polysurf_topology.hpp>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,20 @@ TEST(RidgeTopology, ThesisBezierPatchFigure74) {
   ps::StudyOptions o;
   o.threads = 2;
   const ps::StudyPoints st = ps::study_points(s, o);
+  // Table 7.1's S_c (S_u and S_p: StudyPoints.ThesisBezierSurfaceTable71). In D: 20 real critical
+  // points in the closed square, one exactly at (0, 1/2) on the side u = 0 (a border point of S_b:
+  // P(0, 1/2) = 0); the thesis's 19 is the open square.
+  ASSERT_TRUE(st.S_c.computed);
+  EXPECT_EQ(st.S_c.complex_solutions, 1432);
+  EXPECT_EQ(st.S_c.real_solutions, 44);
+  EXPECT_EQ(st.S_c.in_domain, 19);
+  EXPECT_EQ(st.S_c.on_sides, 1);
+  EXPECT_EQ(r.P.sign_at(ps::Rational(0), ps::Rational(1, 2)), 0);
+  const ps::ZPoly Pu = r.P.du();
+  for (const ps::StudyPoint& p : st.S_c.points) {
+    EXPECT_EQ(ps::box_sign(r.P, p.box), 0);  // neither P nor P_u certified nonzero on the box
+    EXPECT_EQ(ps::box_sign(Pu, p.box), 0);
+  }
   const ps::RidgeGraph g = ps::ridge_topology(r, s.domain, st);
   EXPECT_EQ(count(g, VertexKind::umbilic3) + count(g, VertexKind::umbilic1), 8);
   EXPECT_EQ(count(g, VertexKind::umbilic3), 3);

@@ -35,7 +35,7 @@ nlohmann::json interval(const ps::Rational& lo, const ps::Rational& hi) {
 }
 
 nlohmann::json system_json(const ps::StudySystem& s) {
-  return {{"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides}};
+  return {{"computed", s.computed}, {"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides}};
 }
 
 nlohmann::json graph_json(const ps::RidgeGraph& g) {
@@ -153,6 +153,7 @@ void run_topology(const TopologyArgs& a) {
     ps::StudyOptions so;
     so.threads = a.threads;
     so.progress = ticker.callback();
+    if (deadline) so.deadline = *deadline;  // checked between the systems' stages
     st = ps::study_points(surface, so);
   } catch (const ps::SurfaceError& e) {
     throw ps::SurfaceError(a.surface + ": " + e.what());
@@ -165,6 +166,8 @@ void run_topology(const TopologyArgs& a) {
                     {"S_b", system_json(st.S_b)}};
   for (const auto& [name, s] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
     seconds[name] = s->seconds;
+  // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
+  if (!st.stopped.empty()) stop("the end of the study points (" + st.stopped + ")", nullptr);
   if (deadline && Clock::now() > *deadline) stop("the topology", nullptr);
 
   ps::TopologyOptions to;

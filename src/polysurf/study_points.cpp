@@ -82,7 +82,8 @@ bool no_common_zero_in_strip(const ZPoly& F, const ZPoly& G, const Domain& dom, 
 // factors of one square-free resultant), then each point boxed: u from the parameterization
 // (RootBox) or from the fibre's roots over the number field (field pieces).
 void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width, const ZPoly& F,
-          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
+          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind,
+          Clock::time_point deadline, const char* stage) {
   out.complex_solutions = pieces.count();
   struct VRoot {
     const XPoly* poly;
@@ -130,6 +131,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     elims.push_back(std::make_shared<const Elimination>(std::move(e)));
   }
   for (const VRoot& vr : roots) {
+    if (Clock::now() > deadline) throw DeadlinePassed(stage);
     if (vr.field) {
       const FieldPiece& fp = pieces.fields[vr.piece];
       const std::vector<FieldPoint> pts = field_points_on_fibre(fp, vr.r, width, dom);
@@ -317,7 +319,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
     const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
     fill(out.S_p, sp, dom, options.width, r.a, r.ap, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
-         [&](Box& b) { return box_sign(deltaP2, b); });
+         [&](Box& b) { return box_sign(deltaP2, b); }, options.deadline, "S_p (its boxes)");
     out.S_p.seconds = since(t);
     out.S_p.computed = true;
   }
@@ -341,7 +343,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
                      std::to_string(C.special.degree()) +
                      " special fibres solved in number fields; umbilics and V(a, b, a', b') removed by gcds";
     step("S_c: real roots and boxes");
-    fill(out.S_c, sc, dom, options.width, r.P, Pu, nullptr, nullptr);
+    fill(out.S_c, sc, dom, options.width, r.P, Pu, nullptr, nullptr, options.deadline, "S_c (its boxes)");
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }

@@ -72,6 +72,24 @@ TEST(cli_polysurf_topology, TimeLimitStopsWithWhatWasCertified) {
   EXPECT_FALSE(std::filesystem::exists(svg));  // only the JSON says what was certified
 }
 
+// Stopped inside the study points (S_c takes minutes on this surface): the systems done are in
+// GRAPH.json with their counts, the others marked not computed.
+TEST(cli_polysurf_topology, TimeLimitInsideTheStudyPoints) {
+  TempDir dir;
+  const std::string json = dir.path("g.json");
+  const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(example("bezier44_height.surf")) + " --json " +
+                                    shell_quoted(json) + " --time-limit 5");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("time limit of"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
+  EXPECT_EQ(j.at("complete"), false);
+  EXPECT_NE(j.at("stopped_before").get<std::string>().find("study points"), std::string::npos);
+  const auto& sys = j.at("systems");
+  EXPECT_EQ(sys.at("S_u").at("computed"), true);  // the umbilics take under a second
+  EXPECT_EQ(sys.at("S_u").at("complex"), 160);
+  EXPECT_EQ(sys.at("S_c").at("computed"), false);
+}
+
 // A complete run: the schema of GRAPH.json, and the SVG and OBJ consistent with it.
 void check_outputs(const std::string& json, const std::string& svg, const std::string& obj) {
   const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));

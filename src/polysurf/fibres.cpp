@@ -527,29 +527,16 @@ std::vector<FieldPoint> field_points_on_fibre(const FieldPiece& fp, RealRoot v, 
     if (vanishes_at(fp.g, c, K)) exact_sides.push_back(c);
   for (slong prec = 128;; prec *= 2) {
     if (prec > (1L << 20)) throw std::logic_error("study points: a fibre's roots could not be separated");
+    const auto halve = [&] {
+      const Rational mid = (v.lo + v.hi) / two;
+      const int s = sign_at(fp.f.get(), mid);
+      if (s == 0) v.lo = v.hi = mid;
+      else if (s == v.sign_right_of_lo) v.lo = mid;
+      else v.hi = mid;
+    };
     // v within the width, then prec / 4 more halvings for the precision.
-    for (int k = 0; k < prec / 2 && !v.exact() && v.hi - v.lo > width; ++k) {
-      const Rational mid = (v.lo + v.hi) / two;
-      const int s = sign_at(fp.f.get(), mid);
-      if (s == 0) {
-        v.lo = v.hi = mid;
-      } else if (s == v.sign_right_of_lo) {
-        v.lo = mid;
-      } else {
-        v.hi = mid;
-      }
-    }
-    for (int k = 0; k < prec / 4 && !v.exact(); ++k) {  // and narrower still for the precision
-      const Rational mid = (v.lo + v.hi) / two;
-      const int s = sign_at(fp.f.get(), mid);
-      if (s == 0) {
-        v.lo = v.hi = mid;
-      } else if (s == v.sign_right_of_lo) {
-        v.lo = mid;
-      } else {
-        v.hi = mid;
-      }
-    }
+    for (int k = 0; k < prec / 2 && !v.exact() && v.hi - v.lo > width; ++k) halve();
+    for (int k = 0; k < prec / 4 && !v.exact(); ++k) halve();
     Ball vb;  // w = c v
     set_interval(vb.get(), v.lo, v.hi, prec);
     arb_mul_fmpz(vb.get(), vb.get(), K.c.get(), prec);

@@ -189,15 +189,17 @@ inline Place place(const Rational& a, const Rational& b, const Rational& lo, con
 }
 
 // One real root x0 of the eliminant E and its point (x0, y0), y0 = -s10(x0) / s11(x0),
-// enclosed ever more tightly: x exactly (a rational root) or in an isolating interval of E,
-// bisected with exact signs; y by the centred form of s10 and s11 at a point of the interval.
+// enclosed ever more tightly: x exactly (a rational root) or in an isolating interval of E; y by
+// s10 and s11 evaluated on that interval in balls.
 //
-// Everything exact stays at the size of E's coefficients: the signs of E at the dyadic midpoints
-// are decided in balls at a precision that grows with the depth (exact arithmetic only when the
-// balls cannot tell), and the Taylor expansions n(c + s), d(c + s) are computed in balls, so their
-// coefficients are the derivatives at c and their enclosures on the interval are sharp however
-// much s10's and s11's large coefficients cancel. (Exact local coordinates D^N p(lo + w t) grow by
-// deg p bits per bisection: at depth 100 on a degree-2000 eliminant they take megabytes.)
+// E, s10 and s11 have large coefficients that cancel at x0 (degree 3000 and 9000-bit
+// coefficients for S_c on the (4,4) surface, values thousands of bits smaller), so a ball
+// evaluation on an interval of width w has a radius of about 2^(bits) w: y is known once w is
+// far below |s11(x0)| / 2^(bits). The interval gets there by Newton steps, each certified by
+// exact signs of E at the new ends (a sign change inside the isolating interval is the root),
+// so its width squares at each step; a bisection when a step cannot be certified. The signs
+// and values at points are computed in balls at a precision above the cancellation (exact
+// arithmetic only when the balls cannot tell).
 inline std::vector<const Rational*> x_sides_ptrs(const std::vector<Rational>& v) {
   std::vector<const Rational*> p;
   for (const Rational& r : v) p.push_back(&r);
@@ -216,14 +218,34 @@ inline int sign_at_adaptive(const XPoly& p, const Rational& t, slong prec) {
   return sign_at(p.get(), t);
 }
 
+// floor(x 2^k) / 2^k for the midpoint of the ball x.
+inline Rational dyadic_below(const arb_t x, slong k) {
+  arf_t m;
+  arf_init(m);
+  arf_mul_2exp_si(m, arb_midref(x), k);
+  Integer z;
+  arf_get_fmpz(z.get(), m, ARF_RND_FLOOR);
+  arf_clear(m);
+  Integer p2(1);
+  fmpz_mul_2exp(p2.get(), p2.get(), static_cast<flint_bitcnt_t>(k));
+  return Rational::from_fmpz(z.get()) / Rational::from_fmpz(p2.get());
+}
+
+// -log2 of a positive rational, rounded down (0 for >= 1).
+inline slong bits_below(const Rational& w) {
+  if (w.sign() <= 0) return 0;
+  return std::max<slong>(0, static_cast<slong>(fmpz_bits(w.den())) - static_cast<slong>(fmpz_bits(w.num())));
+}
+
 class RootBox {
  public:
   // x_sides: domain sides that are values of x (the coordinate is x itself), else empty.
   RootBox(const Elimination& e, const RealRoot& r, std::vector<Rational> x_sides, slong prec) : e_(e), prec_(prec) {
     root_ = r;
-    slong bits = 0;
-    for (const XPoly* q : {&e.E, &e.s10, &e.s11}) bits = std::max(bits, std::labs(fmpz_poly_max_bits(q->get())));
-    bits_ = bits;
+    isolating_ = r;
+    for (const XPoly* q : {&e.E, &e.s10, &e.s11})
+      bits_ = std::max<slong>(bits_, std::labs(fmpz_poly_max_bits(q->get())));
+    fmpz_poly_derivative(dE_.get(), e.E.get());
     // A domain side that is the root makes it exact (bisection would never reach it).
     for (const Rational* side : x_sides_ptrs(x_sides))
       if (!root_.exact() && root_.lo <= *side && *side <= root_.hi && sign_at(e.E.get(), *side) == 0) {
@@ -238,7 +260,6 @@ class RootBox {
   }
   RootBox(const RootBox&) = delete;
   RootBox& operator=(const RootBox&) = delete;
-  ~RootBox() { clear_expansion(); }
 
   bool x_exact() const { return root_.exact(); }
   const Rational& x_lo() const { return root_.lo; }
@@ -247,25 +268,73 @@ class RootBox {
   const Rational& y_hi() const { return y_hi_; }
   bool y_known() const { return y_known_; }
   const RealRoot& global_root() const { return root_; }
+  const RealRoot& isolating() const { return isolating_; }  // as given: no other root of E in it
 
-  // Halves the x-interval (exact sign of E at the midpoint), then the y-enclosure.
-  void bisect() {
+  // Narrows the x-interval (a certified Newton step, else a halving), then the y-enclosure.
+  void tighten() {
     if (root_.exact()) return;
-    const Rational m = (root_.lo + root_.hi) / Rational(2);
-    ++depth_;
-    const int s = sign_at_adaptive(e_.E, m, 64 + bits_ + 2 * depth_);
-    if (s == 0) {
-      root_.lo = root_.hi = m;
-      root_.sign_right_of_lo = 0;
-      set_exact_y();
-      return;
-    }
-    if (s == root_.sign_right_of_lo) root_.lo = m;
-    else root_.hi = m;
-    update_y();
+    if (!newton_step()) halve();
+    if (root_.exact()) set_exact_y();
+    else update_y();
   }
 
  private:
+  slong sign_prec(const Rational& t) const { return 64 + bits_ + 2 * static_cast<slong>(fmpz_bits(t.den())); }
+  // An exact root at t: false; otherwise the interval's end moves to t.
+  void move_end(const Rational& t, int s) {
+    if (s == 0) {
+      root_.lo = root_.hi = t;
+      root_.sign_right_of_lo = 0;
+    } else if (s == root_.sign_right_of_lo) {
+      root_.lo = t;
+    } else {
+      root_.hi = t;
+    }
+  }
+  void halve() {
+    const Rational m = (root_.lo + root_.hi) / Rational(2);
+    move_end(m, sign_at_adaptive(e_.E, m, sign_prec(m)));
+  }
+  // One Newton step from the midpoint (an error of about C w^2 for a width w), kept as the
+  // interval x~ -+ 2^-k where E's exact signs at its ends show the root between them. The gain
+  // k - kw (kw: the width's bits) is adaptive: it doubles after a success, halves after a
+  // failure (C is unknown; the gain settles near kw - log2 C, quadratic convergence).
+  bool newton_step() {
+    const Rational w = root_.hi - root_.lo;
+    const slong kw = bits_below(w);
+    if (kw < 4) return false;  // too wide for Newton from the midpoint to be reliable
+    const Rational m = (root_.lo + root_.hi) / Rational(2);
+    slong gain = std::clamp<slong>(gain_, 2, std::min<slong>(kw, 4096));
+    const slong q = 64 + bits_ + 2 * (kw + gain);
+    Ball M, f, df, x;
+    arb_set_fmpq(M.get(), m.get(), q);
+    arb_fmpz_poly_evaluate_arb(f.get(), e_.E.get(), M.get(), q);
+    arb_fmpz_poly_evaluate_arb(df.get(), dE_.get(), M.get(), q);
+    if (arb_contains_zero(df.get())) return false;
+    arb_div(x.get(), f.get(), df.get(), q);
+    arb_sub(x.get(), M.get(), x.get(), q);
+    if (!arb_is_finite(x.get())) return false;
+    for (; gain >= 2; gain /= 2) {
+      const slong k = kw + gain;
+      Rational one_k(1);
+      fmpz_mul_2exp(fmpq_denref(one_k.get()), fmpq_denref(one_k.get()), static_cast<flint_bitcnt_t>(k));
+      const Rational c = dyadic_below(x.get(), k + 2);
+      const Rational lo = c - one_k, hi = c + one_k;
+      if (lo <= root_.lo || hi >= root_.hi) continue;
+      const int slo = sign_at_adaptive(e_.E, lo, sign_prec(lo));
+      if (slo == 0) return move_end(lo, 0), true;
+      if (slo != root_.sign_right_of_lo) continue;  // the root is left of lo
+      const int shi = sign_at_adaptive(e_.E, hi, sign_prec(hi));
+      if (shi == 0) return move_end(hi, 0), true;
+      if (shi == slo) continue;  // the root is right of hi
+      root_.lo = lo;
+      root_.hi = hi;
+      gain_ = 2 * gain;
+      return true;
+    }
+    gain_ = 2;
+    return false;
+  }
   void set_exact_y() {  // s11 does not vanish at a root of E
     Rational n, d;
     fmpz_poly_evaluate_fmpq(n.get(), e_.s10.get(), root_.lo.get());
@@ -273,90 +342,82 @@ class RootBox {
     y_lo_ = y_hi_ = -(n / d);
     y_known_ = true;
   }
-  void clear_expansion() {
-    if (!expanded_) return;
-    arb_poly_clear(n_);
-    arb_poly_clear(d_);
-    expanded_ = false;
-  }
-  // n(c + s), d(c + s) at the interval's midpoint c, in balls at precision q.
-  void expand(slong q) {
-    clear_expansion();
-    arb_poly_init(n_);
-    arb_poly_init(d_);
-    expanded_ = true;
-    c_ = (root_.lo + root_.hi) / Rational(2);
-    w_ = root_.hi - root_.lo;
-    q_ = q;
-    Ball c;
-    arb_set_fmpq(c.get(), c_.get(), q);
-    arb_poly_set_fmpz_poly(n_, e_.s10.get(), q);
-    arb_poly_set_fmpz_poly(d_, e_.s11.get(), q);
-    arb_poly_taylor_shift(n_, n_, c.get(), q);
-    arb_poly_taylor_shift(d_, d_, c.get(), q);
-  }
-  bool enclose_y() {
-    Ball S, n, d, y;
-    set_interval(S.get(), root_.lo - c_, root_.hi - c_, q_);
-    arb_poly_evaluate(n.get(), n_, S.get(), q_);
-    arb_poly_evaluate(d.get(), d_, S.get(), q_);
-    if (arb_contains_zero(d.get())) return false;
-    arb_div(y.get(), n.get(), d.get(), q_);
-    arb_neg(y.get(), y.get());
-    if (!arb_is_finite(y.get())) return false;
-    y_lo_ = lower_bound(y.get(), q_);
-    y_hi_ = upper_bound(y.get(), q_);
-    return true;
-  }
   void update_y() {
-    // The expansion at c stays valid on every later (narrower) interval, and sharp while the
-    // terms d_j (x - c)^j do not cancel much; a new one (re-centred) only when it no longer
-    // decides and the interval is far narrower than the one it was made for. (An expansion is a
-    // Taylor shift of a degree-3000 polynomial at thousands of bits: seconds.)
-    if (!expanded_) expand(std::max<slong>(prec_, 64 + bits_ + 2 * depth_));
-    for (;;) {
-      y_known_ = enclose_y();
-      if (y_known_) return;
-      if ((root_.hi - root_.lo) * Rational(1L << 30) < w_) {
-        expand(std::max<slong>(prec_, 64 + bits_ + 2 * depth_));
-        y_known_ = enclose_y();
-        if (y_known_) return;
-      }
-      // Undecided: the interval is too wide (d has a root near x0: bisect on), or d(c) is
-      // not certified nonzero at this precision (more bits, at the same centre).
-      Ball d0;
-      arb_poly_get_coeff_arb(d0.get(), d_, 0);
-      if (!arb_contains_zero(d0.get()) || q_ > (1L << 18)) return;
-      expand(2 * q_);
-    }
+    const slong q = std::max<slong>(prec_, 64 + bits_ + bits_below(root_.hi - root_.lo));
+    Ball X, n, d, y;
+    set_interval(X.get(), root_.lo, root_.hi, q);
+    arb_fmpz_poly_evaluate_arb(d.get(), e_.s11.get(), X.get(), q);
+    y_known_ = false;
+    if (arb_contains_zero(d.get())) return;
+    arb_fmpz_poly_evaluate_arb(n.get(), e_.s10.get(), X.get(), q);
+    arb_div(y.get(), n.get(), d.get(), q);
+    arb_neg(y.get(), y.get());
+    if (!arb_is_finite(y.get())) return;
+    y_lo_ = lower_bound(y.get(), q);
+    y_hi_ = upper_bound(y.get(), q);
+    y_known_ = true;
   }
 
   const Elimination& e_;
-  slong prec_, bits_ = 0, q_ = 0;
-  long depth_ = 0;
+  slong prec_, bits_ = 0, gain_ = 8;
+  XPoly dE_;
   RealRoot root_;  // exact, or an isolating interval
-  bool expanded_ = false;
-  arb_poly_t n_, d_;
-  Rational c_, w_;
+  RealRoot isolating_;
   Rational y_lo_, y_hi_;
   bool y_known_ = true;
 };
 
-// A solution's box refined on demand (Umbilic::refine, StudyPoint::refine): bisects the shared
+// floor(x 2^k) / 2^k and ceil(x 2^k) / 2^k.
+inline Rational grid_below(const Rational& x, slong k, bool up) {
+  Integer n;
+  fmpz_mul_2exp(n.get(), x.num(), static_cast<flint_bitcnt_t>(k));
+  if (up) fmpz_cdiv_q(n.get(), n.get(), x.den());
+  else fmpz_fdiv_q(n.get(), n.get(), x.den());
+  Integer p2(1);
+  fmpz_mul_2exp(p2.get(), p2.get(), static_cast<flint_bitcnt_t>(k));
+  return Rational::from_fmpz(n.get()) / Rational::from_fmpz(p2.get());
+}
+
+// The box b of the solution of x's root, rounded outward to the grid 2^-k: the Newton steps
+// leave intervals far narrower than asked and the ball bounds have thousands of bits, and the
+// boxes' sides become exact fibres later (topology). The x-range is kept in the isolating
+// interval, so the box still holds exactly one solution. Sheared coordinates: b itself.
+inline Box rounded_box(const Box& b, slong k, const Elimination& e, const RootBox& x) {
+  if (e.shear != 0) return b;
+  Box r{grid_below(b.u0, k, false), grid_below(b.u1, k, true), grid_below(b.v0, k, false), grid_below(b.v1, k, true)};
+  const RealRoot& iso = x.isolating();
+  Rational& lo = e.x_var == var_v ? r.v0 : r.u0;
+  Rational& hi = e.x_var == var_v ? r.v1 : r.u1;
+  if (x.x_exact()) {
+    lo = hi = x.x_lo();
+  } else {
+    lo = std::max(lo, iso.lo);
+    hi = std::min(hi, iso.hi);
+  }
+  return r;
+}
+
+// The grid for boxes at most `width` wide: 2^-k < width / 4, so a box of width / 2 rounded
+// outward stays within width.
+inline slong grid_bits(const Rational& width) { return bits_below(width) + 3; }
+
+// A solution's box refined on demand (Umbilic::refine, StudyPoint::refine): tightens the shared
 // RootBox until box_of(x) is at most `width` wide in u and v, or x is exact, or the Arb
-// enclosure of y stops shrinking (a bounded number of bisections: then the best box). Every
+// enclosure of y stops shrinking (a bounded number of steps: then the best box). Every
 // box returned holds the solution (the RootBox's invariant); the elimination is kept alive.
 inline std::function<Box(const Rational&)> box_refiner(std::shared_ptr<const Elimination> e, std::shared_ptr<RootBox> x,
                                                       std::function<Box(const RootBox&)> box_of) {
   return [e = std::move(e), x = std::move(x), box_of = std::move(box_of)](const Rational& width) {
+    const Rational half = width / Rational(2);
     for (int i = 0;; ++i) {
       if (x->y_known()) {
         Box b = box_of(*x);
-        if ((b.u1 - b.u0 <= width && b.v1 - b.v0 <= width) || x->x_exact() || i >= 4096) return b;
-      } else if (x->x_exact() || i >= 1 << 16) {
+        if ((b.u1 - b.u0 <= half && b.v1 - b.v0 <= half) || x->x_exact() || i >= 512)
+          return rounded_box(b, grid_bits(width), *e, *x);
+      } else if (x->x_exact() || i >= 512) {
         throw std::logic_error("box_refiner: no enclosure of the second coordinate");
       }
-      x->bisect();
+      x->tighten();
     }
   };
 }

@@ -115,6 +115,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         changed = true;
       }
   }
+  const Rational half = width / two;  // then rounded outward to the grid of `width`
   std::vector<std::shared_ptr<const Elimination>> elims;  // kept alive by StudyPoint::refine
   for (const ParamPiece& p : pieces.params) {
     Elimination e;
@@ -186,7 +187,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
           }
         if (u_exact_side) pu = Place::inside;
         if (pu == Place::outside || pv == Place::outside) break;
-        if (pu == Place::inside && pv == Place::inside && box.u1 - box.u0 <= width && box.v1 - box.v0 <= width) break;
+        if (pu == Place::inside && pv == Place::inside && box.u1 - box.u0 <= half && box.v1 - box.v0 <= half) break;
       }
       if (x.x_exact()) {
         if (x.y_known()) break;
@@ -201,7 +202,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         pu = Place::outside;
         break;
       }
-      x.bisect();
+      x.tighten();
     }
     if (pu != Place::inside || pv != Place::inside) continue;
     if (u_exact_side || (box.u0 == box.u1 && (box.u0 == dom.u0 || box.u0 == dom.u1))) {
@@ -213,6 +214,9 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     StudyPoint sp;
     sp.box = box;
     sp.kind = kind ? kind(x, sp.box) : 0;
+    if (const Box r = rounded_box(sp.box, grid_bits(width), e, x);
+        place(r.u0, r.u1, dom.u0, dom.u1) == Place::inside && place(r.v0, r.v1, dom.v0, dom.v1) == Place::inside)
+      sp.box = r;  // short ends; the unrounded box only for a point within 2^-k of a side
     sp.refine = box_refiner(elims[vr.piece], xp, [](const RootBox& r) { return Box{r.y_lo(), r.y_hi(), r.x_lo(), r.x_hi()}; });
     out.points.push_back(std::move(sp));
   }
@@ -222,13 +226,13 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
 
 // A certified sign of p on the solution's box, refining the box (0 if never decided).
 int refine_sign(const ZPoly& p, RootBox& x, Box& box) {
-  for (int round = 0; round < 200; ++round) {
+  for (int round = 0; round < 40; ++round) {  // each a Newton step (or a halving)
     if (x.y_known()) {
       box = Box{x.y_lo(), x.y_hi(), x.x_lo(), x.x_hi()};
       if (const int s = box_sign(p, box)) return s;
     }
     if (x.x_exact()) return 0;
-    for (int k = 0; k < 8; ++k) x.bisect();
+    x.tighten();
   }
   return 0;
 }

@@ -220,7 +220,8 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
           }
         }
         if (at[0] == Place::outside || at[1] == Place::outside) break;
-        const bool small = box.u1 - box.u0 <= options.width && box.v1 - box.v0 <= options.width;
+        const Rational half = options.width / Rational(2);  // then rounded outward to its grid
+        const bool small = box.u1 - box.u0 <= half && box.v1 - box.v0 <= half;
         if (at[0] == Place::inside && at[1] == Place::inside && small && unique(box)) break;
       }
       if (x.x_exact()) {
@@ -231,7 +232,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
         }
         throw std::logic_error("umbilics: no enclosure of v at an exact root");
       }
-      x.bisect();
+      x.tighten();
     }
     if (at[0] != Place::inside || at[1] != Place::inside) continue;
     ++out.in_domain;
@@ -239,7 +240,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
     // Prop. 6 / Thm. 6: the sign of delta, refining the box until it is certain.
     Umbilic u;
     u.box = box;
-    for (int round = 0; round < 400; ++round) {
+    for (int round = 0; round < 40; ++round) {  // each a Newton step (or a halving)
       if (x.y_known()) {
         u.box = box_of(x);
         const int s = discriminant_sign(cubic_box, u.box, prec);
@@ -249,8 +250,12 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
         }
       }
       if (x.x_exact()) break;
-      for (int k = 0; k < 8; ++k) x.bisect();
+      x.tighten();
     }
+    if (const Box r = rounded_box(u.box, grid_bits(options.width), e, x);
+        place(r.u0, r.u1, dom.u0, dom.u1) == Place::inside && place(r.v0, r.v1, dom.v0, dom.v1) == Place::inside &&
+        unique(r))
+      u.box = r;  // short ends; the unrounded box only for a point within 2^-k of a side
     u.u_exact = u.box.u0 == u.box.u1;
     u.refine = box_refiner(shared, xp, box_of);
     out.umbilics.push_back(std::move(u));

@@ -52,7 +52,8 @@ struct StudyOptions {
 struct StudyPoint {
   Box box;       // closed: exactly one solution of the system in it
   int kind = 0;  // S_u: 3 or 1 (ridges; 0 undecided); S_p: sign of delta(P2) (+1 expected;
-                 // 0 undecided); S_b: 0 for the side u = u0, 1 for u = u1
+                 // 0 undecided); S_c: sign of P_v (nonzero expected: 0 would be a singular point
+                 // of P neither umbilic nor purple); S_b: 0 for the side u = u0, 1 for u = u1
   // A box of this point at most `width` wide in u and v (Umbilic::refine); empty when not
   // available (S_b, or points given by hand).
   std::function<Box(const Rational& width)> refine = nullptr;

@@ -125,8 +125,9 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& domain, std::vector<StudyBo
                           const TopologyOptions& options = {}, const EdgeColoring& coloring = {});
 
 // The study boxes of the ridge curve: S_u (3-ridge: umbilic3, 1-ridge: umbilic1), S_p
-// (purple), S_c (critical), S_b (border). Throws TopologyError when a system was not computed
-// or an umbilic is unclassified.
+// (purple), S_c (critical), S_b (border). Throws TopologyError when a system was not computed,
+// an umbilic is unclassified, or a purple or critical point fails the genericity conditions of
+// §7.3.1 (delta(P2) > 0 at purple points, P_v != 0 at critical points).
 std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& domain);
 // G of the ridge curve P = 0 in the surface's domain, edges coloured by Sign_ridge.
 RidgeGraph ridge_topology(const RidgeCurve& r, const Domain& domain, const StudyPoints& st,

@@ -347,7 +347,11 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
                      std::to_string(C.special.degree()) +
                      " special fibres solved in number fields; umbilics and V(a, b, a', b') removed by gcds";
     step("S_c: real roots and boxes");
-    fill(out.S_c, sc, dom, options.width, r.P, Pu, nullptr, nullptr, options.deadline, "S_c (its boxes)");
+    // §7.3.1: the real singular points of P are the umbilics and purple points only, so P_v != 0
+    // at every other solution of (P, P_u): its sign is each critical point's kind (0: not generic).
+    const ZPoly Pv = r.P.dv();
+    fill(out.S_c, sc, dom, options.width, r.P, Pu, [&](RootBox& x, Box& b) { return refine_sign(Pv, x, b); },
+         [&](Box& b) { return box_sign(Pv, b); }, options.deadline, "S_c (its boxes)");
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }

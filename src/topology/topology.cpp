@@ -205,8 +205,24 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
     if (p.kind != 1 && p.kind != 3) throw TopologyError("an umbilic with an undecided number of ridges");
     out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1, p.refine});
   }
-  for (const StudyPoint& p : st.S_p.points) out.push_back(StudyBox{p.box, VertexKind::purple, p.refine});
-  for (const StudyPoint& p : st.S_c.points) out.push_back(StudyBox{p.box, VertexKind::critical, p.refine});
+  // The genericity conditions of §7.3.1 that the branch counts rely on: a purple point is a
+  // crossing (delta(P2) > 0: two real branches, not an isolated point), a critical point is not
+  // singular (P_v != 0).
+  const auto at = [](const StudyPoint& p) {
+    return " near (" + std::to_string(p.box.u0.to_double()) + ", " + std::to_string(p.box.v0.to_double()) + ")";
+  };
+  for (const StudyPoint& p : st.S_p.points) {
+    if (p.kind != 1)
+      throw TopologyError("a purple point" + at(p) + " where delta(P2) is not certified positive (not generic, §7.3.1)");
+    out.push_back(StudyBox{p.box, VertexKind::purple, p.refine});
+  }
+  for (const StudyPoint& p : st.S_c.points) {
+    if (p.kind == 0)
+      throw TopologyError("a critical point" + at(p) +
+                          " where P_v is not certified nonzero: a singular point of P that is neither an umbilic nor a "
+                          "purple point (not generic, §7.3.1)");
+    out.push_back(StudyBox{p.box, VertexKind::critical, p.refine});
+  }
   for (const StudyPoint& p : st.S_b.points) {
     // A border point at a corner is a vertex of the side fibre v = v0 or v1 (intermediate_fibre).
     if (p.box.v0 == p.box.v1 && (p.box.v0 == domain.v0 || p.box.v0 == domain.v1)) continue;

@@ -1,11 +1,17 @@
 // ridge_topology (polysurf_topology.hpp): the graph of the ridge curve from the study points, on
 // the thesis's (4,4) patch (Fig. 7.4: 8 umbilics, 3 of them 3-ridge, 17 purple points, 19
-// critical points). Takes minutes (S_c).
+// critical points, the bottom left 3-ridge umbilic unsymmetric). About a minute (S_c).
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 #include <jetridge/polysurf_topology.hpp>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace ps = jetridge::polysurf;
 using ps::VertexKind;
@@ -43,6 +49,32 @@ void expect_colours(const ps::RidgeGraph& g) {
       EXPECT_EQ(at[i][0], at[i][1]) << ps::to_string(k) << " vertex " << i;
     }
   }
+}
+
+// The colours of the edges round vertex i, counterclockwise from the right: those going up
+// from right to left, then those going down from left to right (edges do not cross, so the
+// order of their ends on the next fibre is their order round i).
+std::string colours_round(const ps::RidgeGraph& g, int i) {
+  std::vector<std::pair<ps::Rational, char>> up, down;
+  for (const ps::GraphEdge& e : g.edges) {
+    if (e.a != i && e.b != i) continue;
+    const char c = e.color == ps::EdgeColor::blue ? 'b' : e.color == ps::EdgeColor::red ? 'r' : '?';
+    if (e.a == i) up.emplace_back(g.vertices[e.b].u, c);  // a is on the lower fibre
+    else down.emplace_back(g.vertices[e.a].u, c);
+  }
+  std::sort(up.begin(), up.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::sort(down.begin(), down.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::string s;
+  for (const auto& x : up) s += x.second;
+  for (const auto& x : down) s += x.second;
+  return s;
+}
+
+// Colour changes going once round (cyclically): 6 for RBRBRB, 2 for RRRBBB.
+int colour_changes(const std::string& s) {
+  int n = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) n += s[k] != s[(k + 1) % s.size()];
+  return n;
 }
 
 }  // namespace
@@ -83,4 +115,55 @@ TEST(RidgeTopology, ThesisBezierPatchFigure74) {
   EXPECT_TRUE(ps::degree_violations(g).empty()) << ps::degree_violations(g)[0];
   expect_no_crossing(g);
   expect_colours(g);
+  // §7.9.1, Fig. 7.6: the bottom left 3-ridge umbilic is unsymmetric (its three blue branches
+  // followed by the three red ones round it: RRRBBB, T > 0 in the Remark of §3.4.4); the other
+  // two are symmetric (RBRBRB).
+  std::vector<int> u3;
+  for (std::size_t i = 0; i < g.vertices.size(); ++i)
+    if (g.vertices[i].kind == VertexKind::umbilic3) u3.push_back(static_cast<int>(i));
+  ASSERT_EQ(u3.size(), 3u);
+  int unsymmetric = -1;
+  for (int i : u3) {
+    const std::string c = colours_round(g, i);
+    ASSERT_EQ(c.size(), 6u) << i;
+    EXPECT_EQ(std::count(c.begin(), c.end(), 'b'), 3) << c;
+    const int changes = colour_changes(c);
+    EXPECT_TRUE(changes == 6 || changes == 2) << c;
+    if (changes == 2) {
+      EXPECT_EQ(unsymmetric, -1) << "a second unsymmetric umbilic: " << c;
+      unsymmetric = i;
+    }
+  }
+  ASSERT_NE(unsymmetric, -1);
+  for (int i : u3) {
+    if (i == unsymmetric) continue;
+    EXPECT_LT(g.vertices[unsymmetric].u, g.vertices[i].u);  // left
+    EXPECT_LT(g.vertices[unsymmetric].v, g.vertices[i].v);  // bottom
+  }
+}
+
+// §7.3.1 as the branch counts need it: a purple point without delta(P2) > 0 (an isolated point of
+// P = 0, or undecided) and a critical point without P_v != 0 (a singular point of P that is
+// neither an umbilic nor a purple point) are refused with a message, not regularized.
+TEST(RidgeTopology, NonGenericStudyPointsAreRefused) {
+  const ps::Domain d{ps::Rational(0), ps::Rational(1), ps::Rational(0), ps::Rational(1)};
+  const ps::Box b{ps::Rational(1, 4), ps::Rational(1, 2), ps::Rational(1, 4), ps::Rational(1, 2)};
+  const auto boxes = [&](int purple_kind, int critical_kind) {
+    ps::StudyPoints st;
+    for (ps::StudySystem* s : {&st.S_u, &st.S_p, &st.S_c, &st.S_b}) s->computed = true;
+    st.S_p.points.push_back(ps::StudyPoint{b, purple_kind});
+    st.S_c.points.push_back(ps::StudyPoint{ps::Box{b.u0, b.u1, ps::Rational(3, 4), ps::Rational(7, 8)}, critical_kind});
+    return ps::ridge_study_boxes(st, d);
+  };
+  EXPECT_EQ(boxes(1, -1).size(), 2u);
+  EXPECT_EQ(boxes(1, 1).size(), 2u);
+  for (const auto& [purple, critical, what] : {std::tuple{0, 1, "delta(P2)"}, {-1, 1, "delta(P2)"}, {1, 0, "P_v"}}) {
+    try {
+      boxes(purple, critical);
+      ADD_FAILURE() << "accepted purple kind " << purple << ", critical kind " << critical;
+    } catch (const ps::TopologyError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not generic"), std::string::npos) << e.what();
+    }
+  }
 }

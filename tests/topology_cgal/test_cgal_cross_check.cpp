@@ -14,6 +14,7 @@
 // study points are jetridge's own (study_points), so it checks everything.
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_topology.hpp>
+#include <jetridge/polysurf_umbilics.hpp>
 
 #include "cgal_curve.hpp"
 
@@ -215,12 +216,17 @@ TEST(CgalCrossCheck, RidgeCurveOfACubicSurface) {
       in_d_boxes.push_back(cg.boxes[i]);
     }
   st.S_c.points.clear();
+  const ps::ZPoly Pv = r.P.dv();
   for (std::size_t i = 0; i < in_d.size(); ++i) {
     if (in_d[i].first + in_d[i].second != 2) continue;  // singular: S_u or S_p
     bool known = false;
     for (const auto* sys : {&st.S_u, &st.S_p})
       for (const ps::StudyPoint& p : sys->points) known = known || meets(p.box, in_d_boxes[i]);
-    if (!known) st.S_c.points.push_back(ps::StudyPoint{in_d_boxes[i], 0});
+    if (known) continue;
+    // Its kind: the sign of P_v, nonzero (not a singular point of P: §7.3.1).
+    const int kind = ps::box_sign(Pv, in_d_boxes[i]);
+    ASSERT_NE(kind, 0) << "CGAL tangency " << i << ": P_v not certified nonzero on its box";
+    st.S_c.points.push_back(ps::StudyPoint{in_d_boxes[i], kind});
   }
   st.S_c.in_domain = static_cast<long>(st.S_c.points.size());
   st.S_c.computed = true;

@@ -137,6 +137,21 @@ class PairSign {
   // precision: Arb working precision in bits (retried at 4x when undecided).
   RidgeSign on(const Box& box, long precision = 128) const;
 
+  // The same on segments [u0, u1] x {v} of one rational fibre: the four polynomials restricted
+  // to v once, exactly, then univariate enclosures (far cheaper than on(box) per segment).
+  class OnFibre {
+   public:
+    const Rational& v() const { return v_; }
+    RidgeSign on(const Rational& u0, const Rational& u1, long precision = 128) const;
+
+   private:
+    friend class PairSign;
+    struct Impl;
+    Rational v_;
+    std::shared_ptr<const Impl> impl_;
+  };
+  OnFibre on_fibre(const Rational& v) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

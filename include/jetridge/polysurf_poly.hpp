@@ -9,6 +9,7 @@
 #include <flint/fmpq_mpoly.h>
 #include <flint/fmpz.h>
 #include <flint/fmpz_mpoly.h>
+#include <flint/fmpz_poly.h>
 
 #include <compare>
 #include <cstdint>
@@ -136,6 +137,9 @@ class ZPoly {
   Rational evaluate(const Rational& u, const Rational& v) const;
   // Sign (-1, 0, +1) of the value at a rational point, without forming the rational.
   int sign_at(const Rational& u, const Rational& v) const;
+  // The restriction to the line {var = q} as an integer polynomial in the other variable,
+  // scaled by den(q)^D (D: the degree in var) so that it is exact and has the same signs.
+  void restrict_to(fmpz_poly_t out, int var, const Rational& q) const;
   // Value modulo the word-size prime `modulus` at (u, v) given modulo it.
   std::uint64_t evaluate_mod(std::uint64_t u, std::uint64_t v, std::uint64_t modulus) const;
 

@@ -322,6 +322,31 @@ Rational ZPoly::evaluate(const Rational& u, const Rational& v) const {
   return r;
 }
 
+void ZPoly::restrict_to(fmpz_poly_t out, int var, const Rational& q) const {
+  // Term c u^i v^j with v = n/d: c n^j d^(D - j) u^i, D = deg_v f (symmetrically for u).
+  const int keep = var == var_v ? var_u : var_v;
+  const long D = var == var_v ? degree_v() : degree_u();
+  fmpz_poly_zero(out);
+  if (D < 0) return;
+  std::vector<Integer> npow(D + 1), dpow(D + 1);
+  fmpz_one(npow[0].get());
+  fmpz_one(dpow[0].get());
+  for (long k = 1; k <= D; ++k) {
+    fmpz_mul(npow[k].get(), npow[k - 1].get(), q.num());
+    fmpz_mul(dpow[k].get(), dpow[k - 1].get(), q.den());
+  }
+  Integer t, c;
+  for (long i = 0; i < terms(); ++i) {
+    const long e_fixed = static_cast<long>(var == var_v ? exp_v(i) : exp_u(i));
+    const long e_keep = static_cast<long>(keep == var_u ? exp_u(i) : exp_v(i));
+    fmpz_mul(t.get(), coeff(i), npow[e_fixed].get());
+    fmpz_mul(t.get(), t.get(), dpow[D - e_fixed].get());
+    fmpz_poly_get_coeff_fmpz(c.get(), out, e_keep);
+    fmpz_add(c.get(), c.get(), t.get());
+    fmpz_poly_set_coeff_fmpz(out, e_keep, c.get());
+  }
+}
+
 int ZPoly::sign_at(const Rational& u, const Rational& v) const {
   Integer value;
   scaled_value(value.get(), *this, u, v);

@@ -9,6 +9,8 @@
 #include <flint/fmpz_poly.h>
 
 #include <array>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 namespace jetridge::polysurf {
@@ -96,6 +98,17 @@ int product_sign(int x, int y) {
   return x * y;
 }
 
+// On a box, from the signs of a, b, a', b' there (-1, +1, 0: identically zero, 2: undecided):
+// blue when ab < 0 or a'b' < 0 holds on the whole box, red symmetrically, mixed when one is
+// negative and the other positive, purple when both vanish identically.
+RidgeSign on_box(const std::array<int, 4>& s) {
+  const int ab = product_sign(s[0], s[1]), apbp = product_sign(s[2], s[3]);
+  if (ab == -1 || apbp == -1) return (ab == 1 || apbp == 1) ? RidgeSign::mixed : RidgeSign::blue;
+  if (ab == 1 || apbp == 1) return RidgeSign::red;
+  if (ab == 0 && apbp == 0) return RidgeSign::purple;
+  return RidgeSign::undecided;
+}
+
 // Def. 15 / 16 from the exact signs of ab and a'b'.
 RidgeSign definition(int ab, int apbp) {
   if ((ab < 0 && apbp <= 0) || (ab <= 0 && apbp < 0)) return RidgeSign::blue;
@@ -139,16 +152,64 @@ RidgeSign PairSign::on(const Box& box, long precision) const {
     arb_set_fmpq(cv.get(), cv_q.get(), prec);
     std::array<int, 4> s;
     for (int k = 0; k < 4; ++k) s[k] = impl_->box[k].sign(U.get(), V.get(), cu.get(), cv.get(), false, prec);
-    const int ab = product_sign(s[0], s[1]), apbp = product_sign(s[2], s[3]);
-    if (ab == -1 || apbp == -1) {
-      result = (ab == 1 || apbp == 1) ? RidgeSign::mixed : RidgeSign::blue;
-    } else if (ab == 1 || apbp == 1) {
-      result = RidgeSign::red;
-    } else if (ab == 0 && apbp == 0) {
-      result = RidgeSign::purple;
-    } else {
-      result = RidgeSign::undecided;
-    }
+    result = on_box(s);
+    if (result != RidgeSign::undecided) break;
+  }
+  return result;
+}
+
+// One polynomial restricted to the fibre, with its derivative: the enclosure on [u0, u1] by
+// Horner and by the mean value form g(c) + g'(U)(U - c), intersected.
+struct PairSign::OnFibre::Impl {
+  std::array<fmpz_poly_struct, 4> g, dg;
+  std::array<bool, 4> zero{};
+  Impl() {
+    for (int k = 0; k < 4; ++k) fmpz_poly_init(&g[k]), fmpz_poly_init(&dg[k]);
+  }
+  ~Impl() {
+    for (int k = 0; k < 4; ++k) fmpz_poly_clear(&g[k]), fmpz_poly_clear(&dg[k]);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  int sign(int k, const arb_t U, const arb_t c, const arb_t d, slong prec) const {
+    if (zero[k]) return 0;
+    Ball direct, mv, t;
+    arb_fmpz_poly_evaluate_arb(direct.get(), &g[k], U, prec);
+    arb_fmpz_poly_evaluate_arb(mv.get(), &g[k], c, prec);
+    arb_fmpz_poly_evaluate_arb(t.get(), &dg[k], U, prec);
+    arb_addmul(mv.get(), t.get(), d, prec);
+    if (arb_intersection(t.get(), direct.get(), mv.get(), prec)) arb_swap(direct.get(), t.get());
+    if (arb_is_positive(direct.get())) return 1;
+    if (arb_is_negative(direct.get())) return -1;
+    return 2;
+  }
+};
+
+PairSign::OnFibre PairSign::on_fibre(const Rational& v) const {
+  auto f = std::make_shared<OnFibre::Impl>();
+  for (int k = 0; k < 4; ++k) {
+    impl_->exact[k].restrict_to(&f->g[k], var_v, v);  // times den(v)^D > 0: the same signs
+    fmpz_poly_derivative(&f->dg[k], &f->g[k]);
+    f->zero[k] = fmpz_poly_is_zero(&f->g[k]);
+  }
+  OnFibre out;
+  out.v_ = v;
+  out.impl_ = std::move(f);
+  return out;
+}
+
+RidgeSign PairSign::OnFibre::on(const Rational& u0, const Rational& u1, long precision) const {
+  if (u0 > u1) throw std::invalid_argument("PairSign::OnFibre::on: empty segment");
+  const Rational c = (u0 + u1) / Rational(2);
+  RidgeSign result = RidgeSign::undecided;
+  for (slong prec = precision; prec <= 4 * precision; prec *= 4) {
+    Ball U, C, D;
+    set_interval(U.get(), u0, u1, prec);
+    arb_set_fmpq(C.get(), c.get(), prec);
+    arb_sub(D.get(), U.get(), C.get(), prec);
+    std::array<int, 4> s;
+    for (int k = 0; k < 4; ++k) s[k] = impl_->sign(k, U.get(), C.get(), D.get(), prec);
+    result = on_box(s);
     if (result != RidgeSign::undecided) break;
   }
   return result;

@@ -8,30 +8,7 @@
 
 namespace jetridge::polysurf::topology {
 
-void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q) {
-  // Term c u^i v^j with v = n/d: c n^j d^(D - j) u^i, D = deg_v f (symmetrically for u).
-  const int keep = var == var_v ? var_u : var_v;
-  const long D = var == var_v ? f.degree_v() : f.degree_u();
-  fmpz_poly_zero(out.get());
-  if (D < 0) return;
-  std::vector<Integer> npow(D + 1), dpow(D + 1);
-  fmpz_one(npow[0].get());
-  fmpz_one(dpow[0].get());
-  for (long k = 1; k <= D; ++k) {
-    fmpz_mul(npow[k].get(), npow[k - 1].get(), q.num());
-    fmpz_mul(dpow[k].get(), dpow[k - 1].get(), q.den());
-  }
-  Integer t, c;
-  for (long i = 0; i < f.terms(); ++i) {
-    const long e_fixed = static_cast<long>(var == var_v ? f.exp_v(i) : f.exp_u(i));
-    const long e_keep = static_cast<long>(keep == var_u ? f.exp_u(i) : f.exp_v(i));
-    fmpz_mul(t.get(), f.coeff(i), npow[e_fixed].get());
-    fmpz_mul(t.get(), t.get(), dpow[D - e_fixed].get());
-    fmpz_poly_get_coeff_fmpz(c.get(), out.get(), e_keep);
-    fmpz_add(c.get(), c.get(), t.get());
-    fmpz_poly_set_coeff_fmpz(out.get(), e_keep, c.get());
-  }
-}
+void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q) { f.restrict_to(out.get(), var, q); }
 
 std::vector<RealRoot> fibre_roots(const ZPoly& f, int var, const Rational& q, const Rational& lo, const Rational& hi) {
   XPoly g;

@@ -3,7 +3,9 @@
 #include "topology/topology_detail.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <string>
 
 namespace jetridge::polysurf {
@@ -251,8 +253,17 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
 
 RidgeGraph ridge_topology(const RidgeCurve& r, const Domain& domain, const StudyPoints& st, const TopologyOptions& options) {
   const PairSign sign(r.a, r.b, r.ap, r.bp);
-  const EdgeColoring coloring = [&](const Box& b) {
-    const RidgeSign s = sign.on(b);
+  // Edge ends on a rational fibre are segments of it, coloured fibre by fibre (connect_fibres
+  // takes the ends of one fibre together): the restriction to the last fibre is kept.
+  auto fibre = std::make_shared<std::optional<PairSign::OnFibre>>();
+  const EdgeColoring coloring = [&sign, fibre](const Box& b) {
+    RidgeSign s;
+    if (b.v0 == b.v1 && b.u0 < b.u1) {
+      if (!*fibre || (*fibre)->v() != b.v0) *fibre = sign.on_fibre(b.v0);
+      s = (*fibre)->on(b.u0, b.u1);
+    } else {
+      s = sign.on(b);
+    }
     return s == RidgeSign::blue ? EdgeColor::blue : s == RidgeSign::red ? EdgeColor::red : EdgeColor::none;
   };
   return curve_topology(r.P, to_box(domain), ridge_study_boxes(st, domain), options, coloring);

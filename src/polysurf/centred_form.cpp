@@ -7,8 +7,8 @@
 
 namespace jetridge::polysurf::detail {
 
-CentredForm::CentredForm(const ZPoly& p, const Box& box, slong prec)
-    : cu_((box.u0 + box.u1) / Rational(2)), cv_((box.v0 + box.v1) / Rational(2)), prec_(prec) {
+CentredForm::CentredForm(const ZPoly& p, const Box& box, slong prec, slong eval_prec)
+    : cu_((box.u0 + box.u1) / Rational(2)), cv_((box.v0 + box.v1) / Rational(2)), prec_(eval_prec) {
   const long nu = p.degree_u() + 1, nv = p.degree_v() + 1;
   if (nu <= 0 || nv <= 0) return;
   // Shift in u for every power of v, then in v for every power of u.
@@ -30,11 +30,26 @@ CentredForm::CentredForm(const ZPoly& p, const Box& box, slong prec)
     }
   arb_set_fmpq(x.get(), cv_.get(), prec);
   for (auto& q : g_) arb_poly_taylor_shift(&q, &q, x.get(), prec);
+  if (eval_prec < prec)
+    for (auto& q : g_)
+      for (slong j = 0; j < arb_poly_length(&q); ++j) arb_set_round(q.coeffs + j, q.coeffs + j, eval_prec);
   for (auto& q : by_v) arb_poly_clear(&q);
 }
 
 CentredForm::~CentredForm() {
   for (auto& q : g_) arb_poly_clear(&q);
+}
+
+CentredForm CentredForm::derivative_u() const {
+  CentredForm d(cu_, cv_, prec_);
+  d.g_.resize(g_.empty() ? 0 : g_.size() - 1);
+  Ball k;
+  for (std::size_t i = 0; i < d.g_.size(); ++i) {
+    arb_poly_init(&d.g_[i]);
+    arb_set_ui(k.get(), i + 1);
+    arb_poly_scalar_mul(&d.g_[i], &g_[i + 1], k.get(), prec_);
+  }
+  return d;
 }
 
 void CentredForm::on(arb_t out, const Box& b) const {
@@ -48,6 +63,12 @@ void CentredForm::on(arb_t out, const Box& b) const {
     arb_poly_evaluate(t.get(), &g_[i], Y.get(), prec_);
     arb_add(out, out, t.get(), prec_);
   }
+}
+
+bool CentredForm::may_vanish(const Box& b) const {
+  Ball y;
+  on(y.get(), b);
+  return arb_contains_zero(y.get());
 }
 
 int centred_sign(const ZPoly& p, const Box& box) {

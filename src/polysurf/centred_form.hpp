@@ -18,14 +18,23 @@ namespace jetridge::polysurf::detail {
 class CentredForm {
  public:
   // The expansion at the centre of `box`, at `prec` bits.
-  CentredForm(const ZPoly& p, const Box& box, slong prec);
+  CentredForm(const ZPoly& p, const Box& box, slong prec) : CentredForm(p, box, prec, prec) {}
+  // Computed at `prec` bits, then rounded to `eval_prec` < prec for the evaluations: the
+  // shifted coefficients no longer cancel, so few bits suffice and keep them fast.
+  CentredForm(const ZPoly& p, const Box& box, slong prec, slong eval_prec);
   ~CentredForm();
   CentredForm(const CentredForm&) = delete;
   CentredForm& operator=(const CentredForm&) = delete;
+  CentredForm(CentredForm&&) = default;  // the moved-from one holds no polynomial
+  // The partial derivative in u (in x), at the evaluation precision.
+  CentredForm derivative_u() const;
   // p on a box inside the one given above (absolute coordinates).
   void on(arb_t out, const Box& b) const;
+  // false when p is certified nonzero on b.
+  bool may_vanish(const Box& b) const;
 
  private:
+  CentredForm(const Rational& cu, const Rational& cv, slong prec) : cu_(cu), cv_(cv), prec_(prec) {}
   Rational cu_, cv_;
   slong prec_;
   std::vector<arb_poly_struct> g_;  // g_[i]: the coefficient of x^i, a polynomial in y

@@ -29,6 +29,8 @@
 // of f(u0, v), refined exactly.
 #include "topology/topology_detail.hpp"
 
+#include "polysurf/centred_form.hpp"
+
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
@@ -37,6 +39,8 @@
 namespace jetridge::polysurf::topology {
 
 namespace {
+
+using detail::CentredForm;
 
 struct Crossings {
   int top = 0, bottom = 0;
@@ -74,7 +78,7 @@ Box split(const Box& b, int k) {
 }
 
 // The hull of the cells, `depth` halvings deep, where f and f_u may both vanish.
-Box exclusion_hull(const LocalPoly& g, const LocalPoly& gu, const Box& box, int depth) {
+Box exclusion_hull(const CentredForm& g, const CentredForm& gu, const Box& box, int depth) {
   std::vector<Box> cells{box}, next;
   for (int level = 0; level < depth && cells.size() <= 256; ++level) {
     next.clear();
@@ -245,14 +249,12 @@ RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int 
   if (cur.v0 < d.v0) cur.v0 = d.v0;
   if (cur.v1 > d.v1) cur.v1 = d.v1;
   const int expected = expected_degree(sb.kind);
-  const Rational two(2);
   slong prec = local_precision(f), eval_prec = 192;
-  auto make = [&](std::unique_ptr<LocalPoly>& g, std::unique_ptr<LocalPoly>& gu) {
-    g = std::make_unique<LocalPoly>(f, (cur.u0 + cur.u1) / two, (cur.v0 + cur.v1) / two, prec, eval_prec);
-    gu = std::make_unique<LocalPoly>();
-    g->derivative_u(*gu);
+  auto make = [&](std::unique_ptr<CentredForm>& g, std::unique_ptr<CentredForm>& gu) {
+    g = std::make_unique<CentredForm>(f, cur, prec, eval_prec);
+    gu = std::make_unique<CentredForm>(g->derivative_u());
   };
-  std::unique_ptr<LocalPoly> g, gu;
+  std::unique_ptr<CentredForm> g, gu;
   make(g, gu);
   int side_fail = 0, stalled = 0;
   for (int round = 0; round <= max_rounds; ++round) {

@@ -1,6 +1,6 @@
 // Internal to the topology layer: exact restrictions of f to rational fibres and sides, root
-// counts on intervals, the Arb local polynomial that excludes parts of a study box, and the
-// steps of curve_topology (one file each, named after the thesis's steps).
+// counts on intervals, and the steps of curve_topology (one file each, named after the
+// thesis's steps). Parts of a study box are excluded with polysurf's CentredForm.
 #pragma once
 
 #include <jetridge/polysurf_roots.hpp>
@@ -8,7 +8,6 @@
 
 #include "polysurf/subresultants.hpp"
 
-#include <arb_poly.h>
 #include <flint/fmpz_poly.h>
 
 #include <vector>
@@ -25,28 +24,6 @@ void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q);
 // The distinct roots of the restriction on the closed [lo, hi]; TopologyError if the
 // restriction vanishes identically (the curve contains that line: not generic).
 std::vector<RealRoot> fibre_roots(const ZPoly& f, int var, const Rational& q, const Rational& lo, const Rational& hi);
-
-// g(x, y) = f(cu + x, cv + y) with Arb coefficients, to tell where f may vanish on small boxes
-// without the cancellation of f's large coefficients on [0, 1]^2.
-class LocalPoly {
- public:
-  LocalPoly() = default;
-  // Computed at `prec` bits, then rounded to `eval_prec` bits for the evaluations (the
-  // shifted coefficients no longer cancel, so few bits suffice and keep them fast).
-  LocalPoly(const ZPoly& f, const Rational& cu, const Rational& cv, slong prec, slong eval_prec);
-  ~LocalPoly();
-  LocalPoly(const LocalPoly&) = delete;
-  LocalPoly& operator=(const LocalPoly&) = delete;
-  // The partial derivative in u (in x).
-  void derivative_u(LocalPoly& out) const;
-  // false when f is certified nonzero on the box (absolute coordinates).
-  bool may_vanish(const Box& box) const;
-
- private:
-  Rational cu_, cv_;
-  slong prec_ = 0;
-  std::vector<arb_poly_struct> g_;  // g_[i]: the coefficient of x^i, a polynomial in y
-};
 
 // Step 2 (§7.7.4). One regularized study box: the crossings of the curve with its top and
 // bottom sides (none on the left and right sides but the border point's own side).

@@ -154,6 +154,42 @@ TEST_P(polysurf_signs, BoxSignsAreCertified) {
   EXPECT_GE(decided, boxes / 2);
 }
 
+// Segments of a rational fibre (PairSign::on_fibre): the same colour as the box of zero height,
+// and a certified colour holds at sample points of the segment.
+TEST_P(polysurf_signs, FibreSegmentSignsAgreeWithBoxSigns) {
+  const TestSurface& ts = *GetParam();
+  const RidgeCurve r = ridge_curve(parse_surface(ts.text, ts.name));
+  const PairSign signer(r.a, r.b, r.ap, r.bp);
+  std::mt19937 rng(17);
+  int decided = 0, compared = 0;
+  for (int k = 0; k < 12; ++k) {
+    const Rational v = random_rational(rng, 450, 1000);
+    const PairSign::OnFibre fibre = signer.on_fibre(v);
+    EXPECT_EQ(fibre.v(), v);
+    for (int j = 0; j < 4; ++j) {
+      const Rational u0 = random_rational(rng, 450, 1000), w(1, 256);
+      const RidgeSign s = fibre.on(u0, u0 + w), b = signer.on(Box{u0, u0 + w, v, v});
+      if (s != RidgeSign::undecided && b != RidgeSign::undecided) {
+        ++compared;
+        EXPECT_EQ(s, b);
+      }
+      if (s == RidgeSign::undecided) continue;
+      ++decided;
+      for (int i = 0; i <= 4; ++i) {
+        const RidgeSign at = signer.at(u0 + Rational(i) * w / Rational(4), v);
+        if (s == RidgeSign::blue) { EXPECT_TRUE(at == RidgeSign::blue || at == RidgeSign::mixed) << to_string(at); }
+        if (s == RidgeSign::red) { EXPECT_TRUE(at == RidgeSign::red || at == RidgeSign::mixed) << to_string(at); }
+        if (s == RidgeSign::mixed) { EXPECT_EQ(at, RidgeSign::mixed); }
+      }
+    }
+  }
+  EXPECT_GE(decided, 24);
+  EXPECT_GE(compared, 20);
+  // A point segment is the exact sign there.
+  const Rational u(1, 3), v(2, 7);
+  EXPECT_EQ(signer.on_fibre(v).on(u, u), signer.at(u, v));
+}
+
 INSTANTIATE_TEST_SUITE_P(Surfaces, polysurf_signs, ::testing::Values(&cubic_height, &parametric, &symmetric),
                          [](const auto& info) { return std::string(info.param->name); });
 

@@ -18,7 +18,7 @@
 //     not single them out (a matched crossing has a weaker line, strength 0.03). Four of them
 //     are ~0.023 (5.6-7 h at 245^2) from a certified purple point just outside D, (1.021, 0.337)
 //     (study_points on [-1, 2]^2 finds 12 outside D); the others are at least 0.06 from one.
-// Reproduce the refinements by changing n in the purple test (344, 488: the same rule holds).
+// Reproduce the refinements by changing n below (344, 488: the same rule holds).
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
@@ -78,16 +78,38 @@ double segment_distance(const double* p, const double* a, const double* b) {
   return std::sqrt(s);
 }
 
+// The ch. 5 pipeline on that mesh (jets with the default options, then extract_ridges), run
+// once for both tests.
+struct MeshRun {
+  jetridge::TriMesh mesh;
+  jetridge::RidgeReport report;
+  bool mesh_samples_the_surface = false;
+};
+const int n = 244;
+const ps::Surface& surface() {
+  static const ps::Surface s = ps::read_surface_file(example("bezier44_height.surf"));
+  return s;
+}
+const MeshRun& run() {
+  static const MeshRun r = [] {
+    MeshRun x;
+    x.mesh = bezier_grid(surface(), n);
+    x.mesh_samples_the_surface = !::testing::Test::HasFailure();
+    const std::vector<jetridge::MongeForm> monge = jetridge::estimate_mesh(x.mesh, jetridge::EstimateOptions{});
+    x.report = jetridge::extract_ridges(jetridge::view(x.mesh), monge, jetridge::RidgeOptions{});
+    return x;
+  }();
+  return r;
+}
+
 }  // namespace
 
 TEST(MeshAgreement, BezierPatchMeshUmbilicsAtTheCertifiedOnes) {
-  const ps::Surface s = ps::read_surface_file(example("bezier44_height.surf"));
-  const int n = 244;
+  const ps::Surface& s = surface();
   const double h = 1.0 / n;
-  const jetridge::TriMesh m = bezier_grid(s, n);
-  ASSERT_FALSE(HasFailure());
-  const std::vector<jetridge::MongeForm> monge = jetridge::estimate_mesh(m, jetridge::EstimateOptions{});
-  const jetridge::RidgeReport rep = jetridge::extract_ridges(jetridge::view(m), monge, jetridge::RidgeOptions{});
+  ASSERT_TRUE(run().mesh_samples_the_surface);
+  const jetridge::TriMesh& m = run().mesh;
+  const jetridge::RidgeReport& rep = run().report;
   std::vector<Pt> mesh, certified;
   for (const jetridge::Umbilic& u : rep.umbilics) mesh.push_back({u.position[0], u.position[1], u.ridges});
   for (const ps::Umbilic& u : ps::umbilics(s).umbilics) {
@@ -117,13 +139,11 @@ TEST(MeshAgreement, BezierPatchMeshUmbilicsAtTheCertifiedOnes) {
 }
 
 TEST(MeshAgreement, BezierPatchMeshPurplePointsAtTheCertifiedOnes) {
-  const ps::Surface s = ps::read_surface_file(example("bezier44_height.surf"));
-  const int n = 244;
+  const ps::Surface& s = surface();
   const double h = 1.0 / n;
-  const jetridge::TriMesh m = bezier_grid(s, n);
-  ASSERT_FALSE(HasFailure());
-  const std::vector<jetridge::MongeForm> monge = jetridge::estimate_mesh(m, jetridge::EstimateOptions{});
-  const jetridge::RidgeReport rep = jetridge::extract_ridges(jetridge::view(m), monge, jetridge::RidgeOptions{});
+  ASSERT_TRUE(run().mesh_samples_the_surface);
+  const jetridge::TriMesh& m = run().mesh;
+  const jetridge::RidgeReport& rep = run().report;
   ps::StudyOptions opt;
   opt.critical = false;  // S_p is localized by S_u only; S_c is the expensive system
   opt.threads = 2;       // for the modular subresultants

@@ -203,16 +203,19 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
   std::vector<StudyBox> out;
   for (const auto& [name, sys] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
     if (!sys->computed) throw TopologyError(std::string("the study points ") + name + " were not computed");
-  for (const StudyPoint& p : st.S_u.points) {
-    if (p.kind != 1 && p.kind != 3) throw TopologyError("an umbilic with an undecided number of ridges");
-    out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1, p.refine});
-  }
-  // The genericity conditions of §7.3.1 that the branch counts rely on: a purple point is a
-  // crossing (delta(P2) > 0: two real branches, not an isolated point), a critical point is not
-  // singular (P_v != 0).
+  // The genericity conditions of §7.3.1 that the branch counts rely on: delta(P3) != 0 at an
+  // umbilic (1 or 3 branches; the cubic part nonzero: multiplicity 3), a purple point is a
+  // crossing (delta(P2) > 0: two real branches, not an isolated point; multiplicity 2), a
+  // critical point is not singular (P_v != 0: no other real singular point in D).
   const auto at = [](const StudyPoint& p) {
     return " near (" + std::to_string(p.box.u0.to_double()) + ", " + std::to_string(p.box.v0.to_double()) + ")";
   };
+  for (const StudyPoint& p : st.S_u.points) {
+    if (p.kind != 1 && p.kind != 3)
+      throw TopologyError("an umbilic" + at(p) + " with an undecided number of ridges: delta(P3) not certified nonzero "
+                          "(not generic, §7.3.1)");
+    out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1, p.refine});
+  }
   for (const StudyPoint& p : st.S_p.points) {
     if (p.kind != 1)
       throw TopologyError("a purple point" + at(p) + " where delta(P2) is not certified positive (not generic, §7.3.1)");

@@ -142,24 +142,27 @@ TEST(RidgeTopology, ThesisBezierPatchFigure74) {
   }
 }
 
-// §7.3.1 as the branch counts need it: a purple point without delta(P2) > 0 (an isolated point of
-// P = 0, or undecided) and a critical point without P_v != 0 (a singular point of P that is
-// neither an umbilic nor a purple point) are refused with a message, not regularized.
+// §7.3.1 as the branch counts need it: an umbilic without delta(P3) != 0, a purple point without
+// delta(P2) > 0 (an isolated point of P = 0, or undecided) and a critical point without P_v != 0
+// (a singular point of P that is neither an umbilic nor a purple point) are refused with a
+// message, not regularized.
 TEST(RidgeTopology, NonGenericStudyPointsAreRefused) {
   const ps::Domain d{ps::Rational(0), ps::Rational(1), ps::Rational(0), ps::Rational(1)};
   const ps::Box b{ps::Rational(1, 4), ps::Rational(1, 2), ps::Rational(1, 4), ps::Rational(1, 2)};
-  const auto boxes = [&](int purple_kind, int critical_kind) {
+  const auto boxes = [&](int purple_kind, int critical_kind, int umbilic_kind = 3) {
     ps::StudyPoints st;
     for (ps::StudySystem* s : {&st.S_u, &st.S_p, &st.S_c, &st.S_b}) s->computed = true;
+    st.S_u.points.push_back(ps::StudyPoint{ps::Box{b.u0, b.u1, ps::Rational(1, 8), ps::Rational(3, 16)}, umbilic_kind});
     st.S_p.points.push_back(ps::StudyPoint{b, purple_kind});
     st.S_c.points.push_back(ps::StudyPoint{ps::Box{b.u0, b.u1, ps::Rational(3, 4), ps::Rational(7, 8)}, critical_kind});
     return ps::ridge_study_boxes(st, d);
   };
-  EXPECT_EQ(boxes(1, -1).size(), 2u);
-  EXPECT_EQ(boxes(1, 1).size(), 2u);
-  for (const auto& [purple, critical, what] : {std::tuple{0, 1, "delta(P2)"}, {-1, 1, "delta(P2)"}, {1, 0, "P_v"}}) {
+  EXPECT_EQ(boxes(1, -1).size(), 3u);
+  EXPECT_EQ(boxes(1, 1, 1).size(), 3u);
+  for (const auto& [purple, critical, umbilic, what] :
+       {std::tuple{0, 1, 3, "delta(P2)"}, {-1, 1, 3, "delta(P2)"}, {1, 0, 3, "P_v"}, {1, 1, 0, "delta(P3)"}}) {
     try {
-      boxes(purple, critical);
+      boxes(purple, critical, umbilic);
       ADD_FAILURE() << "accepted purple kind " << purple << ", critical kind " << critical;
     } catch (const ps::TopologyError& e) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();

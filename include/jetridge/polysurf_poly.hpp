@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace jetridge::polysurf {
 
@@ -30,6 +31,8 @@ class Rational {
  public:
   Rational() { fmpq_init(q_); }
   Rational(long num, long den = 1);  // den != 0
+  template <class T, class = std::enable_if_t<std::is_floating_point_v<T>>>
+  Rational(T) = delete;  // a double would pass through long silently (0.25 -> 0): use parse or Rational(n, d)
   static Rational from_fmpq(const fmpq_t q) {
     Rational r;
     fmpq_set(r.q_, q);

@@ -38,7 +38,7 @@ nlohmann::json system_json(const ps::StudySystem& s, const char* kind_key) {
     if (kind_key) j[kind_key] = p.kind;
     pts.push_back(std::move(j));
   }
-  return {{"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides},
+  return {{"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides}, {"complex_before_localization", s.complex_before_localization},
           {"points", std::move(pts)},       {"method", s.method},         {"seconds", s.seconds}};
 }
 

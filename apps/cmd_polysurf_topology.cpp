@@ -35,7 +35,7 @@ nlohmann::json interval(const ps::Rational& lo, const ps::Rational& hi) {
 }
 
 nlohmann::json system_json(const ps::StudySystem& s) {
-  return {{"computed", s.computed}, {"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides}};
+  return {{"computed", s.computed}, {"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides}, {"complex_before_localization", s.complex_before_localization}};
 }
 
 nlohmann::json graph_json(const ps::RidgeGraph& g) {

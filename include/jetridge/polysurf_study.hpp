@@ -62,6 +62,7 @@ struct StudyPoint {
 struct StudySystem {
   long complex_solutions = 0, real_solutions = 0, in_domain = 0;
   long on_sides = 0;               // real ones exactly on a side u = u0, u1 (border points, in S_b)
+  long complex_before_localization = 0;  // S_p, S_c: before the earlier systems' points are removed
   std::vector<StudyPoint> points;  // the in-domain real ones, by increasing v
   std::string method;
   double seconds = 0;

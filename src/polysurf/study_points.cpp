@@ -270,7 +270,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
   if (!eu) throw StudyError("S_u in the study fibres (u eliminated): " + why);
   if (eu->E.degree() != us.complex_solutions)
     throw std::logic_error("study points: the umbilics in the study fibres disagree with the umbilics module");
-  out.S_u.complex_solutions = us.complex_solutions;
+  out.S_u.complex_solutions = out.S_u.complex_before_localization = us.complex_solutions;
   out.S_u.real_solutions = us.real_solutions;
   out.S_u.in_domain = us.in_domain;
   for (const Umbilic& u : us.umbilics) out.S_u.points.push_back({u.box, u.ridges, u.refine});
@@ -313,6 +313,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     step("S_p: solve on fibres " + std::to_string(B.degree()));
     sp.fields = solve_on_fibres(B, purple_polys);
     step("S_p: remove umbilics");
+    out.S_p.complex_before_localization = sp.count();
     remove_points(sp, su, umb_polys);
     long field_fibres = 0;
     for (const FieldPiece& f : sp.fields) field_fibres += f.f.degree();
@@ -341,6 +342,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     Pieces sc;
     sc.params = C.singles;
     sc.fields = solve_on_fibres(C.special, {&r.P, &Pu});
+    out.S_c.complex_before_localization = sc.count();
     remove_points(sc, su, umb_polys);
     remove_points(sc, sp, purple_polys);
     out.S_c.method = "u eliminated from (P, P_u) by modular subresultants (fibres R_1, R_2), " +

@@ -139,6 +139,12 @@ TEST(StudyPoints, ThesisBezierSurfaceTable71) {
   EXPECT_EQ(st.S_u.in_domain, 8);
   EXPECT_EQ(st.S_p.complex_solutions, 749);
   EXPECT_EQ(st.S_p.real_solutions, 31);
+  // Localization removed exactly the 160 umbilics (removal takes only S_u's points): every
+  // umbilic is a solution of <a, b, a', b'>, so before localization it has 31 + 16 = 47 real
+  // solutions, the thesis's real column.
+  EXPECT_EQ(st.S_p.complex_before_localization, 909);
+  EXPECT_EQ(st.S_p.complex_before_localization - st.S_p.complex_solutions, st.S_u.complex_solutions);
+  EXPECT_EQ(st.S_p.real_solutions + st.S_u.real_solutions, 47);
   EXPECT_EQ(st.S_p.in_domain, 17);
   for (const ps::StudyPoint& p : st.S_p.points) EXPECT_EQ(p.kind, 1);  // delta(P2) > 0
   const ps::RidgeCurve r = ps::ridge_curve(s);

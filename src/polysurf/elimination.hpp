@@ -12,7 +12,6 @@
 
 #include <arb.h>
 #include <arb_fmpz_poly.h>
-#include <arb_poly.h>
 
 #include <algorithm>
 #include <array>
@@ -218,17 +217,29 @@ inline int sign_at_adaptive(const XPoly& p, const Rational& t, slong prec) {
   return sign_at(p.get(), t);
 }
 
-// floor(x 2^k) / 2^k for the midpoint of the ball x.
-inline Rational dyadic_below(const arb_t x, slong k) {
-  arf_t m;
-  arf_init(m);
-  arf_mul_2exp_si(m, arb_midref(x), k);
-  Integer z;
-  arf_get_fmpz(z.get(), m, ARF_RND_FLOOR);
-  arf_clear(m);
-  Integer p2(1);
+// floor(x 2^k) / 2^k, or ceil(x 2^k) / 2^k when up.
+inline Rational on_grid(const Rational& x, slong k, bool up) {
+  Integer n, p2(1);
+  fmpz_mul_2exp(n.get(), x.num(), static_cast<flint_bitcnt_t>(k));
+  if (up) fmpz_cdiv_q(n.get(), n.get(), x.den());
+  else fmpz_fdiv_q(n.get(), n.get(), x.den());
   fmpz_mul_2exp(p2.get(), p2.get(), static_cast<flint_bitcnt_t>(k));
-  return Rational::from_fmpz(z.get()) / Rational::from_fmpz(p2.get());
+  return Rational::from_fmpz(n.get()) / Rational::from_fmpz(p2.get());
+}
+
+// Halves an isolating interval of a root of E at its midpoint: the exact sign there (balls
+// first, at a precision above E's coefficients and the midpoint's bits).
+inline void halve_root(const XPoly& E, slong bits, RealRoot& r) {
+  const Rational m = (r.lo + r.hi) / Rational(2);
+  const int s = sign_at_adaptive(E, m, 64 + bits + 2 * static_cast<slong>(fmpz_bits(m.den())));
+  if (s == 0) {
+    r.lo = r.hi = m;
+    r.sign_right_of_lo = 0;
+  } else if (s == r.sign_right_of_lo) {
+    r.lo = m;
+  } else {
+    r.hi = m;
+  }
 }
 
 // -log2 of a positive rational, rounded down (0 for >= 1).
@@ -240,7 +251,7 @@ inline slong bits_below(const Rational& w) {
 class RootBox {
  public:
   // x_sides: domain sides that are values of x (the coordinate is x itself), else empty.
-  RootBox(const Elimination& e, const RealRoot& r, std::vector<Rational> x_sides, slong prec) : e_(e), prec_(prec) {
+  RootBox(const Elimination& e, const RealRoot& r, std::vector<Rational> x_sides) : e_(e) {
     root_ = r;
     isolating_ = r;
     for (const XPoly* q : {&e.E, &e.s10, &e.s11})
@@ -280,21 +291,11 @@ class RootBox {
 
  private:
   slong sign_prec(const Rational& t) const { return 64 + bits_ + 2 * static_cast<slong>(fmpz_bits(t.den())); }
-  // An exact root at t: false; otherwise the interval's end moves to t.
-  void move_end(const Rational& t, int s) {
-    if (s == 0) {
-      root_.lo = root_.hi = t;
-      root_.sign_right_of_lo = 0;
-    } else if (s == root_.sign_right_of_lo) {
-      root_.lo = t;
-    } else {
-      root_.hi = t;
-    }
+  void set_exact(const Rational& t) {
+    root_.lo = root_.hi = t;
+    root_.sign_right_of_lo = 0;
   }
-  void halve() {
-    const Rational m = (root_.lo + root_.hi) / Rational(2);
-    move_end(m, sign_at_adaptive(e_.E, m, sign_prec(m)));
-  }
+  void halve() { halve_root(e_.E, bits_, root_); }
   // One Newton step from the midpoint (an error of about C w^2 for a width w), kept as the
   // interval x~ -+ 2^-k where E's exact signs at its ends show the root between them. The gain
   // k - kw (kw: the width's bits) is adaptive: it doubles after a success, halves after a
@@ -318,14 +319,16 @@ class RootBox {
       const slong k = kw + gain;
       Rational one_k(1);
       fmpz_mul_2exp(fmpq_denref(one_k.get()), fmpq_denref(one_k.get()), static_cast<flint_bitcnt_t>(k));
-      const Rational c = dyadic_below(x.get(), k + 2);
+      Rational mid;
+      arf_get_fmpq(mid.get(), arb_midref(x.get()));
+      const Rational c = on_grid(mid, k + 2, false);
       const Rational lo = c - one_k, hi = c + one_k;
       if (lo <= root_.lo || hi >= root_.hi) continue;
       const int slo = sign_at_adaptive(e_.E, lo, sign_prec(lo));
-      if (slo == 0) return move_end(lo, 0), true;
+      if (slo == 0) return set_exact(lo), true;
       if (slo != root_.sign_right_of_lo) continue;  // the root is left of lo
       const int shi = sign_at_adaptive(e_.E, hi, sign_prec(hi));
-      if (shi == 0) return move_end(hi, 0), true;
+      if (shi == 0) return set_exact(hi), true;
       if (shi == slo) continue;  // the root is right of hi
       root_.lo = lo;
       root_.hi = hi;
@@ -343,7 +346,9 @@ class RootBox {
     y_known_ = true;
   }
   void update_y() {
-    const slong q = std::max<slong>(prec_, 64 + bits_ + bits_below(root_.hi - root_.lo));
+    // At least twice the coefficients' bits: measured on S_c of the (4,4) surface, the leaner
+    // 64 + bits + (the width's bits) needs more steps before u encloses (boxes 10.4 s, not 8.8 s).
+    const slong q = std::max<slong>(128 + 2 * bits_, 64 + bits_ + bits_below(root_.hi - root_.lo));
     Ball X, n, d, y;
     set_interval(X.get(), root_.lo, root_.hi, q);
     arb_fmpz_poly_evaluate_arb(d.get(), e_.s11.get(), X.get(), q);
@@ -359,7 +364,7 @@ class RootBox {
   }
 
   const Elimination& e_;
-  slong prec_, bits_ = 0, gain_ = 8;
+  slong bits_ = 0, gain_ = 8;
   XPoly dE_;
   RealRoot root_;  // exact, or an isolating interval
   RealRoot isolating_;
@@ -367,24 +372,13 @@ class RootBox {
   bool y_known_ = true;
 };
 
-// floor(x 2^k) / 2^k and ceil(x 2^k) / 2^k.
-inline Rational grid_below(const Rational& x, slong k, bool up) {
-  Integer n;
-  fmpz_mul_2exp(n.get(), x.num(), static_cast<flint_bitcnt_t>(k));
-  if (up) fmpz_cdiv_q(n.get(), n.get(), x.den());
-  else fmpz_fdiv_q(n.get(), n.get(), x.den());
-  Integer p2(1);
-  fmpz_mul_2exp(p2.get(), p2.get(), static_cast<flint_bitcnt_t>(k));
-  return Rational::from_fmpz(n.get()) / Rational::from_fmpz(p2.get());
-}
-
 // The box b of the solution of x's root, rounded outward to the grid 2^-k: the Newton steps
 // leave intervals far narrower than asked and the ball bounds have thousands of bits, and the
 // boxes' sides become exact fibres later (topology). The x-range is kept in the isolating
 // interval, so the box still holds exactly one solution. Sheared coordinates: b itself.
 inline Box rounded_box(const Box& b, slong k, const Elimination& e, const RootBox& x) {
   if (e.shear != 0) return b;
-  Box r{grid_below(b.u0, k, false), grid_below(b.u1, k, true), grid_below(b.v0, k, false), grid_below(b.v1, k, true)};
+  Box r{on_grid(b.u0, k, false), on_grid(b.u1, k, true), on_grid(b.v0, k, false), on_grid(b.v1, k, true)};
   const RealRoot& iso = x.isolating();
   Rational& lo = e.x_var == var_v ? r.v0 : r.u0;
   Rational& hi = e.x_var == var_v ? r.v1 : r.u1;

@@ -98,12 +98,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     for (RealRoot& r : all_real_roots(pieces.fields[i].f)) roots.push_back({&pieces.fields[i].f, i, true, r});
   const Rational two(2);
   const auto bisect = [&](VRoot& x) {
-    if (x.r.exact()) return;
-    const Rational m = (x.r.lo + x.r.hi) / two;
-    const int s = sign_at(x.poly->get(), m);
-    if (s == 0) x.r.lo = x.r.hi = m, x.r.sign_right_of_lo = 0;
-    else if (s == x.r.sign_right_of_lo) x.r.lo = m;
-    else x.r.hi = m;
+    if (!x.r.exact()) halve_root(*x.poly, std::labs(fmpz_poly_max_bits(x.poly->get())), x.r);
   };
   for (bool changed = true; changed;) {
     changed = false;
@@ -152,8 +147,6 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     ++out.real_solutions;  // u = -n(v) / d(v) is real with v
     if (place(vr.r.lo, vr.r.hi, dom.v0, dom.v1) == Place::outside) continue;
     const Elimination& e = *elims[vr.piece];
-    const slong prec =
-        128 + 2 * std::max(std::labs(fmpz_poly_max_bits(e.s10.get())), std::labs(fmpz_poly_max_bits(e.s11.get())));
     // u = -s10 / s11 == c on the root: gcd(E, s10 + c s11) has a root in the v-interval. The gcd
     // (degree-1000 polynomials) is computed once per side; the interval test is cheap.
     std::array<std::optional<XPoly>, 2> side_gcd;
@@ -170,7 +163,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
       const XPoly& g = *side_gcd[side];
       return g.degree() > 0 && !real_roots(g.get(), r.x_lo(), r.x_hi()).empty();
     };
-    const auto xp = std::make_shared<RootBox>(e, vr.r, std::vector<Rational>{dom.v0, dom.v1}, prec);
+    const auto xp = std::make_shared<RootBox>(e, vr.r, std::vector<Rational>{dom.v0, dom.v1});
     RootBox& x = *xp;
     Place pu = Place::undecided, pv = Place::undecided;
     bool u_exact_side = false;

@@ -155,7 +155,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   const Domain& dom = surface.domain;
   const bool x_is_u = e.x_var == var_u;
   const long t = e.shear;
-  // Working precision: enough for the coefficients of the localized parameterization.
+  // Precision of the discriminant signs on the boxes (the boxes' ends are long rationals).
   const slong prec =
       128 + 2 * std::max(std::labs(fmpz_poly_max_bits(e.s10.get())), std::labs(fmpz_poly_max_bits(e.s11.get())));
   // (u, v) from x and y: u = x - t y, v = y; or u = y, v = x.
@@ -201,7 +201,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   if (t == 0) x_sides = x_is_u ? std::vector<Rational>{dom.u0, dom.u1} : std::vector<Rational>{dom.v0, dom.v1};
 
   for (const RealRoot& r : roots) {
-    const auto xp = std::make_shared<RootBox>(e, r, x_sides, prec);
+    const auto xp = std::make_shared<RootBox>(e, r, x_sides);
     RootBox& x = *xp;
     std::array<Place, 2> at = {Place::undecided, Place::undecided};
     std::array<bool, 2> exact_side = {false, false};

@@ -1,4 +1,4 @@
-// Exact restrictions of f to lines and their roots (topology_detail.hpp).
+// The roots of f on rational lines, and short dyadics (topology_detail.hpp).
 #include "topology/topology_detail.hpp"
 
 #include <flint/fmpq.h>
@@ -8,11 +8,9 @@
 
 namespace jetridge::polysurf::topology {
 
-void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q) { f.restrict_to(out.get(), var, q); }
-
 std::vector<RealRoot> fibre_roots(const ZPoly& f, int var, const Rational& q, const Rational& lo, const Rational& hi) {
   XPoly g;
-  restrict_to(g, f, var, q);
+  f.restrict_to(g.get(), var, q);
   if (fmpz_poly_is_zero(g.get()))
     throw TopologyError(std::string("the curve contains the line ") + (var == var_v ? "v = " : "u = ") + q.str() +
                         " (not generic)");

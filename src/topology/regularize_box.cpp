@@ -115,7 +115,7 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
   const bool left = on_left_side(sb, d);
   const Rational side = left ? d.u0 : d.u1;
   XPoly g;
-  restrict_to(g, f, var_u, side);
+  f.restrict_to(g.get(), var_u, side);
   if (fmpz_poly_is_zero(g.get())) throw TopologyError("the curve contains the side u = " + side.str() + " (not generic)");
   Box cur = sb.box;
   if (cur.v0 < d.v0) cur.v0 = d.v0;

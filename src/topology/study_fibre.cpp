@@ -20,7 +20,7 @@ namespace {
 
 RealRoot refined(const ZPoly& f, const Rational& v, RealRoot r, const Rational& w) {
   XPoly g;
-  restrict_to(g, f, var_v, v);
+  f.restrict_to(g.get(), var_v, v);
   refine_root(g.get(), r, w);
   return r;
 }
@@ -115,7 +115,7 @@ FibrePoints intermediate_fibre(const ZPoly& f, const Box& d, const Rational& del
   FibrePoints fp;
   fp.v0 = fp.v1 = delta;
   XPoly g;
-  restrict_to(g, f, var_v, delta);
+  f.restrict_to(g.get(), var_v, delta);
   const Rational width = (d.u1 - d.u0) / Rational(1 << 16);  // so that drawings put vertices near their points
   for (RealRoot r : fibre_roots(f, var_v, delta, d.u0, d.u1)) {
     refine_root(g.get(), r, width);

@@ -17,9 +17,7 @@ namespace jetridge::polysurf::topology {
 // An owning fmpz_poly (the polysurf layer's).
 using detail::XPoly;
 
-// f(u, q) as a polynomial in u (var = var_v fixed to q) or f(q, v) in v (var = var_u), times a
-// positive power of q's denominator: same roots, same signs.
-void restrict_to(XPoly& out, const ZPoly& f, int var, const Rational& q);
+// Restrictions to rational fibres and sides: ZPoly::restrict_to (same roots, same signs).
 
 // The distinct roots of the restriction on the closed [lo, hi]; TopologyError if the
 // restriction vanishes identically (the curve contains that line: not generic).

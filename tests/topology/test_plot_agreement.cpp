@@ -74,7 +74,7 @@ void check_against_plot(const ps::ZPoly& f, const ps::Box& d, const ps::RidgeGra
         auto roots = ps::topology::fibre_roots(f, ps::var_v, vm, d.u0, d.u1);
         if (roots.size() != slots) return false;  // the gap holds another number of arcs than G says
         ps::topology::XPoly r;
-        ps::topology::restrict_to(r, f, ps::var_v, vm);
+        f.restrict_to(r.get(), ps::var_v, vm);
         ps::refine_root(r.get(), roots[slot], (d.u1 - d.u0) / Rational(64L * n));
         const Pt m{((roots[slot].lo + roots[slot].hi) / Rational(2)).to_double(), vm.to_double()};
         return arc_lit(va, p, vm, m, slot, slots, depth + 1) && arc_lit(vm, m, vb, q, slot, slots, depth + 1);

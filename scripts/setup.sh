@@ -3,7 +3,7 @@
 # Idempotent: only what is missing is installed.
 set -euo pipefail
 PKGS=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libtbb-dev libopenmesh-dev libnanoflann-dev libcli11-dev
   nlohmann-json3-dev libfmt-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)

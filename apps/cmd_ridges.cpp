@@ -34,6 +34,7 @@ struct RidgesArgs {
   double umbilic_patch = 3;
   std::string filter = "none";
   double threshold = 0;
+  std::string umbilics = "auto";
   bool crest = false, binary = false, white = false, no_legend = false, lenient = false, quiet = false;
 };
 
@@ -126,7 +127,7 @@ void parse_size(const std::string& s, int& w, int& h) {
 }
 
 void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jetridge::EstimateOptions& fit,
-                   const jetridge::RidgeReport& r, const std::vector<std::pair<std::string, double>>& timings) {
+                   const jetridge::ScaleChoice& scale, const jetridge::RidgeReport& r, const std::vector<std::pair<std::string, double>>& timings) {
   using namespace jetridge;
   std::printf("input      %s: %zu vertices, %zu faces\n", a.input.c_str(), mesh.num_vertices(), mesh.num_faces());
   std::printf("jets       degree %d, Monge order %d, %s; tag %d, umbilic patch %g", fit.jet.degree,
@@ -134,6 +135,14 @@ void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jet
               a.tag, a.umbilic_patch);
   if (a.filter != "none") std::printf(", %s >= %g", a.filter.c_str(), a.threshold);
   std::printf("%s\n", a.crest ? ", crest lines only" : "");
+  if (fit.neighborhood.kind == NeighborhoodRule::Kind::radius) {
+    std::printf("scale      radius %.4g", fit.neighborhood.radius);
+    if (scale.mean_edge > 0) std::printf(" (%.2f mean edge lengths)", fit.neighborhood.radius / scale.mean_edge);
+    if (scale.samples > 0)
+      std::printf(", automatic: noise %.3g (%.2f%% of an edge), %.0f points per fit%s", scale.noise,
+                  100 * scale.noise / scale.mean_edge, scale.mean_points, scale.at_max ? ", at the largest radius tried" : "");
+    std::printf("\n");
+  }
   std::size_t kinds[3] = {}, three = 0;
   double index_sum = 0;
   for (const Umbilic& u : r.umbilics) {
@@ -229,15 +238,41 @@ void run_ridges(const RidgesArgs& a) {
 
   t = Clock::now();
   std::vector<MongeForm> monge;
+  ScaleChoice scale;
   {
     ProgressBar bar("jets", !a.quiet);  // on a terminal; elsewhere a line now and then
     StageTicker ticker("jets", !a.quiet && !isatty(STDERR_FILENO));
     fit.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
-    monge = estimate_mesh(mesh, fit);
+    const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), fit.threads);
+    if (fit.automatic_scale) {
+      fit = resolve_scale(view(mesh), adjacency, fit, &scale);
+    } else {
+      // Measured all the same, to warn when the noise needs a larger neighbourhood.
+      ScaleOptions so = fit.scale;
+      so.threads = fit.threads;
+      so.samples = 400;
+      scale = choose_scale(view(mesh), adjacency, fit.jet, so);
+      fit = resolve_scale(view(mesh), adjacency, fit);
+    }
+    monge.resize(mesh.num_vertices());
+    estimate_mesh(view(mesh), adjacency, {}, fit, monge);
   }
   fit.progress = nullptr;
   before.emplace_back("jets", seconds_since(t));
 
+  const std::vector<std::string> fit_warns = fit_warnings(monge, fit, scale);
+  if (a.umbilics == "regions" || (a.umbilics == "auto" && fit.neighborhood.kind == NeighborhoodRule::Kind::radius &&
+                                  scale.samples > 0 && scale.noise > 0))
+    ro.umbilics = UmbilicMethod::regions;
+  if (ro.umbilics == UmbilicMethod::regions && fit.neighborhood.kind == NeighborhoodRule::Kind::radius) {
+    const double edge = scale.mean_edge > 0 ? scale.mean_edge : 0;
+    ro.resolution = std::max(2 * edge, fit.neighborhood.radius);
+    if (scale.samples > 0 && std::abs(scale.radius - fit.neighborhood.radius) <= 1e-12 * scale.radius) {
+      ro.gap_noise = scale.gap_noise_q99;
+      ro.b_noise = scale.b_noise_median / 0.6745;  // median |b| of a centred normal is 0.6745 sigma
+      ro.fit_radius = fit.neighborhood.radius;
+    }
+  }
   RidgeReport report;
   {
     StageTicker ticker("umbilics and ridges", !a.quiet);
@@ -264,6 +299,8 @@ void run_ridges(const RidgesArgs& a) {
     info.vertices = mesh.num_vertices();
     info.faces = mesh.num_faces();
     info.fit = fit;
+    info.scale = scale;
+    info.warnings = fit_warns;
     info.ridges = ro;
     info.timings_s_before = before;
     info.timings_s_after = after;
@@ -273,7 +310,11 @@ void run_ridges(const RidgesArgs& a) {
     std::vector<std::pair<std::string, double>> all = before;
     all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());
     all.insert(all.end(), after.begin(), after.end());
-    print_summary(a, mesh, fit, report, all);
+    print_summary(a, mesh, fit, scale, report, all);
+  }
+  if (!a.quiet) {
+    for (const std::string& w : fit_warns) std::fprintf(stderr, "jetridge ridges: warning: %s\n", w.c_str());
+    for (const std::string& w : report.warnings) std::fprintf(stderr, "jetridge ridges: warning: %s\n", w.c_str());
   }
 }
 
@@ -319,6 +360,13 @@ void register_ridges_command(CLI::App& app) {
                         ->check(CLI::NonNegativeNumber)
                         ->needs(filter);
   filter->needs(threshold);
+  cmd->add_option("--umbilics", args->umbilics,
+                  "Umbilic detection: thesis (§5.4.2: a patch per triangle where k1 - k2 is least, index along its "
+                  "contour), regions (the index of every triangle from a discrete connection, summing to the Euler "
+                  "characteristic; singular triangles the data cannot resolve taken together), auto (regions with "
+                  "--radius auto, else thesis)")
+      ->check(CLI::IsMember({"auto", "thesis", "regions"}))
+      ->capture_default_str();
   cmd->add_flag("--crest", args->crest, "Keep crest lines only (elliptic ridges of max(|k1|, |k2|))");
   cmd->add_flag("--binary", args->binary, "Binary VTK or PLY (default ASCII)");
   cmd->add_flag("--lenient", args->lenient, "Accept isolated vertices and non-manifold edges instead of refusing the file");

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,7 @@ struct FitCliOptions {
   std::string frame = "pca";
   int rings = 0;
   int neighbors = 0;
+  std::string radius;  // "R" (model units), "Rx" (mean edge lengths) or "auto"
   int threads = 0;
 
   void add_to(CLI::App& cmd) {
@@ -44,10 +46,20 @@ struct FitCliOptions {
                              "Use exactly K points: whole rings, then the nearest of the next ring (mesh, §4.6.1); "
                              "the K nearest neighbours (point cloud; default 2 N_n approx, N_n interp)")
                   ->check(CLI::Range(3, 100000));
+    auto* rad = cmd.add_option("--radius", radius,
+                               "Metric neighbourhood: the points within distance R of the vertex, reached on the mesh "
+                               "inside that ball. R in model units, Rx in mean edge lengths (e.g. 3x), or auto: the "
+                               "largest radius whose fit residual is still that of the measured noise (for noisy "
+                               "scans and irregular meshes; the scale used is reported)");
     r->excludes(k);
     k->excludes(r);
+    rad->excludes(r)->excludes(k);
+    r->excludes(rad);
+    k->excludes(rad);
     cmd.add_option("--threads,-t", threads, "Threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   }
+
+  bool scheme_is_interp() const { return fit == "interp"; }
 
   jetridge::EstimateOptions resolve() const {
     jetridge::EstimateOptions o;
@@ -60,6 +72,28 @@ struct FitCliOptions {
     o.jet.frame = frame == "axis" ? jetridge::FitFrame::axis : jetridge::FitFrame::pca;
     if (rings > 0) o.neighborhood = {jetridge::NeighborhoodRule::Kind::rings, 0, rings};
     if (neighbors > 0) o.neighborhood = {jetridge::NeighborhoodRule::Kind::exactly, neighbors, 0};
+    if (!radius.empty()) {
+      const std::string what = "--radius " + radius + ": expected a positive length R, Rx (R mean edge lengths, e.g. 3x) or auto";
+      if (radius == "auto") {
+        o.automatic_scale = true;
+      } else {
+        const bool relative = radius.back() == 'x' || radius.back() == 'X';
+        const std::string num = relative ? radius.substr(0, radius.size() - 1) : radius;
+        std::size_t used = 0;
+        double value = 0;
+        try {
+          value = std::stod(num, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != num.size() || !std::isfinite(value) || !(value > 0)) throw std::invalid_argument(what);
+        if (relative && value > 64) throw std::invalid_argument("--radius " + radius + ": at most 64x mean edge lengths");
+        if (relative) o.relative_radius = value;
+        else o.neighborhood = {jetridge::NeighborhoodRule::Kind::radius, 0, 0, value};
+      }
+      if (scheme_is_interp())
+        throw std::invalid_argument("--radius needs --fit approx: interpolation uses exactly N_n points");
+    }
     o.threads = threads;
     return o;
   }

@@ -10,9 +10,11 @@
 #include <jetridge/jet_fitting.hpp>
 #include <jetridge/mesh.hpp>
 #include <jetridge/neighborhood.hpp>
+#include <jetridge/scale.hpp>
 
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace jetridge {
@@ -25,6 +27,12 @@ struct EstimateOptions {
   // Neighbourhood; count == 0 and rings == 0 means the default for the jet:
   // approximation: whole rings until more than N_n points; interpolation: exactly N_n.
   NeighborhoodRule neighborhood;
+  // A metric neighbourhood relative to the mesh: radius = relative_radius x the
+  // mean edge length (when > 0), or the automatic scale of scale.hpp. Both are
+  // turned into a radius rule by resolve_scale (estimate_mesh(TriMesh) does it).
+  double relative_radius = 0;
+  bool automatic_scale = false;
+  ScaleOptions scale;
   int threads = 0;  // 0: all cores
   // Walk a breadth-first renumbered copy of the mesh (results unchanged, in
   // input order): automatic when neighbours are numbered far apart.
@@ -34,6 +42,15 @@ struct EstimateOptions {
 
 // The neighbourhood rule actually used for these options.
 NeighborhoodRule resolved_neighborhood(const EstimateOptions& options);
+// The options with relative_radius / automatic_scale turned into a radius rule
+// in model units for this mesh; `choice` (optional) says what was measured.
+EstimateOptions resolve_scale(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
+                              ScaleChoice* choice = nullptr);
+// Warnings on a finished fit, in words: failed, lowered, ill-conditioned and
+// unoriented vertices; noise (from `scale`, when measured) that the
+// neighbourhood `used` is too small for.
+std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const EstimateOptions& used,
+                                      const ScaleChoice& scale);
 // Default K for point clouds: approximation 2 N_n, interpolation N_n.
 int default_point_cloud_k(const JetOptions& jet);
 

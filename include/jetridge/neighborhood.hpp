@@ -21,10 +21,13 @@ struct NeighborhoodRule {
     at_least,  // whole rings until strictly more than `count` points (thesis's experiments)
     exactly,   // exactly `count` points: k-1 whole rings + nearest of the k-th ring (§4.6.1)
     rings,     // exactly `rings` whole rings
+    radius,    // the points within Euclidean distance `radius` of the centre that the mesh
+               // connects to it inside that ball (a metric neighbourhood; at most `count` if > 0)
   };
   Kind kind = Kind::at_least;
   int count = 0;
   int rings = 0;
+  double radius = 0;
 };
 
 // The order of the last ring's points under the `exactly` rule: the squared
@@ -49,6 +52,8 @@ class RingCollector {
               const NeighborhoodRule& rule, std::vector<index_t>& out, int max_rings = 64);
 
  private:
+  int collect_ball(const Csr& adjacency, std::span<const double> positions, index_t v, const NeighborhoodRule& rule,
+                   std::vector<index_t>& out, int max_rings);
   std::vector<std::uint32_t> stamp_;
   std::uint32_t current_ = 0;
   std::vector<index_t> queue_;  // the rings found so far, one after another

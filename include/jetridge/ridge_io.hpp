@@ -79,6 +79,8 @@ struct RidgeRunInfo {
   std::string input;
   std::size_t vertices = 0, faces = 0;
   EstimateOptions fit;
+  ScaleChoice scale;                  // what the automatic scale measured (samples == 0: not run)
+  std::vector<std::string> warnings;  // of the fit (fit_warnings); the report's own follow
   RidgeOptions ridges;
   // Stages outside extract_ridges (read, jets, write, render): written before the report's own.
   std::vector<std::pair<std::string, double>> timings_s_before, timings_s_after;

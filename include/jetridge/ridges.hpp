@@ -54,6 +54,9 @@ struct RidgeLine {
   double strength = 0;   // integral of |k| (k1 blue, k2 red): dimensionless
   double sharpness = 0;  // integral of |P/(k1-k2)| times the squared model size: dimensionless
   bool crest = false;    // elliptic everywhere and an extremum of max(|k1|, |k2|)
+  // How well the data place the line: the median over its points of |grad b| x radius / (spread of b due
+  // to noise) (RidgeOptions::b_noise); below ~2 a zero of b that noise could have made. Infinite without noise.
+  double significance = 0;
   std::size_t num_points() const { return points.size() / 3; }
 };
 
@@ -64,11 +67,23 @@ struct RidgeReport {
   std::vector<std::array<double, 3>> turning_points;  // type changes along a line
   std::size_t odd_triangles = 0;  // triangles outside patches with 1 or 3 crossings of a colour (non-compliant mesh)
   double model_size = 0;          // bounding-box diagonal
+  // Consistency: on a closed mesh the umbilics' indices sum to the Euler
+  // characteristic V - E + F (Poincaré–Hopf); the warnings say when they do not, and why.
+  bool closed = false;
+  long euler_characteristic = 0;
+  std::size_t singular_triangles = 0;  // regions: triangles of nonzero index before grouping
+  std::size_t cancelled_groups = 0;    // regions: groups of total index 0 (not umbilics)
+  std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> timings_s;  // per stage
 };
 
 // ---------------------------------------------------------------- options
 enum class RidgeFilter : std::uint8_t { none, strength, sharpness };
+// thesis: §5.4.2, a patch around each triangle kept where k1 - k2 is least and the
+// index along its contour is +-1/2. regions: the index of every triangle from a
+// discrete connection (summing to the Euler characteristic on a closed mesh),
+// singular triangles the data cannot resolve taken together (noise, scans).
+enum class UmbilicMethod : std::uint8_t { thesis, regions };
 
 struct RidgeOptions {
   int tag = 3;                // 3: third-order triangle rule (§5.4.4); 4: sign of P1 / P2
@@ -76,6 +91,16 @@ struct RidgeOptions {
   RidgeFilter filter = RidgeFilter::none;
   double threshold = 0;       // lines below it are dropped (scale independent)
   bool crest = false;         // keep crest lines only
+  UmbilicMethod umbilics = UmbilicMethod::thesis;
+  // What the data resolve (regions; usually from the fit's ScaleChoice, scale.hpp):
+  double resolution = 0;      // singular triangles closer than this go together (0: 2 mean edge lengths)
+  double gap_noise = 0;       // k1 - k2 below this is within the noise (0: not used)
+  // Lines that noise could have made are dropped: significance (see RidgeLine) below
+  // `significance`, or shorter than the resolution. Used when b_noise > 0 (the spread of
+  // b0, b3 due to noise at the fit radius `fit_radius`).
+  double b_noise = 0;
+  double fit_radius = 0;
+  double significance = 2;
   int threads = 0;            // 0: all cores
 };
 

@@ -28,8 +28,10 @@ json options_json(const RidgeRunInfo& info) {
   const NeighborhoodRule rule = resolved_neighborhood(f);
   json nb = {{"kind", rule.kind == NeighborhoodRule::Kind::rings     ? "rings"
                       : rule.kind == NeighborhoodRule::Kind::exactly ? "exactly"
+                      : rule.kind == NeighborhoodRule::Kind::radius  ? "radius"
                                                                      : "more than"}};
   if (rule.kind == NeighborhoodRule::Kind::rings) nb["rings"] = rule.rings;
+  else if (rule.kind == NeighborhoodRule::Kind::radius) nb["radius"] = rule.radius;
   else nb["points"] = rule.count;
   const RidgeOptions& r = info.ridges;
   return {{"jets",
@@ -44,7 +46,10 @@ json options_json(const RidgeRunInfo& info) {
             {"umbilic_patch", r.umbilic_patch},
             {"filter", filter_name(r.filter)},
             {"threshold", r.threshold},
-            {"crest", r.crest}}},
+            {"crest", r.crest},
+            {"umbilics", r.umbilics == UmbilicMethod::regions ? "regions" : "thesis"},
+            {"resolution", r.resolution},
+            {"gap_noise", r.gap_noise}}},
           {"threads", r.threads}};
 }
 
@@ -92,6 +97,36 @@ std::string ridge_report_json(const RidgeReport& report, const RidgeRunInfo& inf
   j["faces"] = info.faces;
   j["model_size"] = report.model_size;
   j["odd_triangles"] = report.odd_triangles;
+  if (info.scale.samples > 0) {
+    const ScaleChoice& c = info.scale;
+    json curve = json::array();
+    for (const auto& st : c.curve) curve.push_back({st.radius, st.residual, st.points});
+    j["scale"] = {{"mean_edge", c.mean_edge},
+                  {"noise", c.noise},
+                  {"noise_per_edge", c.mean_edge > 0 ? c.noise / c.mean_edge : 0.0},
+                  {"radius", c.radius},
+                  {"radius_per_edge", c.mean_edge > 0 ? c.radius / c.mean_edge : 0.0},
+                  {"mean_points", c.mean_points},
+                  {"at_largest_radius", c.at_max},
+                  {"gap_noise_median", c.gap_noise_median},
+                  {"gap_noise_q99", c.gap_noise_q99},
+                  {"b_noise_median", c.b_noise_median},
+                  {"samples", c.samples},
+                  {"residual_by_radius", curve}};
+  }
+  {
+    double sum = 0;
+    for (const Umbilic& u : report.umbilics) sum += u.index;
+    json warnings = json::array();
+    for (const std::string& w : info.warnings) warnings.push_back(w);
+    for (const std::string& w : report.warnings) warnings.push_back(w);
+    j["consistency"] = {{"closed", report.closed},
+                        {"euler_characteristic", report.euler_characteristic},
+                        {"umbilic_index_sum", sum},
+                        {"singular_triangles", report.singular_triangles},
+                        {"cancelled_groups", report.cancelled_groups}};
+    j["warnings"] = warnings;
+  }
 
   // Counts first: what a reader looks for before the lists.
   json counts;
@@ -157,6 +192,7 @@ std::string ridge_report_json(const RidgeReport& report, const RidgeRunInfo& inf
     o["length"] = l.length;
     o["strength"] = l.strength;
     o["sharpness"] = l.sharpness;
+    if (std::isfinite(l.significance)) o["significance"] = l.significance;
     if (l.type == RidgeType::mixed) {
       json types = json::array();
       for (std::size_t s = 0; s < ridge_segment_count(l); ++s) types.push_back(to_string(ridge_segment_type(l, s)));

@@ -12,9 +12,35 @@ NeighborhoodRule resolved_neighborhood(const EstimateOptions& options) {
   NeighborhoodRule rule = options.neighborhood;
   const int m = jet_size(std::clamp(options.jet.degree, 1, max_jet_degree));
   if (rule.kind == NeighborhoodRule::Kind::rings && rule.rings > 0) return rule;
-  if (rule.kind != NeighborhoodRule::Kind::rings && rule.count > 0) return rule;
+  if (rule.kind == NeighborhoodRule::Kind::radius && rule.radius > 0) return rule;
+  if (rule.kind != NeighborhoodRule::Kind::rings && rule.kind != NeighborhoodRule::Kind::radius && rule.count > 0)
+    return rule;
   if (options.jet.scheme == FitScheme::interpolation) return {NeighborhoodRule::Kind::exactly, m, 0};
   return {NeighborhoodRule::Kind::at_least, m, 0};
+}
+
+EstimateOptions resolve_scale(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
+                              ScaleChoice* choice) {
+  EstimateOptions o = options;
+  if (!options.automatic_scale && !(options.relative_radius > 0)) return o;
+  ScaleOptions so = options.scale;
+  so.threads = options.threads;
+  ScaleChoice c;
+  if (options.automatic_scale) {
+    c = choose_scale(mesh, adjacency, options.jet, so);
+    if (!(c.radius > 0)) {  // too few vertices to measure: the default rule
+      if (choice) *choice = c;
+      return o;
+    }
+  } else {
+    c.mean_edge = mean_edge_length(adjacency, mesh.positions);
+    c.radius = options.relative_radius * c.mean_edge;
+  }
+  o.neighborhood = {NeighborhoodRule::Kind::radius, 0, 0, c.radius};
+  o.automatic_scale = false;
+  o.relative_radius = 0;
+  if (choice) *choice = c;
+  return o;
 }
 
 int default_point_cloud_k(const JetOptions& jet) {
@@ -161,7 +187,8 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
 std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions& options) {
   const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), options.threads);
   std::vector<MongeForm> out(mesh.num_vertices());
-  estimate_mesh(view(mesh), adjacency, {}, options, out);
+  const EstimateOptions resolved = resolve_scale(view(mesh), adjacency, options);
+  estimate_mesh(view(mesh), adjacency, {}, resolved, out);
   return out;
 }
 

@@ -20,6 +20,7 @@ int RingCollector::collect(const Csr& adjacency, std::span<const double> positio
   const index_t* const offsets = adjacency.offsets.data();
   const index_t* const indices = adjacency.indices.data();
   const std::size_t want = rule.kind == NeighborhoodRule::Kind::exactly ? static_cast<std::size_t>(rule.count) : 0;
+  if (rule.kind == NeighborhoodRule::Kind::radius) return collect_ball(adjacency, positions, v, rule, out, max_rings);
 
   // The queue holds the rings one after another: ring k is queue[begin, end).
   if (queue_.size() < 64) queue_.resize(64);
@@ -92,6 +93,46 @@ int RingCollector::collect(const Csr& adjacency, std::span<const double> positio
     end = next;
   }
   out.assign(queue_.begin(), queue_.begin() + end);
+  return rings;
+}
+
+// The metric rule: breadth-first from v, a vertex is taken (and its neighbours
+// visited) only when it lies within the ball, so the other side of a thin part
+// is not reached through the air. Capped at `count` points when given.
+int RingCollector::collect_ball(const Csr& adjacency, std::span<const double> positions, index_t v,
+                                const NeighborhoodRule& rule, std::vector<index_t>& out, int max_rings) {
+  std::uint32_t* const stamp = stamp_.data();
+  const std::uint32_t now = current_;
+  const index_t* const offsets = adjacency.offsets.data();
+  const index_t* const indices = adjacency.indices.data();
+  const double r2 = rule.radius * rule.radius;
+  const double* p = &positions[3 * static_cast<std::size_t>(v)];
+  const std::size_t cap = rule.count > 0 ? static_cast<std::size_t>(rule.count) : std::size_t{1} << 20;
+  out.clear();
+  out.push_back(v);
+  stamp[v] = now;
+  std::size_t begin = 0;
+  int rings = 0;
+  while (begin < out.size() && rings < max_rings && out.size() < cap) {
+    const std::size_t end = out.size();
+    for (std::size_t i = begin; i < end && out.size() < cap; ++i) {
+      const index_t u = out[i];
+      for (index_t e = offsets[u]; e < offsets[u + 1]; ++e) {
+        const index_t w = indices[e];
+        if (stamp[w] == now) continue;
+        stamp[w] = now;
+        const double* q = &positions[3 * static_cast<std::size_t>(w)];
+        const double d2 = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+        if (d2 <= r2) {
+          out.push_back(w);
+          if (out.size() >= cap) break;
+        }
+      }
+    }
+    if (out.size() == end) break;
+    begin = end;
+    ++rings;
+  }
   return rings;
 }
 

@@ -1,11 +1,79 @@
 // The whole of GenericRidges (Fig. 5.7) with the heuristics of §5.4.
 #include "ridges/ridge_detail.hpp"
+#include "ridges/umbilic_detail.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <omp.h>
 
 #include <chrono>
 
 namespace jetridge {
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+// Poincaré–Hopf on closed meshes, and a surface whose principal directions
+// are nowhere or hardly anywhere determined (a sphere, a plane).
+void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                          const RidgeOptions& options, const detail::UmbilicRegionStats& regions, RidgeReport& report) {
+  std::size_t boundary = 0, non_manifold = 0;
+  for (std::size_t e = 0; e < topo.num_edges(); ++e) {
+    boundary += topo.edge_faces[2 * e + 1] < 0;
+    non_manifold += topo.non_manifold[e] != 0;
+  }
+  std::vector<unsigned char> used(mesh.num_vertices(), 0);
+  std::size_t nv = 0;
+  for (const index_t v : mesh.triangles) nv += used[v] == 0, used[v] = 1;
+  report.closed = boundary == 0 && non_manifold == 0 && mesh.num_faces() > 0;
+  report.euler_characteristic =
+      static_cast<long>(nv) - static_cast<long>(topo.num_edges()) + static_cast<long>(mesh.num_faces());
+  // Umbilical almost everywhere: k1 - k2 small against the curvature itself.
+  std::size_t usable = 0, flat_gap = 0;
+  for (const MongeForm& m : monge) {
+    if (!detail::usable_monge(m)) continue;
+    ++usable;
+    const double k = std::max(std::abs(m.k1), std::abs(m.k2));
+    const double floor = std::max(options.gap_noise, 0.02 * k);
+    flat_gap += m.k1 - m.k2 <= floor || k * report.model_size < 1e-6;
+  }
+  if (usable > 0 && flat_gap > usable / 2)
+    report.warnings.push_back(format(
+        "the surface is umbilic almost everywhere (k1 - k2 within 2%% of the curvature or the noise at %.0f%% of "
+        "the vertices, like a sphere or a plane): principal directions, umbilics and ridges there are not "
+        "determined by the data",
+        100.0 * static_cast<double>(flat_gap) / static_cast<double>(usable)));
+  if (regions.largest_region_share > 0.25)
+    report.warnings.push_back(format("k1 - k2 is within the noise over a connected %.0f%% of the triangles: the "
+                                     "umbilics there are one region, not points",
+                                     100 * regions.largest_region_share));
+  if (!report.closed) return;
+  double sum = 0;
+  for (const Umbilic& u : report.umbilics) sum += u.index;
+  if (std::abs(sum - static_cast<double>(report.euler_characteristic)) < 0.25) return;
+  std::string why;
+  if (options.umbilics == UmbilicMethod::thesis)
+    why = "the patch method (§5.4.2) keeps each umbilic alone, and noise makes spurious pairs of opposite index; "
+          "--umbilics regions (with --radius auto on noisy data) keeps only what the data resolve";
+  else if (regions.unresolved > 0)
+    why = format("%.0f triangles have a vertex whose fit failed or is unusable, so their index is unknown",
+                 static_cast<double>(regions.unresolved));
+  else
+    why = "rounding in the triangle indices";
+  report.warnings.push_back(format("the umbilics' indices sum to %+g, not to the Euler characteristic %.0f of this closed "
+                                   "mesh (Poincare-Hopf): ",
+                                   sum, static_cast<double>(report.euler_characteristic)) +
+                            why);
+}
+
+}  // namespace
 
 RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options) {
   using namespace ridge_detail;
@@ -22,7 +90,13 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
   const EdgeTopology topo = edge_topology(mesh);
   lap("topology");
   std::vector<index_t> patch_of_face;
-  report.umbilics = find_umbilics(mesh, topo, monge, options, patch_of_face);
+  detail::UmbilicRegionStats regions;
+  if (options.umbilics == UmbilicMethod::regions)
+    report.umbilics = detail::find_umbilic_regions(mesh, topo, monge, options, patch_of_face, regions);
+  else
+    report.umbilics = find_umbilics(mesh, topo, monge, options, patch_of_face);
+  report.singular_triangles = regions.singular_triangles;
+  report.cancelled_groups = regions.cancelled_groups;
   lap("umbilics");
 
   Crossings crossings[2];
@@ -37,9 +111,23 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
   for (int c = 0; c < 2; ++c)
     assemble_lines(crossings[c], report.umbilics, pieces[c], static_cast<RidgeColor>(c), report.model_size, options,
                    report.lines, report.turning_points);
+  const std::size_t before = report.lines.size();
   filter_lines(report.lines, options);
+  if (report.lines.size() != before && !options.crest) {
+    // The turning points of the lines kept only.
+    report.turning_points.clear();
+    for (const RidgeLine& l : report.lines) {
+      const std::size_t ns = l.segment_types.size();
+      for (std::size_t i = 1; i < ns; ++i)
+        if (l.segment_types[i] != l.segment_types[i - 1])
+          report.turning_points.push_back({l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]});
+      if (l.closed && ns > 1 && l.segment_types.front() != l.segment_types.back())
+        report.turning_points.push_back({l.points[0], l.points[1], l.points[2]});
+    }
+  }
   report.purple_points = purple_points(mesh, report.lines, patch_of_face);
   lap("lines");
+  consistency_warnings(mesh, topo, monge, options, regions, report);
   return report;
 }
 

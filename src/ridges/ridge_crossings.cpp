@@ -30,6 +30,10 @@ RidgePoint point_on_edge(const MeshView& mesh, const EdgeTopology& topo, std::sp
   r.k1 = (1 - t) * monge[p].k1 + t * monge[q].k1;
   r.k2 = (1 - t) * monge[p].k2 + t * monge[q].k2;
   r.P = (1 - t) * c.P(monge[p]) + t * c.P(monge[q]);
+  const double* a = &mesh.positions[3 * p];
+  const double* b = &mesh.positions[3 * q];
+  const double len = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  r.slope = len > 0 ? (std::abs(c.b(monge[p])) + std::abs(c.b(monge[q]))) / len : 0.0;
   return r;
 }
 

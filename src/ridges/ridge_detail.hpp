@@ -23,6 +23,7 @@ struct RidgePoint {
   index_t face;   // a face containing the point
   double k1, k2;  // principal curvatures
   double P;       // P1 (blue) or P2 (red); NaN below degree 4
+  double slope;   // |b| across the edge it lies on: (|b(p)| + |b(q)|) / |pq|, a lower bound of |grad b|
 };
 
 // Quantities interpolated on edge e at fraction t from its first vertex.

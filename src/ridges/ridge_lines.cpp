@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace jetridge::ridge_detail {
 
@@ -33,7 +34,8 @@ bool crest_segment(RidgeColor color, RidgeType type, const RidgePoint& a, const 
   return color == RidgeColor::blue ? mean >= 0 : mean <= 0;
 }
 
-RidgeLine make_line(const Chain& c, RidgeColor color, double model_size,
+// significance_scale: the fit radius over the spread of b due to noise (0: none).
+RidgeLine make_line(const Chain& c, RidgeColor color, double model_size, double significance_scale,
                     std::vector<std::array<double, 3>>& turning_points) {
   RidgeLine l;
   l.color = color;
@@ -66,6 +68,14 @@ RidgeLine make_line(const Chain& c, RidgeColor color, double model_size,
   if (c.closed && c.types.size() > 1 && c.types.front() != c.types.back())
     turning_points.push_back({c.points[0].x[0], c.points[0].x[1], c.points[0].x[2]});
   l.crest = all_crest;
+  l.significance = std::numeric_limits<double>::infinity();
+  if (significance_scale > 0 && np > 0) {
+    std::vector<double> s;
+    s.reserve(np);
+    for (const RidgePoint& p : c.points) s.push_back(p.slope * significance_scale);
+    std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(np / 2), s.end());
+    l.significance = s[np / 2];
+  }
   l.type = c.types.empty() ? RidgeType::elliptic : c.types[0];
   for (RidgeType t : c.types)
     if (t != l.type) l.type = RidgeType::mixed;
@@ -96,6 +106,7 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
     return v < n ? crossings.point[v] : umbilic_point(umbilics[v - n], neighbour);
   };
   std::vector<unsigned char> used(np, 0);
+  const double scale = options.b_noise > 0 && options.fit_radius > 0 ? options.fit_radius / options.b_noise : 0.0;
 
   // Walks from node `start` along piece `first`, through nodes of degree 2, into c
   // (whose buffers are reused from line to line).
@@ -145,7 +156,7 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
   std::vector<std::array<double, 3>> ignored;
   auto emit = [&]() {
     if (!options.crest) {
-      lines.push_back(make_line(c, color, model_size, turning_points));
+      lines.push_back(make_line(c, color, model_size, scale, turning_points));
       return;
     }
     // Crest lines only: the runs of crest segments, each its own line.
@@ -161,7 +172,7 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
         run.faces.assign(c.faces.begin() + i, c.faces.begin() + j);
         run.closed = c.closed && i == 0 && j == ns;
         run.umbilics = {i == 0 ? c.umbilics[0] : -1, j == ns ? c.umbilics[1] : -1};
-        lines.push_back(make_line(run, color, model_size, ignored));
+        lines.push_back(make_line(run, color, model_size, scale, ignored));
       }
       i = j;
     }
@@ -178,6 +189,10 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
 }
 
 void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options) {
+  if (options.b_noise > 0 && options.fit_radius > 0)
+    std::erase_if(lines, [&](const RidgeLine& l) {
+      return !(l.significance >= options.significance) || !(l.length >= options.resolution);
+    });
   if (options.filter == RidgeFilter::none) return;
   std::erase_if(lines, [&](const RidgeLine& l) {
     const double v = options.filter == RidgeFilter::strength ? l.strength : l.sharpness;

@@ -105,6 +105,7 @@ void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<c
           turn.k1 = (1 - t) * a.k1 + t * b.k1;
           turn.k2 = (1 - t) * a.k2 + t * b.k2;
           turn.P = 0;
+          turn.slope = (1 - t) * a.slope + t * b.slope;
           mine.extend(turn, tb, face);
         }
       } else {

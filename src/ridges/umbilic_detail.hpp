@@ -113,6 +113,38 @@ long euler_characteristic(const MeshView& mesh, std::span<const index_t> faces);
 double contour_index(std::span<const double> positions, std::span<const MongeForm> monge,
                      std::span<const index_t> cycle, const double n[3]);
 
+// ---------------------------------------------------------------- triangle indices
+// The index of d1 on every triangle from a discrete connection (umbilic_regions.cpp):
+// twice_index[f] is 2 x the index (0, +-1, rarely +-2); resolved[f] is 0 when a
+// vertex of f is on the boundary, non-manifold or unusable. On a closed
+// manifold mesh whose vertices are all usable, twice_sum = 2 chi exactly.
+struct TriangleIndices {
+  std::vector<signed char> twice_index;
+  std::vector<unsigned char> resolved;
+  long twice_sum = 0;
+  std::size_t unresolved = 0;
+};
+TriangleIndices triangle_indices(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
+                                 int threads);
+
+// Umbilics as the singular triangles that the data resolve (umbilic_regions.cpp):
+// singular triangles closer than options.resolution (default 2 mean edge
+// lengths), or joined through triangles whose mean k1 - k2 is below
+// options.gap_noise, form a group that keeps only its total index; a group of
+// total +-m/2 gives m umbilics at its triangles of that sign with the least
+// k1 - k2. Patches as in the thesis, grown to cover the group, disjoint.
+struct UmbilicRegionStats {
+  long twice_sum = 0;                // 2 x the sum of the triangle indices
+  std::size_t unresolved = 0;        // triangles without an index (boundary, unusable vertices)
+  std::size_t singular_triangles = 0;
+  std::size_t groups = 0, cancelled_groups = 0;  // groups, and those of total index 0
+  double resolution = 0;
+  double largest_region_share = 0;   // of the triangles, in one region where k1 - k2 is within the noise
+};
+std::vector<Umbilic> find_umbilic_regions(const MeshView& mesh, const EdgeTopology& topo,
+                                          std::span<const MongeForm> monge, const RidgeOptions& options,
+                                          std::vector<index_t>& patch_of_face, UmbilicRegionStats& stats);
+
 // ---------------------------------------------------------------- cubics
 // A Monge cubic b0 x^3 + 3 b1 x^2 y + 3 b2 x y^2 + b3 y^3 (eq. 3.1, Def. 1).
 using Cubic = std::array<double, 4>;

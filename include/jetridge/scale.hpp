@@ -1,0 +1,67 @@
+// jetridge/scale.hpp — the neighbourhood size a jet is fitted on, chosen from the data.
+//
+// The estimator's orders (thesis Thm. 12) hold for exact samples: the smaller
+// the neighbourhood, the smaller the bias. With noise of standard deviation
+// sigma, a k-th derivative read from N points within radius r varies by about
+// sigma / (r^k sqrt(N)), so a noisy surface needs a larger neighbourhood. The
+// automatic scale measures sigma and takes the largest radius whose fit residual
+// is still that of the noise alone: beyond it the jet no longer follows the surface.
+//
+// On vertices sampled over the mesh, for radii growing geometrically from about
+// the default neighbourhood (whole rings until N > N_n):
+//   s(r) = median over the samples of sqrt(RSS / (N - N_n)), the residual of
+//          the degree-n least-squares jet;
+//   noise = s at the smallest radius (bias there is of order r^(n+1));
+//   radius = the largest r with s(r) <= (1 + tolerance) noise, before the first
+//          radius where it is exceeded.
+// What the noise does to the results at that radius is measured the same way:
+// the jets of the sampled neighbourhoods' own (x, y) with heights of pure noise
+// give the spread of k1 - k2 and of b0, b3 that noise alone produces.
+#pragma once
+
+#include <jetridge/jet_fitting.hpp>
+#include <jetridge/mesh.hpp>
+
+#include <array>
+#include <vector>
+
+namespace jetridge {
+
+struct ScaleOptions {
+  int samples = 1000;        // vertices sampled (evenly by number)
+  double max_radius = 16;    // in mean edge lengths
+  double growth = 1.2;       // ratio of consecutive radii
+  double tolerance = 0.2;    // s(r) <= (1 + tolerance) noise
+  int threads = 0;           // 0: all cores
+};
+
+struct ScaleChoice {
+  double mean_edge = 0;      // mean edge length (mesh)
+  double noise = 0;          // estimated standard deviation of the positions along the normal
+  double radius = 0;         // chosen radius, model units
+  double mean_points = 0;    // mean number of points at that radius (over the samples)
+  bool at_max = false;       // the residual was still that of noise at max_radius
+  // Spread due to noise alone at the chosen radius (quantiles over the samples):
+  double gap_noise_median = 0, gap_noise_q99 = 0;  // of k1 - k2
+  double b_noise_median = 0, b_noise_q99 = 0;      // of |b0|, |b3|
+  double curvature_noise = 0;                       // median |k1 + k2| / 2 of pure noise: spread of H
+  struct Step {
+    double radius, residual, points;  // per radius: median residual and median N
+  };
+  std::vector<Step> curve;
+  int samples = 0;
+};
+
+// Mean length of the edges of the adjacency.
+double mean_edge_length(const Csr& adjacency, std::span<const double> positions);
+
+// The automatic scale of a mesh (see above) for jets of `jet.degree`.
+ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet,
+                         const ScaleOptions& options = {});
+
+// The spread of k1 - k2 and b due to noise of standard deviation `noise` on
+// neighbourhoods of `radius` (fills the *_noise fields of `choice`).
+void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, double radius,
+                          double noise, int samples, int threads, ScaleChoice& choice);
+
+}  // namespace jetridge

@@ -39,7 +39,7 @@ void run_curvature(const CurvatureArgs& a) {
   const jetridge::SurfaceSample sample = jetridge::read_surface(a.input, ro);
   if (!sample.is_mesh && a.fit.rings > 0)
     throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
-  if (!sample.is_mesh && !a.fit.radius.empty())
+  if (!sample.is_mesh && a.fit.radius_given())
     throw std::invalid_argument(a.input + ": --radius needs a mesh; this file is a point cloud (use --neighbors K)");
   const auto t1 = clock::now();
 

@@ -135,10 +135,13 @@ void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jet
               a.tag, a.umbilic_patch);
   if (a.filter != "none") std::printf(", %s >= %g", a.filter.c_str(), a.threshold);
   std::printf("%s\n", a.crest ? ", crest lines only" : "");
+  if (scale.samples > 0 && scale.negligible)
+    std::printf("scale      noise %.2g%% of an edge: exact data, default neighbourhood\n",
+                100 * scale.noise / scale.mean_edge);
   if (fit.neighborhood.kind == NeighborhoodRule::Kind::radius) {
     std::printf("scale      radius %.4g", fit.neighborhood.radius);
     if (scale.mean_edge > 0) std::printf(" (%.2f mean edge lengths)", fit.neighborhood.radius / scale.mean_edge);
-    if (scale.samples > 0)
+    if (scale.samples > 0 && std::abs(scale.radius - fit.neighborhood.radius) <= 1e-12 * scale.radius)
       std::printf(", automatic: noise %.3g (%.2f%% of an edge), %.0f points per fit%s", scale.noise,
                   100 * scale.noise / scale.mean_edge, scale.mean_points, scale.at_max ? ", at the largest radius tried" : "");
     std::printf("\n");
@@ -261,18 +264,8 @@ void run_ridges(const RidgesArgs& a) {
   before.emplace_back("jets", seconds_since(t));
 
   const std::vector<std::string> fit_warns = fit_warnings(monge, fit, scale);
-  if (a.umbilics == "regions" || (a.umbilics == "auto" && fit.neighborhood.kind == NeighborhoodRule::Kind::radius &&
-                                  scale.samples > 0 && scale.noise > 0))
-    ro.umbilics = UmbilicMethod::regions;
-  if (ro.umbilics == UmbilicMethod::regions && fit.neighborhood.kind == NeighborhoodRule::Kind::radius) {
-    const double edge = scale.mean_edge > 0 ? scale.mean_edge : 0;
-    ro.resolution = std::max(2 * edge, fit.neighborhood.radius);
-    if (scale.samples > 0 && std::abs(scale.radius - fit.neighborhood.radius) <= 1e-12 * scale.radius) {
-      ro.gap_noise = scale.gap_noise_q99;
-      ro.b_noise = scale.b_noise_median / 0.6745;  // median |b| of a centred normal is 0.6745 sigma
-      ro.fit_radius = fit.neighborhood.radius;
-    }
-  }
+  if (a.umbilics == "auto") ro = noise_aware(ro, scale, fit);
+  else if (a.umbilics == "regions") ro.umbilics = UmbilicMethod::regions;
   RidgeReport report;
   {
     StageTicker ticker("umbilics and ridges", !a.quiet);
@@ -363,8 +356,8 @@ void register_ridges_command(CLI::App& app) {
   cmd->add_option("--umbilics", args->umbilics,
                   "Umbilic detection: thesis (§5.4.2: a patch per triangle where k1 - k2 is least, index along its "
                   "contour), regions (the index of every triangle from a discrete connection, summing to the Euler "
-                  "characteristic; singular triangles the data cannot resolve taken together), auto (regions with "
-                  "--radius auto, else thesis)")
+                  "characteristic; singular triangles the data cannot resolve taken together), auto (regions when the "
+                  "automatic scale found noise, with the line significance test; else thesis)")
       ->check(CLI::IsMember({"auto", "thesis", "regions"}))
       ->capture_default_str();
   cmd->add_flag("--crest", args->crest, "Keep crest lines only (elliptic ridges of max(|k1|, |k2|))");

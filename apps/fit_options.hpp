@@ -17,7 +17,9 @@ struct FitCliOptions {
   std::string frame = "pca";
   int rings = 0;
   int neighbors = 0;
-  std::string radius;  // "R" (model units), "Rx" (mean edge lengths) or "auto"
+  std::string radius = "auto";  // "R" (model units), "Rx" (mean edge lengths) or "auto"
+  CLI::Option* radius_option = nullptr;
+  bool radius_given() const { return radius_option && radius_option->count() > 0; }
   int threads = 0;
 
   void add_to(CLI::App& cmd) {
@@ -47,10 +49,14 @@ struct FitCliOptions {
                              "the K nearest neighbours (point cloud; default 2 N_n approx, N_n interp)")
                   ->check(CLI::Range(3, 100000));
     auto* rad = cmd.add_option("--radius", radius,
-                               "Metric neighbourhood: the points within distance R of the vertex, reached on the mesh "
-                               "inside that ball. R in model units, Rx in mean edge lengths (e.g. 3x), or auto: the "
-                               "largest radius whose fit residual is still that of the measured noise (for noisy "
-                               "scans and irregular meshes; the scale used is reported)");
+                               "Metric neighbourhood (mesh): the points within distance R of the vertex, reached on "
+                               "the mesh inside that ball. R in model units, Rx in mean edge lengths (e.g. 3x), or "
+                               "auto: the noise is measured from the fit residual and, when there is any, the largest "
+                               "radius whose residual is still that of the noise is used (scans, irregular meshes); on "
+                               "exact data the default rings are kept. The scale used is reported. off: the default "
+                               "rings (whole rings until more than N_n points), noise or not")
+                   ->capture_default_str();
+    radius_option = rad;
     r->excludes(k);
     k->excludes(r);
     rad->excludes(r)->excludes(k);
@@ -72,10 +78,14 @@ struct FitCliOptions {
     o.jet.frame = frame == "axis" ? jetridge::FitFrame::axis : jetridge::FitFrame::pca;
     if (rings > 0) o.neighborhood = {jetridge::NeighborhoodRule::Kind::rings, 0, rings};
     if (neighbors > 0) o.neighborhood = {jetridge::NeighborhoodRule::Kind::exactly, neighbors, 0};
-    if (!radius.empty()) {
-      const std::string what = "--radius " + radius + ": expected a positive length R, Rx (R mean edge lengths, e.g. 3x) or auto";
+    // The automatic scale is the default, unless a rule of its own is asked for.
+    const bool own_rule = rings > 0 || neighbors > 0 || fit == "interp";
+    if (!radius.empty() && (radius_given() || !own_rule)) {
+      const std::string what =
+          "--radius " + radius + ": expected a positive length R, Rx (R mean edge lengths, e.g. 3x), auto or off";
       if (radius == "auto") {
         o.automatic_scale = true;
+      } else if (radius == "off") {
       } else {
         const bool relative = radius.back() == 'x' || radius.back() == 'X';
         const std::string num = relative ? radius.substr(0, radius.size() - 1) : radius;
@@ -91,7 +101,7 @@ struct FitCliOptions {
         if (relative) o.relative_radius = value;
         else o.neighborhood = {jetridge::NeighborhoodRule::Kind::radius, 0, 0, value};
       }
-      if (scheme_is_interp())
+      if (scheme_is_interp() && radius_given())
         throw std::invalid_argument("--radius needs --fit approx: interpolation uses exactly N_n points");
     }
     o.threads = threads;

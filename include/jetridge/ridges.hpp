@@ -14,6 +14,7 @@
 // Blue ridges are those of k1 (zeros of b0), red ones those of k2 (zeros of b3).
 #pragma once
 
+#include <jetridge/differential_quantities.hpp>
 #include <jetridge/mesh.hpp>
 #include <jetridge/monge_form.hpp>
 
@@ -123,6 +124,12 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
 
 // The whole chapter: umbilics, ridge lines, tags, turning and purple points, filters.
 RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options);
+
+// The options for jets fitted at the automatic scale (scale.hpp): when `used` is
+// the radius that `scale` chose for noisy data, umbilics by regions with the
+// fit radius as resolution, the spread of k1 - k2 and of b that noise gives,
+// and the line significance; otherwise `base` unchanged.
+RidgeOptions noise_aware(const RidgeOptions& base, const ScaleChoice& scale, const EstimateOptions& used);
 
 const char* to_string(RidgeColor c);
 const char* to_string(RidgeType t);

@@ -9,8 +9,10 @@
 //
 // On vertices sampled over the mesh, for radii growing geometrically from about
 // the default neighbourhood (whole rings until N > N_n):
-//   s(r) = median over the samples of sqrt(RSS / (N - N_n)), the residual of
-//          the degree-n least-squares jet;
+//   s(r) = the noise level of the residuals sqrt(RSS / (N - N_n)) of the
+//          degree-n least-squares jets at the samples: their lower quartile (smooth
+//          parts; sharp edges and fine detail raise the upper ones), scaled to the
+//          standard deviation by the quartile of chi^2 for pure noise;
 //   noise = s at the smallest radius (bias there is of order r^(n+1));
 //   radius = the largest r with s(r) <= (1 + tolerance) noise, before the first
 //          radius where it is exceeded.
@@ -32,6 +34,9 @@ struct ScaleOptions {
   double max_radius = 16;    // in mean edge lengths
   double growth = 1.2;       // ratio of consecutive radii
   double tolerance = 0.2;    // s(r) <= (1 + tolerance) noise
+  // Noise below this share of an edge is the fit's own bias on exact data: the
+  // default neighbourhood is kept, and the results are those of the thesis's pipeline.
+  double negligible = 1e-3;
   int threads = 0;           // 0: all cores
 };
 
@@ -41,12 +46,14 @@ struct ScaleChoice {
   double radius = 0;         // chosen radius, model units
   double mean_points = 0;    // mean number of points at that radius (over the samples)
   bool at_max = false;       // the residual was still that of noise at max_radius
-  // Spread due to noise alone at the chosen radius (quantiles over the samples):
+  bool negligible = false;   // noise below ScaleOptions::negligible: radius not used (default neighbourhood)
+  // Spread due to noise alone at the chosen radius: medians over the samples, and
+  // the 99% levels of the laws they follow (k1 - k2: Rayleigh; b: centred normal).
   double gap_noise_median = 0, gap_noise_q99 = 0;  // of k1 - k2
   double b_noise_median = 0, b_noise_q99 = 0;      // of |b0|, |b3|
   double curvature_noise = 0;                       // median |k1 + k2| / 2 of pure noise: spread of H
   struct Step {
-    double radius, residual, points;  // per radius: median residual and median N
+    double radius, residual, points;  // per radius: noise level s(r) and median N
   };
   std::vector<Step> curve;
   int samples = 0;

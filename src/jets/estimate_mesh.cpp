@@ -28,7 +28,8 @@ EstimateOptions resolve_scale(const MeshView& mesh, const Csr& adjacency, const 
   ScaleChoice c;
   if (options.automatic_scale) {
     c = choose_scale(mesh, adjacency, options.jet, so);
-    if (!(c.radius > 0)) {  // too few vertices to measure: the default rule
+    if (!(c.radius > 0)) {  // exact data, or too few vertices to measure: the default rule
+      o.automatic_scale = false;
       if (choice) *choice = c;
       return o;
     }

@@ -70,18 +70,29 @@ double residual(const Jet& jet, std::span<const double> points) {
   return std::sqrt(rss / static_cast<double>(n - static_cast<std::size_t>(m)));
 }
 
+// The noise level read off the samples' residuals at one radius: their lower
+// quartile, where smooth parts of the surface are (sharp edges and fine detail
+// only raise the upper residuals), divided by what the quartile of
+// sqrt(chi^2_d / d) is for pure noise (Wilson–Hilferty), d = N - m the
+// median degrees of freedom: an unbiased sigma for homogeneous noise.
+double noise_level(std::vector<double> residuals, const std::vector<double>& points, int m) {
+  std::vector<double> n = points;
+  std::erase_if(residuals, [](double x) { return !std::isfinite(x); });
+  std::erase_if(n, [](double x) { return !std::isfinite(x); });
+  if (residuals.empty() || n.empty()) return nan;
+  const std::size_t k = residuals.size() / 4;
+  std::nth_element(residuals.begin(), residuals.begin() + static_cast<std::ptrdiff_t>(k), residuals.end());
+  std::nth_element(n.begin(), n.begin() + static_cast<std::ptrdiff_t>(n.size() / 2), n.end());
+  const double d = std::max(1.0, n[n.size() / 2] - m);
+  const double z = -0.6745, a = 2 / (9 * d);
+  const double ratio = std::pow(std::max(1e-3, 1 - a + z * std::sqrt(a)), 1.5);  // sqrt of (chi^2_d quartile / d)
+  return residuals[k] / ratio;
+}
+
 double median(std::vector<double> v) {
   std::erase_if(v, [](double x) { return !std::isfinite(x); });
   if (v.empty()) return nan;
   const std::size_t k = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
-double quantile(std::vector<double> v, double q) {
-  std::erase_if(v, [](double x) { return !std::isfinite(x); });
-  if (v.empty()) return nan;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -135,9 +146,12 @@ void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetO
     }
   }
   choice.gap_noise_median = median(gap);
-  choice.gap_noise_q99 = quantile(gap, 0.99);
+  // k1 - k2 of pure noise is the norm of a 2D Gaussian (the traceless part of the
+  // shape operator): a Rayleigh law, whose 99% point is 2.58 times its median.
+  // From the median, so that a few ill-conditioned samples (boundaries) do not rule it.
+  choice.gap_noise_q99 = 2.5758 * choice.gap_noise_median;
   choice.b_noise_median = median(b);
-  choice.b_noise_q99 = quantile(b, 0.99);
+  choice.b_noise_q99 = 2.5758 / 0.6745 * choice.b_noise_median;  // |b| of a centred normal: 99% two-sided
   choice.curvature_noise = median(mean);
   double sum = 0;
   int used = 0;
@@ -188,16 +202,21 @@ ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOp
     }
     std::size_t valid = 0;
     for (std::size_t s = 0; s < ns; ++s) valid += std::isfinite(col[s]);
-    c.curve.push_back({radii[k], median(col), median(ncol)});
+    c.curve.push_back({radii[k], noise_level(col, ncol, m), median(ncol)});
     if (first == nr) {
       // The noise is read at the first radius where most samples have a residual.
       if (2 * valid > ns) first = pick = k, c.noise = c.curve[k].residual;
       continue;
     }
+    if (c.noise < options.negligible * c.mean_edge) break;  // exact data: the default rule
     if (!(c.curve[k].residual <= (1 + options.tolerance) * c.noise)) break;
     pick = k;
   }
   if (first == nr) return c;
+  if (c.noise < options.negligible * c.mean_edge) {
+    c.negligible = true;
+    return c;
+  }
   c.at_max = pick + 1 == nr;
   c.radius = c.curve[pick].radius;
   measure_noise_spread(mesh, adjacency, jet, c.radius, c.noise, options.samples, nt, c);

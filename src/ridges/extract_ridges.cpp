@@ -75,6 +75,20 @@ void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::s
 
 }  // namespace
 
+RidgeOptions noise_aware(const RidgeOptions& base, const ScaleChoice& scale, const EstimateOptions& used) {
+  RidgeOptions o = base;
+  const bool automatic = scale.samples > 0 && !scale.negligible && scale.radius > 0 &&
+                         used.neighborhood.kind == NeighborhoodRule::Kind::radius &&
+                         std::abs(used.neighborhood.radius - scale.radius) <= 1e-12 * scale.radius;
+  if (!automatic) return o;
+  o.umbilics = UmbilicMethod::regions;
+  o.resolution = std::max(2 * scale.mean_edge, scale.radius);
+  o.gap_noise = scale.gap_noise_q99;
+  o.b_noise = scale.b_noise_median / 0.6745;  // the median of |b| for a centred normal is 0.6745 sigma
+  o.fit_radius = scale.radius;
+  return o;
+}
+
 RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options) {
   using namespace ridge_detail;
   using clock = std::chrono::steady_clock;

@@ -82,6 +82,41 @@ RidgeLine make_line(const Chain& c, RidgeColor color, double model_size, double 
   return l;
 }
 
+// Under noise the elliptic/hyperbolic tag flickers along a line: a run of one
+// type shorter than the resolution lies between two turning points the data
+// cannot place, so it takes the type of the longer run beside it.
+void resolve_types(Chain& c, double resolution) {
+  const std::size_t ns = c.types.size();
+  if (ns < 2 || !(resolution > 0)) return;
+  auto seg_len = [&](std::size_t i) {
+    const RidgePoint &a = c.points[i], &b = c.points[i + 1];
+    return std::sqrt((a.x[0] - b.x[0]) * (a.x[0] - b.x[0]) + (a.x[1] - b.x[1]) * (a.x[1] - b.x[1]) +
+                     (a.x[2] - b.x[2]) * (a.x[2] - b.x[2]));
+  };
+  for (std::size_t pass = 0; pass < ns; ++pass) {  // one run merged per pass
+    // Runs [begin, end) with their lengths.
+    std::vector<std::array<std::size_t, 2>> runs;
+    std::vector<double> lengths;
+    for (std::size_t i = 0; i < ns;) {
+      std::size_t j = i;
+      double l = 0;
+      while (j < ns && c.types[j] == c.types[i]) l += seg_len(j++);
+      runs.push_back({i, j});
+      lengths.push_back(l);
+      i = j;
+    }
+    if (runs.size() < 2) return;
+    // The shortest run below the resolution, merged into its longer neighbour.
+    std::size_t best = runs.size();
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      if (lengths[r] < resolution && (best == runs.size() || lengths[r] < lengths[best])) best = r;
+    if (best == runs.size()) return;
+    const double left = best > 0 ? lengths[best - 1] : -1, right = best + 1 < runs.size() ? lengths[best + 1] : -1;
+    const RidgeType t = left >= right ? c.types[runs[best - 1][0]] : c.types[runs[best + 1][0]];
+    for (std::size_t i = runs[best][0]; i < runs[best][1]; ++i) c.types[i] = t;
+  }
+}
+
 }  // namespace
 
 void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilics, const Pieces& pieces,
@@ -155,6 +190,7 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
   Chain run;
   std::vector<std::array<double, 3>> ignored;
   auto emit = [&]() {
+    if (scale > 0) resolve_types(c, options.resolution);
     if (!options.crest) {
       lines.push_back(make_line(c, color, model_size, scale, turning_points));
       return;

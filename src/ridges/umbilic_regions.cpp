@@ -19,6 +19,8 @@
 #include "ridges/umbilic_detail.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -150,6 +152,20 @@ TriangleIndices triangle_indices(const MeshView& mesh, const EdgeTopology& topo,
     } while (c != c0);
     if (!found) theta[v] = fallback;
     regular[v] = 1;
+  }
+
+  // The vertices next to the boundary (or to a non-manifold or unusable vertex)
+  // are fitted on one-sided neighbourhoods: the field there is not trusted
+  // either, so their triangles get no index.
+  {
+    std::vector<unsigned char> near(nv, 0);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const index_t* v = &tri[3 * f];
+      if (regular[v[0]] && regular[v[1]] && regular[v[2]]) continue;
+      for (int i = 0; i < 3; ++i) near[v[i]] = 1;
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+      if (near[v]) regular[v] = 0;
   }
 
   // The intrinsic angle at p of the side p -> q of face f.
@@ -315,6 +331,13 @@ std::vector<Umbilic> find_umbilic_regions(const MeshView& mesh, const EdgeTopolo
     index_t group;
   };
   std::vector<Pick> picks;
+  if (std::getenv("JETRIDGE_DEBUG_REGIONS"))
+    for (std::size_t i = 0; i < ns; ++i) {
+      const double* c = &data.centroid[3 * static_cast<std::size_t>(singular[i])];
+      std::fprintf(stderr, "singular %d twice %d group %d total %ld at %.4f %.4f %.4f gap %.4g\n", singular[i],
+                   ti.twice_index[singular[i]], groups.find(static_cast<index_t>(i)), total[groups.find(static_cast<index_t>(i))],
+                   c[0], c[1], c[2], data.gap[singular[i]]);
+    }
   for (std::size_t g = 0; g < ns; ++g) {
     if (members[g].empty()) continue;
     ++stats.groups;

@@ -2,6 +2,7 @@
 // others and with the mesh; options reach the report; bad options and inputs fail in one line
 // with no output at all.
 #include <jetridge/io.hpp>
+#include <jetridge/scale.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -9,7 +10,9 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <random>
 #include <sstream>
 
 #include "cli/cli_run.hpp"
@@ -225,6 +228,14 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
       {shell_quoted(mesh_) + outputs + " --size 1200", "--size"},
       {shell_quoted(mesh_) + " -o " + shell_quoted(vtk) + " --view 30,35", "--png"},
       {shell_quoted(mesh_) + " -o " + shell_quoted(vtk) + " -d 3 -m 4", "--monge-degree"},
+      {shell_quoted(mesh_) + outputs + " --radius 0", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --radius -1", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --radius 2y", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --radius nan", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --radius 100x", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --radius 2x --rings 2", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --radius 2x --fit interp", "--radius"},
+      {shell_quoted(mesh_) + outputs + " --umbilics patches", "--umbilics"},
   };
   for (const Case& c : cases) {
     const CliRun r = run_cli(out, "ridges " + c.args);
@@ -249,12 +260,50 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
   EXPECT_EQ(read_file(obj).substr(0, 8), "v 0 0 0\n");
 }
 
+// A noisy copy of the ellipsoid: the automatic scale is reported and used, the
+// umbilics' indices sum to the Euler characteristic; with the thesis's rings the
+// report warns about the noise and about Poincaré–Hopf.
+TEST_F(CliRidges, NoiseIsMeasuredReportedAndWarnedAbout) {
+  TempDir out;
+  TriMesh mesh = read_mesh(mesh_);
+  const std::vector<double> n = vertex_normals(view(mesh));
+  std::mt19937_64 rng(2);
+  const double edge = mean_edge_length(vertex_adjacency(mesh.triangles, mesh.num_vertices()), mesh.positions);
+  std::normal_distribution<double> normal(0.0, 0.02 * edge);  // 2 % of the mean edge
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
+    const double l = std::hypot(n[3 * v], n[3 * v + 1], n[3 * v + 2]), e = normal(rng);
+    for (int k = 0; k < 3; ++k) mesh.positions[3 * v + k] += e * n[3 * v + k] / l;
+  }
+  const std::string noisy = out.path("noisy.off"), json = out.path("r.json"), plain = out.path("p.json");
+  write_off(noisy, view(mesh));
+  CliRun r = run_cli(out, "ridges " + shell_quoted(noisy) + " --report " + shell_quoted(json));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("scale      radius"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read_file(json));
+  EXPECT_NEAR(j["scale"]["noise_per_edge"].get<double>(), 0.02, 0.004);
+  EXPECT_GT(j["scale"]["radius_per_edge"].get<double>(), 4);
+  EXPECT_EQ(j["options"]["jets"]["neighborhood"]["kind"], "radius");
+  EXPECT_EQ(j["options"]["ridges"]["umbilics"], "regions");
+  EXPECT_EQ(j["consistency"]["euler_characteristic"], 2);
+  EXPECT_EQ(j["consistency"]["umbilic_index_sum"].get<double>(), 2.0);
+  EXPECT_EQ(j["counts"]["umbilics"]["total"], 4) << j["counts"].dump();
+  // The thesis's neighbourhood and patches on the same file.
+  r = run_cli(out, "ridges " + shell_quoted(noisy) + " --report " + shell_quoted(plain) + " --radius off");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the positions carry noise"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Euler characteristic 2"), std::string::npos) << r.err;
+  const nlohmann::json p = nlohmann::json::parse(read_file(plain));
+  EXPECT_GE(p["warnings"].size(), 2u);
+  EXPECT_GT(p["counts"]["umbilics"]["total"].get<int>(), 4);
+}
+
 TEST_F(CliRidges, HelpExplainsTheOptions) {
   TempDir out;
   const CliRun r = run_cli(out, "ridges --help");
   ASSERT_EQ(r.status, 0);
   for (const char* opt : {"--output", "--report", "--png", "--view", "--size", "--degree", "--tag", "--umbilic-patch",
                           "--filter", "--threshold", "--crest", "--threads", "--binary", "blue hyperbolic = green",
+                          "--radius", "--umbilics",
                           "=1200x900", "=3"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }

@@ -37,6 +37,7 @@ struct EllipsoidArgs {
   std::size_t vertices = 10242;
   int frequency = 0;
   int relax = -1;  // 8 n
+  std::uint64_t seed = 1;
 };
 
 struct TorusArgs {
@@ -50,6 +51,30 @@ struct BlendArgs {
   double angle = 30, radius = 0, distance = 0, error_bound = 1e-7;
   std::uint64_t seed = 1;
 };
+
+// Imperfections of any generated mesh: irregular vertices (Delaunay refinement) and
+// Gaussian noise along the exact normals, as in a scan.
+struct ImperfectArgs {
+  double noise = 0;  // sigma as a fraction of the mean edge length
+  std::uint64_t noise_seed = 1;
+  bool irregular = false;
+};
+
+void add_noise_options(CLI::App* cmd, ImperfectArgs& a) {
+  cmd->add_option("--noise", a.noise,
+                  "Move every vertex along the exact normal by Gaussian noise of this standard deviation, as a "
+                  "fraction of the mean edge length (0.01: 1 %)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
+}
+
+// The noise of --noise on a mesh of the surface, with its exact normals.
+template <class Surface>
+void apply_noise(jetridge::TriMesh& mesh, const Surface& surface, const ImperfectArgs& a) {
+  if (a.noise == 0) return;
+  const std::vector<double> normals = jetridge::exact_normals(surface, jetridge::view(mesh));
+  jetridge::perturb_along_normals(mesh, normals, a.noise, a.noise_seed);
+}
 
 // A finite number > 0 (kPositive's message prints DBL_MAX in full).
 const CLI::Validator kPositive(
@@ -91,6 +116,7 @@ CLI::App* add_output(CLI::App* cmd, std::string& output) {
 void add_grid_command(CLI::App* generate, const std::string& name, const std::string& what,
                       const std::shared_ptr<std::string>& output) {
   auto args = std::make_shared<GridArgs>();
+  auto imperfect = std::make_shared<ImperfectArgs>();
   CLI::App* cmd = generate->add_subcommand(name, what);
   add_output(cmd, *output);
   const GridSpec g = grid_spec(name);
@@ -102,16 +128,32 @@ void add_grid_command(CLI::App* generate, const std::string& name, const std::st
                   "Move each grid point by (delta h, delta' h), delta, delta' uniform in [0, P] (the thesis uses 0.9)")
       ->check(CLI::Range(0.0, 0.99));
   cmd->add_option("--seed", args->seed, "Random seed of the perturbation")->capture_default_str();
-  cmd->callback([args, output, name] {
+  cmd->add_flag("--irregular", imperfect->irregular,
+                "An irregular mesh instead of the grid: CGAL's 2D Delaunay refinement of the domain with about as "
+                "many vertices as the grid, lifted onto the surface");
+  add_noise_options(cmd, *imperfect);
+  cmd->callback([args, imperfect, output, name] {
     check_output(*output);
+    if (imperfect->irregular && args->perturbation != 0)
+      throw std::invalid_argument("--perturb moves grid points: it does not apply to --irregular");
     const auto t0 = std::chrono::steady_clock::now();
-    const jetridge::TriMesh mesh = generate_height_field(name, args->n, args->perturbation, args->seed);
+    const jetridge::HeightField f = jetridge::HeightField::from_name(name);
+    jetridge::TriMesh mesh;
+    if (imperfect->irregular) {
+      const GridSpec g = grid_spec(name);
+      const std::size_t n = static_cast<std::size_t>(args->n > 0 ? args->n : g.n);
+      mesh = jetridge::irregular_height_field_mesh(f, g.u0, g.u1, g.v0, g.v1, (n + 1) * (n + 1));
+    } else {
+      mesh = generate_height_field(name, args->n, args->perturbation, args->seed);
+    }
+    apply_noise(mesh, f, *imperfect);
     write(*output, mesh, since(t0));  // mesh made before the time is read
   });
 }
 
 void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string>& output) {
   auto args = std::make_shared<EllipsoidArgs>();
+  auto imperfect = std::make_shared<ImperfectArgs>();
   CLI::App* cmd = generate->add_subcommand("ellipsoid", "An ellipsoid with three distinct axes (Figs. 3.14-3.15)");
   cmd->footer(
       "The ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1; with a > b > c its 4 umbilics (index +1/2) lie in the xz-plane\n"
@@ -133,18 +175,32 @@ void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string
   cmd->add_option("--relax", args->relax,
                   "Relaxation steps on the surface (default 8 n, converged; 0: the scaled geodesic sphere)")
       ->check(CLI::Range(0, 1000000));
-  cmd->callback([args, output] {
+  cmd->add_flag("--irregular", imperfect->irregular,
+                "An irregular mesh instead: CGAL's Surface_mesher (Delaunay refinement) with about --vertices "
+                "vertices and its default error bound, vertices left off the surface by a few % of an edge");
+  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points (--irregular)")->capture_default_str();
+  add_noise_options(cmd, *imperfect);
+  cmd->callback([args, imperfect, output] {
     check_output(*output);
+    if (imperfect->irregular && (args->frequency > 0 || args->relax >= 0))
+      throw std::invalid_argument("--frequency and --relax shape the geodesic mesh: they do not apply to --irregular");
     const auto t0 = std::chrono::steady_clock::now();
     const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
-    const int n = args->frequency > 0 ? args->frequency : jetridge::ellipsoid_frequency(args->vertices);
-    const jetridge::TriMesh mesh = jetridge::ellipsoid_mesh(e, n, args->relax);
+    jetridge::TriMesh mesh;
+    if (imperfect->irregular) {
+      mesh = jetridge::irregular_ellipsoid_mesh(e, args->vertices, args->seed);
+    } else {
+      const int n = args->frequency > 0 ? args->frequency : jetridge::ellipsoid_frequency(args->vertices);
+      mesh = jetridge::ellipsoid_mesh(e, n, args->relax);
+    }
+    apply_noise(mesh, e, *imperfect);
     write(*output, mesh, since(t0));
   });
 }
 
 void add_torus_command(CLI::App* generate, const std::shared_ptr<std::string>& output) {
   auto args = std::make_shared<TorusArgs>();
+  auto imperfect = std::make_shared<ImperfectArgs>();
   CLI::App* cmd = generate->add_subcommand("torus", "A torus (no umbilics, Euler characteristic 0)");
   cmd->footer(
       "The torus of axis z, centre circle of radius R in the plane z = 0, tube of radius r: with t the angle around\n"
@@ -165,7 +221,8 @@ void add_torus_command(CLI::App* generate, const std::shared_ptr<std::string>& o
   cmd->add_option("--around", args->around, "Points per ring around the z axis (with --tube, overrides --vertices)")
       ->check(CLI::Range(3, 1000000));
   cmd->add_option("--tube", args->tube, "Rings around the tube, even (with --around)")->check(CLI::Range(4, 1000000));
-  cmd->callback([args, output] {
+  add_noise_options(cmd, *imperfect);
+  cmd->callback([args, imperfect, output] {
     check_output(*output);
     if ((args->around > 0) != (args->tube > 0)) throw std::invalid_argument("torus: give both --around and --tube");
     if (args->tube % 2 != 0) throw std::invalid_argument("torus: --tube must be even");
@@ -173,13 +230,15 @@ void add_torus_command(CLI::App* generate, const std::shared_ptr<std::string>& o
     const jetridge::Torus torus(args->R, args->r);
     std::array<int, 2> res = {args->around, args->tube};
     if (args->around == 0) res = jetridge::torus_resolution(torus, args->vertices);
-    const jetridge::TriMesh mesh = jetridge::torus_mesh(torus, res[0], res[1]);
+    jetridge::TriMesh mesh = jetridge::torus_mesh(torus, res[0], res[1]);
+    apply_noise(mesh, torus, *imperfect);
     write(*output, mesh, since(t0));
   });
 }
 
 void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& output) {
   auto args = std::make_shared<BlendArgs>();
+  auto imperfect = std::make_shared<ImperfectArgs>();
   CLI::App* cmd = generate->add_subcommand("blend", "The implicit blend of two ellipsoids (eq. 3.13-3.14, Fig. 3.16)");
   cmd->footer(
       "The surface 1 - exp(-0.7(x^2/0.15^2 + y^2/0.25^2 + z^2/0.35^2 - 1))\n"
@@ -208,9 +267,22 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
       ->check(CLI::Range(1e-15, 1e-2))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points")->capture_default_str();
-  cmd->callback([args, output] {
+  auto* irregular = cmd->add_flag("--irregular", imperfect->irregular,
+                                  "Leave the vertices where the mesher puts them with CGAL's default error bound "
+                                  "1e-3 (off the surface by a few % of an edge, like a scan) instead of moving them "
+                                  "onto the surface; about --vertices vertices");
+  add_noise_options(cmd, *imperfect);
+  for (const char* o : {"--angle", "--radius", "--distance", "--error-bound"}) irregular->excludes(cmd->get_option(o));
+  cmd->callback([args, imperfect, output] {
     check_output(*output);
     const auto t0 = std::chrono::steady_clock::now();
+    const jetridge::EllipsoidBlend blend;
+    if (imperfect->irregular) {
+      jetridge::TriMesh mesh = jetridge::irregular_blend_mesh(blend, args->vertices, args->seed);
+      apply_noise(mesh, blend, *imperfect);
+      write(*output, mesh, since(t0));
+      return;
+    }
     jetridge::SurfaceMesherCriteria c = jetridge::blend_criteria(args->vertices);
     c.angle = args->angle;
     if (args->radius > 0) {
@@ -220,7 +292,8 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
     if (args->distance > 0) c.distance = args->distance;
     c.error_bound = args->error_bound;
     c.seed = args->seed;
-    const jetridge::TriMesh mesh = jetridge::blend_mesh(jetridge::EllipsoidBlend(), c);
+    jetridge::TriMesh mesh = jetridge::blend_mesh(blend, c);
+    apply_noise(mesh, blend, *imperfect);
     write(*output, mesh, since(t0));
   });
 }

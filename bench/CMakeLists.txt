@@ -94,6 +94,16 @@ target_compile_definitions(ridge_bench PRIVATE CGAL_EIGEN3_ENABLED
   RIDGE_BENCH_DATA_DIR="${JET_BENCH_DATA}" RIDGE_BENCH_MESHES="${ridge_mesh_list}"
   RIDGE_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${opt_flags}")
 
+# noise_sweep: ridges and umbilics of noisy and irregular meshes of the ellipsoid, the Bezier patch and
+# the blend against the exact ones, jetridge's CLI (each --config) and CGAL's Ridges_3 side by side.
+#   cmake --build build --target noise_sweep jetridge_cli && build/bench/noise_sweep --json sweep.json
+add_executable(noise_sweep noise_sweep.cpp)
+target_compile_options(noise_sweep PRIVATE -Wno-maybe-uninitialized)
+add_dependencies(noise_sweep jetridge_cli)
+target_link_libraries(noise_sweep PRIVATE jetridge CGAL::CGAL nlohmann_json::nlohmann_json)
+target_compile_definitions(noise_sweep PRIVATE CGAL_EIGEN3_ENABLED NOISE_SWEEP_CLI="$<TARGET_FILE:jetridge_cli>"
+  NOISE_SWEEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # topology_bench: jetridge's certified topology of a ridge curve (study points + graph, §7.7)
 # against CGAL's Curve_analysis_2 of the same P (needs MPFI, like the test-only cross-check).
 #   cmake --build build --target topology_bench && build/bench/topology_bench --json topo.json

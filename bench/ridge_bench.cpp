@@ -39,11 +39,8 @@
 #endif
 #include <jetridge/surfaces.hpp>
 
-#include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Ridges.h>
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Umbilics.h>
+#include "cgal_ridges.hpp"
+
 #include <CGAL/version.h>
 
 #include <nlohmann/json.hpp>
@@ -110,11 +107,7 @@ std::vector<std::string> split(const std::string& s, char sep = ',') {
   return out;
 }
 
-// The neighbourhood both pipelines use: whole rings until more than kMorePoints points
-// (jetridge's default for a degree-4 approximation: N_4 = 15).
-constexpr int kDegree = 4;
-constexpr int kMorePoints = 15;
-constexpr double kUmbilicPatch = 3;
+using namespace cgal_ridges;  // CGAL's pipeline and its parameters (kDegree, kMorePoints, kUmbilicPatch)
 
 // Stage timer: wall seconds per named stage, in order.
 // Also the process's peak resident memory (VmHWM, kB) at the end of each stage.
@@ -155,128 +148,7 @@ struct Stages {
 };
 
 // ------------------------------------------------------------------ CGAL side
-using K = CGAL::Simple_cartesian<double>;
-using Point = K::Point_3;
-using Vector = K::Vector_3;
-using Mesh = CGAL::Surface_mesh<Point>;
-using vertex_descriptor = boost::graph_traits<Mesh>::vertex_descriptor;
-using face_descriptor = boost::graph_traits<Mesh>::face_descriptor;
-using FTMap = Mesh::Property_map<vertex_descriptor, double>;
-using VectorMap = Mesh::Property_map<vertex_descriptor, Vector>;
-using CgalFit = CGAL::Monge_via_jet_fitting<K>;
-using CgalRidgeLine = CGAL::Ridge_line<Mesh>;
-using CgalUmbilic = CGAL::Umbilic<Mesh>;
-
-// Whole rings around v on the Surface_mesh until more than `more_than` vertices (v first),
-// by breadth-first search over halfedges around each vertex; `stamp` marks visits.
-class CgalRings {
- public:
-  explicit CgalRings(const Mesh& m) : m_(m), stamp_(m.number_of_vertices(), 0) {}
-  void collect(vertex_descriptor v, std::size_t more_than, std::vector<vertex_descriptor>& all) {
-    ++current_;
-    all.clear();
-    all.push_back(v);
-    stamp_[v.idx()] = current_;
-    std::size_t ring_begin = 0;
-    while (all.size() <= more_than) {
-      const std::size_t ring_end = all.size();
-      if (ring_begin == ring_end) break;  // the component is exhausted
-      for (std::size_t i = ring_begin; i < ring_end; ++i)
-        for (auto h : CGAL::halfedges_around_target(all[i], m_)) {
-          const vertex_descriptor w = CGAL::source(h, m_);
-          if (stamp_[w.idx()] == current_) continue;
-          stamp_[w.idx()] = current_;
-          all.push_back(w);
-        }
-      ring_begin = ring_end;
-    }
-  }
-
- private:
-  const Mesh& m_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t current_ = 0;
-};
-
-struct CgalQuantities {
-  FTMap k1, k2, b0, b3, P1, P2;
-  VectorMap d1, d2;
-  std::size_t too_few = 0;  // vertices with fewer than 15 points (left at zero, as unfitted)
-};
-
-CgalQuantities cgal_jets(Mesh& m) {
-  CgalQuantities q;
-  q.k1 = m.add_property_map<vertex_descriptor, double>("v:k1", 0).first;
-  q.k2 = m.add_property_map<vertex_descriptor, double>("v:k2", 0).first;
-  q.b0 = m.add_property_map<vertex_descriptor, double>("v:b0", 0).first;
-  q.b3 = m.add_property_map<vertex_descriptor, double>("v:b3", 0).first;
-  q.P1 = m.add_property_map<vertex_descriptor, double>("v:P1", 0).first;
-  q.P2 = m.add_property_map<vertex_descriptor, double>("v:P2", 0).first;
-  q.d1 = m.add_property_map<vertex_descriptor, Vector>("v:d1", Vector(0, 0, 0)).first;
-  q.d2 = m.add_property_map<vertex_descriptor, Vector>("v:d2", Vector(0, 0, 0)).first;
-
-  // Unit face normals, and a vertex's reference normal as their mean.
-  auto fnormal = m.add_property_map<face_descriptor, Vector>("f:n", Vector(0, 0, 0)).first;
-  for (face_descriptor f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const Point& a = m.point(m.source(h));
-    const Point& b = m.point(m.target(h));
-    const Point& c = m.point(m.target(m.next(h)));
-    const Vector n = CGAL::cross_product(b - a, c - a);
-    const double len = std::sqrt(n * n);
-    fnormal[f] = len > 0 ? n / len : n;
-  }
-
-  CgalRings rings(m);
-  std::vector<vertex_descriptor> around;
-  std::vector<Point> pts;
-  CgalFit fitter;
-  const std::size_t min_points = (kDegree + 1) * (kDegree + 2) / 2;
-  for (vertex_descriptor v : m.vertices()) {
-    rings.collect(v, kMorePoints, around);
-    if (around.size() < min_points) {
-      ++q.too_few;
-      continue;
-    }
-    pts.clear();
-    for (vertex_descriptor w : around) pts.push_back(m.point(w));
-    CgalFit::Monge_form f = fitter(pts.begin(), pts.end(), kDegree, kDegree);
-    Vector n(0, 0, 0);
-    for (auto h : CGAL::halfedges_around_target(v, m))
-      if (!m.is_border(h)) n = n + fnormal[m.face(h)];
-    const double len = std::sqrt(n * n);
-    if (len > 0) f.comply_wrt_given_normal(n / len);
-    const auto& c = f.coefficients();  // k1 k2 b0 b1 b2 b3 c0 c1 c2 c3 c4
-    q.d1[v] = f.maximal_principal_direction();
-    q.d2[v] = f.minimal_principal_direction();
-    q.k1[v] = c[0];
-    q.k2[v] = c[1];
-    q.b0[v] = c[2];
-    q.b3[v] = c[5];
-    q.P1[v] = 3 * c[3] * c[3] + (c[0] - c[1]) * (c[6] - 3 * c[0] * c[0] * c[0]);
-    q.P2[v] = 3 * c[4] * c[4] + (c[1] - c[0]) * (c[10] - 3 * c[1] * c[1] * c[1]);
-  }
-  return q;
-}
-
-const char* cgal_ridge_name(CGAL::Ridge_type t) {
-  switch (t) {
-    case CGAL::MAX_ELLIPTIC_RIDGE: return "max_elliptic";
-    case CGAL::MAX_HYPERBOLIC_RIDGE: return "max_hyperbolic";
-    case CGAL::MAX_CREST_RIDGE: return "max_crest";
-    case CGAL::MIN_ELLIPTIC_RIDGE: return "min_elliptic";
-    case CGAL::MIN_HYPERBOLIC_RIDGE: return "min_hyperbolic";
-    case CGAL::MIN_CREST_RIDGE: return "min_crest";
-    default: return "none";
-  }
-}
-const char* cgal_umbilic_name(CGAL::Umbilic_type t) {
-  switch (t) {
-    case CGAL::ELLIPTIC_UMBILIC: return "elliptic";
-    case CGAL::HYPERBOLIC_UMBILIC: return "hyperbolic";
-    default: return "non_generic";
-  }
-}
+// Types, rings, jets and names: cgal_ridges.hpp (shared with noise_sweep).
 
 json run_cgal(const std::string& input, const std::string& output) {
   Stages st;

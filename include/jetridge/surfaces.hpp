@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -176,6 +177,55 @@ TriMesh mesh_implicit_surface(const ImplicitSurface& surface, const double cente
 // distance bound radius / 10; angle 30): 40000 gives 39708 vertices.
 SurfaceMesherCriteria blend_criteria(std::size_t vertices = 40000);
 TriMesh blend_mesh(const EllipsoidBlend& blend, const SurfaceMesherCriteria& criteria);
+
+// ---------------------------------------------------------------------------
+// Imperfect meshes: irregular vertices and noise, as scans have them.
+
+// Mean length of the mesh's edges, each edge counted once.
+double mean_edge_length(const MeshView& mesh);
+
+// Exact unit normals at the vertices of a mesh of the surface, 3 per vertex:
+// for a height field at the vertex's (x, y) (upward, as exact_quantities);
+// for an implicit surface at the foot of the vertex on the surface (Newton
+// steps along the gradient from a copy of it; outward). Throws
+// std::runtime_error when a vertex cannot be projected.
+std::vector<double> exact_normals(const HeightField& f, const MeshView& mesh);
+std::vector<double> exact_normals(const ImplicitSurface& surface, const MeshView& mesh);
+
+// Gaussian noise along given normals, as a scanner's depth noise: every vertex p
+// becomes p + s n, s of mean 0 and standard deviation sigma_relative times the
+// mean edge length of the mesh before the move, independent per vertex. The
+// draws are a function of `seed` alone (Box-Muller on a 64-bit Mersenne
+// twister, the same numbers on every platform). `normals` holds 3 per vertex,
+// unit length. Returns the offsets s, one per vertex, in model units.
+// sigma_relative 0 leaves the mesh as it is. Throws std::invalid_argument on a
+// negative or non-finite sigma or a normals array of the wrong size.
+std::vector<double> perturb_along_normals(TriMesh& mesh, std::span<const double> normals, double sigma_relative,
+                                          std::uint64_t seed = 1);
+
+// An irregular mesh of {F = 0} by Delaunay refinement: CGAL's Surface_mesher
+// (Boissonnat-Oudot, angle bound 30 degrees, distance bound radius / 10) with
+// the radius bound set for about `vertices` vertices (within 4 % after a
+// coarse run and up to three corrections of the bound), and CGAL's default
+// error bound 1e-3 (relative to the bounding ball's radius) for the surface
+// intersections. The vertices stay where the mesher put them, off the surface
+// by a few % of an edge, as in a scan (mesh_implicit_surface moves them onto
+// it). Closed 2-manifold, faces oriented outward. The ball (center, radius)
+// contains the surface, its centre inside (F < 0). Same seed, same mesh.
+TriMesh irregular_implicit_mesh(const ImplicitSurface& surface, const double center[3], double radius,
+                                std::size_t vertices, std::uint64_t seed = 1, double error_bound = 1e-3);
+// The same for the ellipsoid (ball of radius 1.05 max(a, b, c) at the origin)
+// and for the blend (its bounding_ball).
+TriMesh irregular_ellipsoid_mesh(const Ellipsoid& e, std::size_t vertices, std::uint64_t seed = 1);
+TriMesh irregular_blend_mesh(const EllipsoidBlend& blend, std::size_t vertices, std::uint64_t seed = 1);
+
+// An irregular mesh of a height field: CGAL's 2D Delaunay refinement
+// (Delaunay_mesher_2, smallest angle about 20.7 degrees) of [u0,u1] x [v0,v1]
+// with the edge bound set for about `vertices` vertices, lifted onto the
+// graph (x, y, f(x, y)); vertices on the surface to rounding, triangles
+// counter-clockwise seen from +z (normals up), as height_field_grid's.
+TriMesh irregular_height_field_mesh(const HeightField& f, double u0, double u1, double v0, double v1,
+                                    std::size_t vertices);
 
 // An umbilic of an implicit surface: position, index of the principal
 // foliation (+1/2 or -1/2; a lemon or monstar is +1/2, a star -1/2) and the

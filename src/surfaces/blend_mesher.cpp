@@ -1,6 +1,7 @@
 // CGAL's Surface_mesher (the Boissonnat-Oudot algorithm the thesis used for the
-// blend of two ellipsoids, §3.4.7): the only translation unit of the library
-// that includes CGAL. Built with CGAL's flags (-frounding-math) as its own
+// blend of two ellipsoids, §3.4.7) and its 2D Delaunay refinement (irregular
+// meshes of height fields): the only translation unit of the library that
+// includes CGAL. Built with CGAL's flags (-frounding-math) as its own
 // object library, see CMakeLists.txt.
 #include "surfaces/surface_mesher.hpp"
 
@@ -9,6 +10,11 @@
 #ifdef JETRIDGE_HAVE_CGAL
 
 #include <CGAL/Complex_2_in_triangulation_3.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -102,6 +108,35 @@ TriMesh surface_mesher_soup(const ImplicitSurface& surface, const double center[
   return soup;
 }
 
+TriMesh delaunay_rectangle(double u0, double u1, double v0, double v1, double size_bound) {
+  using K2 = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Delaunay_mesh_vertex_base_2<K2>;
+  using Fb = CGAL::Delaunay_mesh_face_base_2<K2>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K2, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
+  using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
+  if (!(u1 > u0 && v1 > v0)) throw std::invalid_argument("delaunay_rectangle: empty rectangle");
+  if (!(size_bound > 0)) throw std::invalid_argument("delaunay_rectangle: the size bound must be positive");
+  Cdt cdt;
+  const Cdt::Vertex_handle c[4] = {cdt.insert(Cdt::Point(u0, v0)), cdt.insert(Cdt::Point(u1, v0)),
+                                   cdt.insert(Cdt::Point(u1, v1)), cdt.insert(Cdt::Point(u0, v1))};
+  for (int k = 0; k < 4; ++k) cdt.insert_constraint(c[k], c[(k + 1) % 4]);
+  CGAL::refine_Delaunay_mesh_2(cdt, Criteria(0.125, size_bound));
+  TriMesh mesh;
+  std::unordered_map<Cdt::Vertex_handle, index_t> ids;
+  const auto id = [&](Cdt::Vertex_handle v) {
+    auto [it, inserted] = ids.try_emplace(v, static_cast<index_t>(mesh.num_vertices()));
+    if (inserted) mesh.positions.insert(mesh.positions.end(), {v->point().x(), v->point().y(), 0.0});
+    return it->second;
+  };
+  // Vertices numbered in the order the faces meet them: the same on every run.
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!f->is_in_domain()) continue;
+    for (int k = 0; k < 3; ++k) mesh.triangles.push_back(id(f->vertex(k)));  // CGAL's faces are counter-clockwise
+  }
+  if (mesh.triangles.empty()) throw std::runtime_error("delaunay_rectangle: no triangle was produced");
+  return mesh;
+}
+
 }  // namespace jetridge::detail
 
 #else  // built without CGAL
@@ -110,6 +145,10 @@ namespace jetridge::detail {
 
 TriMesh surface_mesher_soup(const ImplicitSurface&, const double[3], double, const SurfaceMesherCriteria&) {
   throw std::runtime_error("jetridge was built without CGAL: the surface mesher (blend of ellipsoids) is unavailable");
+}
+
+TriMesh delaunay_rectangle(double, double, double, double, double) {
+  throw std::runtime_error("jetridge was built without CGAL: the Delaunay refinement (irregular meshes) is unavailable");
 }
 
 }  // namespace jetridge::detail

@@ -1,5 +1,5 @@
-// Private: the one entry point into CGAL's Surface_mesher (blend_mesher.cpp),
-// kept apart so that no other file of the library includes CGAL.
+// Private: the entry points into CGAL's meshers (blend_mesher.cpp), kept
+// apart so that no other file of the library includes CGAL.
 #pragma once
 
 #include <jetridge/surfaces.hpp>
@@ -14,5 +14,12 @@ namespace jetridge::detail {
 // or the mesher fails.
 TriMesh surface_mesher_soup(const ImplicitSurface& surface, const double center[3], double radius,
                             const SurfaceMesherCriteria& criteria);
+
+// CGAL's 2D Delaunay refinement (Delaunay_mesher_2, Ruppert-Chew) of the
+// rectangle [u0,u1] x [v0,v1] with edges at most `size_bound` long and the
+// default shape bound (smallest angle about 20.7 degrees): positions (u, v, 0),
+// triangles counter-clockwise in the plane. Deterministic. Throws
+// std::runtime_error when CGAL is missing.
+TriMesh delaunay_rectangle(double u0, double u1, double v0, double v1, double size_bound);
 
 }  // namespace jetridge::detail

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 #include <stdexcept>
@@ -151,9 +152,9 @@ TEST(PerturbAlongNormals, TheSeedDecidesTheNoise) {
 
 TEST(IrregularMeshes, TheEllipsoidsIsAClosedOutwardSphereOffTheSurfaceByAFewPercentOfAnEdge) {
   const Ellipsoid e;
-  const TriMesh m = irregular_ellipsoid_mesh(e, 10000, 1);
-  EXPECT_GT(m.num_vertices(), 9000u);
-  EXPECT_LT(m.num_vertices(), 11000u);
+  const TriMesh m = irregular_ellipsoid_mesh(e, 8000, 1);
+  EXPECT_GT(m.num_vertices(), 7200u);
+  EXPECT_LT(m.num_vertices(), 8800u);
   const MeshDiagnostics d = diagnose(view(m));
   EXPECT_TRUE(d.closed());
   EXPECT_EQ(d.non_manifold_edges, 0u);
@@ -165,16 +166,20 @@ TEST(IrregularMeshes, TheEllipsoidsIsAClosedOutwardSphereOffTheSurfaceByAFewPerc
   // Not on the surface to rounding (the regular mesher projects; this one does not), and
   // within CGAL's error bound (1e-3 of the ball's radius 1.05).
   const double rms = rms_distance_per_edge(e, m);
-  EXPECT_GT(rms, 1e-3);
-  EXPECT_LT(rms, 0.1);
+  std::printf("ellipsoid, %zu vertices: RMS distance to the surface %.2f %% of the mean edge, %.0f %% of valence 6\n",
+              m.num_vertices(), 100 * rms, 100 * share_of_valence_6(m));
+  EXPECT_GT(rms, 2e-3);  // measured: 0.66 % (ellipsoid, 7996 vertices), 1.18 % (blend, 7785)
+  EXPECT_LT(rms, 0.05);
   double worst = 0;
   for (std::size_t v = 0; v < m.num_vertices(); ++v) worst = std::max(worst, e.distance_estimate(&m.positions[3 * v]));
   EXPECT_LT(worst, 1.05e-3 * 1.5);
   // Irregular: a geodesic sphere has all but 12 vertices of valence 6.
   EXPECT_LT(share_of_valence_6(m), 0.7);
-  EXPECT_GT(share_of_valence_6(ellipsoid_mesh(e, 32)), 0.99);
-  // The same seed gives the same mesh.
-  EXPECT_EQ(irregular_ellipsoid_mesh(e, 10000, 1).positions, m.positions);
+  EXPECT_GT(share_of_valence_6(ellipsoid_mesh(e, 16)), 0.99);
+  // The same seed gives the same mesh, another seed another one.
+  const TriMesh small = irregular_ellipsoid_mesh(e, 2000, 1);
+  EXPECT_EQ(irregular_ellipsoid_mesh(e, 2000, 1).positions, small.positions);
+  EXPECT_NE(irregular_ellipsoid_mesh(e, 2000, 2).positions, small.positions);
 }
 
 TEST(IrregularMeshes, TheBlendsIsAClosedOutwardSphereOffTheSurface) {
@@ -189,8 +194,10 @@ TEST(IrregularMeshes, TheBlendsIsAClosedOutwardSphereOffTheSurface) {
   EXPECT_EQ(euler_characteristic(m), 2);
   EXPECT_GT(signed_volume(view(m)), 0);
   const double rms = rms_distance_per_edge(blend, m);
-  EXPECT_GT(rms, 1e-3);
-  EXPECT_LT(rms, 0.1);
+  std::printf("blend, %zu vertices: RMS distance to the surface %.2f %% of the mean edge, %.0f %% of valence 6\n",
+              m.num_vertices(), 100 * rms, 100 * share_of_valence_6(m));
+  EXPECT_GT(rms, 2e-3);  // measured: 0.66 % (ellipsoid, 7996 vertices), 1.18 % (blend, 7785)
+  EXPECT_LT(rms, 0.05);
   EXPECT_LT(share_of_valence_6(m), 0.7);
 }
 
@@ -220,6 +227,7 @@ TEST(IrregularMeshes, TheBezierPatchsIsADiskOnTheSurfaceFacingUp) {
     ASSERT_TRUE(p[0] >= 0 && p[0] <= 1 && p[1] >= 0 && p[1] <= 1) << v;
     ASSERT_EQ(p[2], f.value(p[0], p[1])) << v;
   }
+  std::printf("Bezier patch, %zu vertices: %.0f %% of valence 6\n", m.num_vertices(), 100 * share_of_valence_6(m));
   EXPECT_LT(share_of_valence_6(m), 0.7);
   EXPECT_EQ(irregular_height_field_mesh(f, 0, 1, 0, 1, 10000).positions, m.positions);
   EXPECT_THROW(irregular_height_field_mesh(f, 0, 1, 1, 1, 10000), std::invalid_argument);

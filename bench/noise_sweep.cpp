@@ -614,6 +614,12 @@ int main(int argc, char** argv) {
   };
   std::vector<Row> rows;
   std::map<std::string, std::string> references;
+  struct MeshRow {
+    std::string surface, meshing;
+    std::size_t V;
+    double edge, off, chance;
+  };
+  std::vector<MeshRow> mesh_rows;
 
   for (const std::string& sname : surfaces) {
     const Kind kind = kind_of(sname);
@@ -655,6 +661,18 @@ int main(int argc, char** argv) {
                              {"ridge_samples", exacts[sname].ridge_points.size() / 3}};
       }
       const Exact& ex = exacts[sname];
+      // The "near" of lines drawn anywhere: the share of the vertices within the tolerance of the exact ridges.
+      double chance = NAN;
+      if (!ex.ridge_points.empty()) {
+        const PointGrid g(ex.ridge_points, tolerance * edge);
+        std::size_t in = 0;
+        for (std::size_t v = 0; v < clean.num_vertices(); ++v) in += g.any_within(&clean.positions[3 * v]);
+        chance = static_cast<double>(in) / static_cast<double>(clean.num_vertices());
+      }
+      mesh_rows.push_back({sname, meshing, clean.num_vertices(), edge, off, chance});
+      J["meshes"].push_back({{"surface", sname}, {"meshing", meshing}, {"vertices", clean.num_vertices()},
+                             {"mean_edge", edge}, {"vertices_off_surface_rms_per_edge", off},
+                             {"vertices_near_exact_ridges", chance}});
       double exact_sum = 0;
       for (const Umb& u : ex.umbilics) exact_sum += u.index;
 
@@ -715,6 +733,11 @@ int main(int argc, char** argv) {
                 r.m.index_sum, r.exact_index_sum, r.m.matched, r.exact_umbilics, r.m.lines, pct(r.m.near).c_str(),
                 pct(r.m.covered).c_str(), pct(r.m.k1_err).c_str(), pct(r.m.k2_err).c_str());
   }
+  std::printf("\n| surface | mesh | V | mean edge | vertices off the surface (RMS, noise-free) | vertices within the "
+              "tolerance of the exact ridges |\n|---|---|---:|---:|---:|---:|\n");
+  for (const MeshRow& r : mesh_rows)
+    std::printf("| %s | %s | %zu | %.4g | %s of an edge | %s |\n", r.surface.c_str(), r.meshing.c_str(), r.V, r.edge,
+                (r.off > 1e-9 ? fmt("%.2f %%", 100 * r.off) : std::string("0 (rounding)")).c_str(), pct(r.chance).c_str());
   if (!json_path.empty()) {
     std::ofstream out(json_path);
     out << J.dump(1) << "\n";

@@ -306,27 +306,33 @@ Found run_jetridge(const std::string& cli, const std::string& mesh, std::size_t 
     f.status = failure(rc, stem + ".ridges.err");
     return f;
   }
-  json r;
-  {
-    std::ifstream in(report);
-    in >> r;
+  // A report this program cannot read (another version's format) is a status, not the end of the sweep.
+  try {
+    json r;
+    {
+      std::ifstream in(report);
+      in >> r;
+    }
+    for (const json& u : r.at("umbilics")) {
+      Umb x;
+      for (int k = 0; k < 3; ++k) x.p[k] = u.at("position").at(k).get<double>();
+      x.index = u.at("index").get<double>();
+      f.umbilics.push_back(x);
+    }
+    for (const json& l : r.at("ridge_lines")) {
+      std::vector<double> pts;
+      for (const json& p : l.at("points"))
+        for (int k = 0; k < 3; ++k) pts.push_back(p.at(k).get<double>());
+      f.lines.push_back(std::move(pts));
+    }
+    for (auto it = r.begin(); it != r.end(); ++it)
+      if (it.key() != "umbilics" && it.key() != "ridge_lines" && it.key() != "purple_points" &&
+          it.key() != "turning_points" && it.key() != "input")
+        f.extra[it.key()] = it.value();
+  } catch (const std::exception& e) {
+    f.status = std::string("unreadable report: ") + e.what();
+    return f;
   }
-  for (const json& u : r["umbilics"]) {
-    Umb x;
-    for (int k = 0; k < 3; ++k) x.p[k] = u["position"][k].get<double>();
-    x.index = u["index"].get<double>();
-    f.umbilics.push_back(x);
-  }
-  for (const json& l : r["ridge_lines"]) {
-    std::vector<double> pts;
-    for (const json& p : l["points"])
-      for (int k = 0; k < 3; ++k) pts.push_back(p[k].get<double>());
-    f.lines.push_back(std::move(pts));
-  }
-  for (auto it = r.begin(); it != r.end(); ++it)
-    if (it.key() != "umbilics" && it.key() != "ridge_lines" && it.key() != "purple_points" &&
-        it.key() != "turning_points" && it.key() != "input")
-      f.extra[it.key()] = it.value();
   if (!curvatures) {
     f.curvature_status = "not measured";
     return f;
@@ -338,7 +344,12 @@ Found run_jetridge(const std::string& cli, const std::string& mesh, std::size_t 
     f.curvature_status = failure(crc, stem + ".curvature.err");
     return f;
   }
-  read_curvature_csv(csv, V, f.k1, f.k2);
+  try {
+    read_curvature_csv(csv, V, f.k1, f.k2);
+  } catch (const std::exception& e) {
+    f.k1.clear(), f.k2.clear();
+    f.curvature_status = std::string("unreadable: ") + e.what();
+  }
   fs::remove(csv);  // 40k rows of 27 columns: the numbers that matter are in the JSON
   return f;
 }

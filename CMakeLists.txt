@@ -43,7 +43,8 @@ file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/ridges/*.cpp
   ${CMAKE_SOURCE_DIR}/src/polysurf/*.cpp
   ${CMAKE_SOURCE_DIR}/src/topology/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/render/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/reconstruct/*.cpp)
 # CGAL's Surface_mesher meshes the blend of two ellipsoids (`jetridge generate blend`):
 # the library's only CGAL code, one translation unit with CGAL's flags (-frounding-math)
 # kept to itself; it links GMP/MPFR. Without CGAL that generator throws.
@@ -57,12 +58,21 @@ if(CGAL_FOUND)
 else()
   message(WARNING "CGAL not found: 'jetridge generate blend' will be unavailable")
 endif()
+# CGAL's advancing-front surface reconstruction gives point clouds a surface for
+# the ridges (src/reconstruct/): likewise one translation unit with CGAL's flags.
+list(FILTER JETRIDGE_SOURCES EXCLUDE REGEX "/src/reconstruct/advancing_front\\.cpp$")
+add_library(jetridge_advancing_front OBJECT ${CMAKE_SOURCE_DIR}/src/reconstruct/advancing_front.cpp)
+target_include_directories(jetridge_advancing_front PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+if(CGAL_FOUND)
+  target_link_libraries(jetridge_advancing_front PRIVATE CGAL::CGAL)
+  target_compile_definitions(jetridge_advancing_front PRIVATE JETRIDGE_HAVE_CGAL)
+endif()
 add_library(jetridge STATIC ${JETRIDGE_SOURCES})
 target_include_directories(jetridge PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(jetridge
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE OpenMeshCore nanoflann::nanoflann nlohmann_json::nlohmann_json PNG::PNG fmt::fmt-header-only
-          jetridge_blend_mesher)
+          jetridge_blend_mesher jetridge_advancing_front)
 
 # Exact arithmetic of the polysurf layer (Debian: libflint-dev, libflint-arb-dev, libgmp-dev;
 # no pkg-config files, so found by name). FLINT is public: polysurf's headers expose fmpz_mpoly.

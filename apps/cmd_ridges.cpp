@@ -6,6 +6,7 @@
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
+#include <jetridge/reconstruct.hpp>
 #include <jetridge/render.hpp>
 #include <jetridge/ridge_io.hpp>
 #include <jetridge/ridges.hpp>
@@ -126,9 +127,16 @@ void parse_size(const std::string& s, int& w, int& h) {
 }
 
 void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jetridge::EstimateOptions& fit,
-                   const jetridge::RidgeReport& r, const std::vector<std::pair<std::string, double>>& timings) {
+                   const jetridge::RidgeReport& r, const std::vector<std::pair<std::string, double>>& timings,
+                   const jetridge::Reconstruction* cloud = nullptr) {
   using namespace jetridge;
-  std::printf("input      %s: %zu vertices, %zu faces\n", a.input.c_str(), mesh.num_vertices(), mesh.num_faces());
+  if (cloud)
+    std::printf("input      %s: %zu points (cloud)\nsurface    advancing front: %zu points used, %zu faces (%zu folded "
+                "removed), %zu boundary edges, %zu components (%zu closed), %zu normals turned to the faces, %.3fs\n",
+                a.input.c_str(), mesh.num_vertices(), cloud->points_used, mesh.num_faces(), cloud->folded_faces,
+                cloud->boundary_edges, cloud->components, cloud->closed_components, cloud->normals_flipped, cloud->seconds);
+  else
+    std::printf("input      %s: %zu vertices, %zu faces\n", a.input.c_str(), mesh.num_vertices(), mesh.num_faces());
   std::printf("jets       degree %d, Monge order %d, %s; tag %d, umbilic patch %g", fit.jet.degree,
               fit.jet.monge_degree, fit.jet.scheme == FitScheme::interpolation ? "interpolation" : "approximation",
               a.tag, a.umbilic_patch);
@@ -221,10 +229,14 @@ void run_ridges(const RidgesArgs& a) {
   ReadOptions read;
   read.lenient = a.lenient;
   TriMesh mesh;
+  SurfaceSample sample;  // a mesh, or a point cloud given a surface after its jets
   {
     StageTicker ticker("reading " + a.input, !a.quiet);
-    mesh = read_mesh(a.input, read);
+    sample = read_surface(a.input, read);
   }
+  if (sample.is_mesh) mesh = std::move(sample.mesh);
+  else if (fit.neighborhood.kind == NeighborhoodRule::Kind::rings)
+    throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
   before.emplace_back("read", seconds_since(t));
 
   t = Clock::now();
@@ -233,10 +245,18 @@ void run_ridges(const RidgesArgs& a) {
     ProgressBar bar("jets", !a.quiet);  // on a terminal; elsewhere a line now and then
     StageTicker ticker("jets", !a.quiet && !isatty(STDERR_FILENO));
     fit.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
-    monge = estimate_mesh(mesh, fit);
+    monge = sample.is_mesh ? estimate_mesh(mesh, fit) : estimate_point_cloud(sample.cloud, fit);
   }
   fit.progress = nullptr;
   before.emplace_back("jets", seconds_since(t));
+  Reconstruction cloud;
+  if (!sample.is_mesh) {
+    StageTicker ticker("surface through the points", !a.quiet);
+    cloud = surface_for_ridges(sample.cloud, monge);
+    mesh = std::move(cloud.mesh);
+    sample.cloud = PointCloud();
+    before.emplace_back("surface", cloud.seconds);
+  }
 
   RidgeReport report;
   {
@@ -267,13 +287,20 @@ void run_ridges(const RidgesArgs& a) {
     info.ridges = ro;
     info.timings_s_before = before;
     info.timings_s_after = after;
+    if (!sample.is_mesh)
+      info.point_cloud_surface = {{"points", mesh.num_vertices()}, {"points_used", cloud.points_used},
+                                  {"faces", mesh.num_faces()}, {"boundary_edges", cloud.boundary_edges},
+                                  {"non_manifold_edges", cloud.non_manifold_edges},
+                                  {"folded_faces_removed", cloud.folded_faces}, {"components", cloud.components},
+                                  {"closed_components", cloud.closed_components},
+                                  {"normals_flipped", cloud.normals_flipped}, {"seconds", cloud.seconds}};
     write_ridge_report(a.report, report, info);
   }
   if (!a.quiet) {
     std::vector<std::pair<std::string, double>> all = before;
     all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());
     all.insert(all.end(), after.begin(), after.end());
-    print_summary(a, mesh, fit, report, all);
+    print_summary(a, mesh, fit, report, all, sample.is_mesh ? nullptr : &cloud);
   }
 }
 
@@ -283,10 +310,12 @@ void register_ridges_command(CLI::App& app) {
   auto args = std::make_shared<RidgesArgs>();
   CLI::App* cmd = app.add_subcommand(
       "ridges",
-      "Ridges and umbilics of a triangle mesh (thesis ch. 5): umbilics with their index and type, blue (k1) and "
-      "red (k2) ridge lines tagged elliptic/hyperbolic, turning and purple points, strength and sharpness; as "
-      "polylines, a JSON report and a picture");
-  cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL)")->required();
+      "Ridges and umbilics of a triangle mesh or a point cloud (thesis ch. 5): umbilics with their index and type, "
+      "blue (k1) and red (k2) ridge lines tagged elliptic/hyperbolic, turning and purple points, strength and "
+      "sharpness; as polylines, a JSON report and a picture. A point cloud's jets are fitted on its points, and "
+      "the lines are traced on a surface through them (advancing-front reconstruction)");
+  cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL) or point cloud (XYZ, PLY without faces)")
+      ->required();
   cmd->add_option("-o,--output", args->output,
                   "Ridge polylines by extension: .vtk (VTK legacy polydata, ParaView), .obj (v/l lines with vertex "
                   "colours, MeshLab), .ply (vertices and edges with colours)");

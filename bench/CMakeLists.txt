@@ -105,3 +105,9 @@ if(MPFI_LIBRARY AND MPFI_INCLUDE_DIR)
   target_link_libraries(topology_bench PRIVATE jetridge CGAL::CGAL ${MPFI_LIBRARY} nlohmann_json::nlohmann_json)
   target_compile_definitions(topology_bench PRIVATE CGAL_USE_MPFI TOPOLOGY_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+
+# cloud_bench: the point-cloud ridge pipeline (jets on the points, advancing-front surface,
+# ch. 5) against the mesh pipeline on the grid of the same Bézier surface, stage by stage.
+#   cmake --build build --target cloud_bench && build/bench/cloud_bench --points 1000000
+add_executable(cloud_bench cloud_bench.cpp)
+target_link_libraries(cloud_bench PRIVATE jetridge nlohmann_json::nlohmann_json)

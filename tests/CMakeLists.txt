@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test program per layer folder; a new test file in a folder joins its program.
-foreach(layer mesh jets io surfaces study ridges polysurf topology render cli)
+foreach(layer mesh jets io surfaces study ridges polysurf topology render cli reconstruct)
   file(GLOB layer_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(layer_tests)
     add_executable(test_${layer} ${layer_tests})

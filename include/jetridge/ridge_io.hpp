@@ -82,6 +82,9 @@ struct RidgeRunInfo {
   RidgeOptions ridges;
   // Stages outside extract_ridges (read, jets, write, render): written before the report's own.
   std::vector<std::pair<std::string, double>> timings_s_before, timings_s_after;
+  // A point cloud's reconstructed surface (reconstruct.hpp), written as the object
+  // "point_cloud_surface" when not empty: points, points_used, faces, boundary_edges, ...
+  std::vector<std::pair<std::string, double>> point_cloud_surface;
 };
 
 // The report as JSON text: input, vertices, faces, model_size, odd_triangles, counts,

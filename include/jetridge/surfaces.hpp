@@ -202,4 +202,23 @@ std::vector<ImplicitUmbilic> find_umbilics(const ImplicitSurface& surface, const
 // non-orientable component.
 void orient_outward(TriMesh& mesh);
 
+// ---------------------------------------------------------------------------
+// Random samples of the test surfaces, without a mesh: point clouds whose
+// points are independent and area-uniform, from a seeded generator (the same
+// seed gives the same cloud). With `normals`, each point carries its exact
+// unit normal (outward; upward for a height field), otherwise none.
+
+// On the ellipsoid: a uniform point of the unit sphere scaled by the axes,
+// kept with probability proportional to the ellipsoid's area element there.
+PointCloud sample_ellipsoid(const Ellipsoid& e, std::size_t points, std::uint64_t seed = 1, bool normals = false);
+// On the graph of f over [u0,u1] x [v0,v1]: (u, v) uniform, kept with
+// probability proportional to sqrt(1 + h_u^2 + h_v^2).
+PointCloud sample_height_field(const HeightField& f, double u0, double u1, double v0, double v1, std::size_t points,
+                               std::uint64_t seed = 1, bool normals = false);
+// On an implicit surface through a mesh of it: area-uniform on the triangles,
+// then each point moved onto the surface by `project` (uniform up to the
+// mesh's distance to the surface, second order in its edge length).
+PointCloud sample_implicit(const ImplicitSurface& surface, const TriMesh& mesh, std::size_t points,
+                           std::uint64_t seed = 1, bool normals = false);
+
 }  // namespace jetridge

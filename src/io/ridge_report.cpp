@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace jetridge {
 
@@ -92,6 +93,14 @@ std::string ridge_report_json(const RidgeReport& report, const RidgeRunInfo& inf
   j["faces"] = info.faces;
   j["model_size"] = report.model_size;
   j["odd_triangles"] = report.odd_triangles;
+  if (!info.point_cloud_surface.empty()) {
+    json surface = json::object();
+    for (const auto& [name, v] : info.point_cloud_surface) {
+      if (v == std::floor(v) && std::abs(v) < 9e15) surface[name] = static_cast<std::int64_t>(v);  // counts
+      else surface[name] = v;
+    }
+    j["point_cloud_surface"] = std::move(surface);
+  }
 
   // Counts first: what a reader looks for before the lists.
   json counts;

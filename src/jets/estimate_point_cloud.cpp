@@ -13,33 +13,26 @@ namespace jetridge {
 namespace {
 
 // Consistent orientation of unoriented normals over the k-nearest-neighbour
-// graph: a maximum spanning tree on |n_i . n_j| (Prim), seeded in each component
-// at its point of largest z with its normal made to point to +z (Hoppe et al. 1992) (outward for a closed surface).
+// graph: a maximum spanning tree on |n_i . n_j| (Prim), grown first from the
+// points whose normal the cloud gives (`given`, kept as they are), then seeded
+// in each component left at its point of largest z with its normal made to
+// point to +z (Hoppe et al. 1992) (outward for a closed surface).
 void propagate_orientation(std::size_t n, int k, const std::vector<index_t>& knn, const std::vector<index_t>& seeds,
-                           std::vector<double>& normals) {
-  std::vector<unsigned char> done(n, 0);
+                           const std::vector<unsigned char>& given, std::vector<double>& normals) {
+  std::vector<unsigned char> done = given;
   using Item = std::pair<double, std::pair<index_t, index_t>>;  // (weight, (from, to))
   std::priority_queue<Item> queue;
   auto dot = [&](index_t a, index_t b) {
     return normals[3 * a] * normals[3 * b] + normals[3 * a + 1] * normals[3 * b + 1] + normals[3 * a + 2] * normals[3 * b + 2];
   };
-  std::size_t remaining = n, next_seed = 0;
-  while (remaining > 0) {
-    // Seed: the first unvisited point in seed order (decreasing z).
-    index_t seed = -1;
-    while (done[seeds[next_seed]]) ++next_seed;
-    seed = seeds[next_seed];
-    if (normals[3 * seed + 2] < 0)
-      for (int c = 0; c < 3; ++c) normals[3 * seed + c] = -normals[3 * seed + c];
-    done[seed] = 1;
-    --remaining;
-    auto push_neighbors = [&](index_t a) {
-      for (int j = 0; j < k; ++j) {
-        const index_t b = knn[static_cast<std::size_t>(a) * k + j];
-        if (b >= 0 && !done[b]) queue.push({std::abs(dot(a, b)), {a, b}});
-      }
-    };
-    push_neighbors(seed);
+  std::size_t remaining = n - static_cast<std::size_t>(std::count(given.begin(), given.end(), 1)), next_seed = 0;
+  auto push_neighbors = [&](index_t a) {
+    for (int j = 0; j < k; ++j) {
+      const index_t b = knn[static_cast<std::size_t>(a) * k + j];
+      if (b >= 0 && !done[b]) queue.push({std::abs(dot(a, b)), {a, b}});
+    }
+  };
+  auto grow = [&] {
     while (!queue.empty()) {
       const auto [w, edge] = queue.top();
       queue.pop();
@@ -51,6 +44,20 @@ void propagate_orientation(std::size_t n, int k, const std::vector<index_t>& knn
       --remaining;
       push_neighbors(b);
     }
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    if (given[i]) push_neighbors(static_cast<index_t>(i));
+  grow();
+  while (remaining > 0) {
+    // Seed: the first unvisited point in seed order (decreasing z).
+    while (done[seeds[next_seed]]) ++next_seed;
+    const index_t seed = seeds[next_seed];
+    if (normals[3 * seed + 2] < 0)
+      for (int c = 0; c < 3; ++c) normals[3 * seed + c] = -normals[3 * seed + c];
+    done[seed] = 1;
+    --remaining;
+    push_neighbors(seed);
+    grow();
   }
 }
 
@@ -68,6 +75,8 @@ std::vector<MongeForm> estimate_point_cloud(const PointCloud& cloud, const Estim
   // Neighbourhoods, and the thesis's rough normal at every point (§4.6.1).
   std::vector<index_t> knn(n * kk, -1);
   std::vector<double> reference(3 * n, 0.0);
+  // A zero normal in the file is no normal: that point is oriented like a point of a cloud without normals.
+  std::vector<unsigned char> given(n, 0);
 #pragma omp parallel num_threads(threads)
   {
     std::vector<index_t> nb;
@@ -77,21 +86,23 @@ std::vector<MongeForm> estimate_point_cloud(const PointCloud& cloud, const Estim
       index.knn(static_cast<index_t>(i), kk, nb, d2);
       for (std::size_t j = 0; j < nb.size(); ++j) knn[i * kk + j] = nb[j];
       double r[3] = {0, 0, 0};
-      if (cloud.has_normals()) {
-        for (int c = 0; c < 3; ++c) r[c] = cloud.normals[3 * i + c];
+      const double* g = cloud.has_normals() ? &cloud.normals[3 * i] : nullptr;
+      if (g && (g[0] != 0 || g[1] != 0 || g[2] != 0) && std::isfinite(g[0] + g[1] + g[2])) {
+        for (int c = 0; c < 3; ++c) r[c] = g[c];
+        given[i] = 1;
       } else if (nb.size() > 2) {
         rough_normal(cloud.positions, static_cast<index_t>(i), std::span<const index_t>(nb).subspan(1), r);
       }
       for (int c = 0; c < 3; ++c) reference[3 * i + c] = r[c];
     }
   }
-  if (!cloud.has_normals()) {
+  if (std::count(given.begin(), given.end(), 1) < static_cast<std::ptrdiff_t>(n)) {
     // Seeds in order of decreasing z, so each component starts at its extreme point.
     std::vector<index_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<index_t>(i);
     std::sort(order.begin(), order.end(),
               [&](index_t a, index_t b) { return cloud.positions[3 * a + 2] > cloud.positions[3 * b + 2]; });
-    propagate_orientation(n, kk, knn, order, reference);
+    propagate_orientation(n, kk, knn, order, given, reference);
   }
 
 #pragma omp parallel num_threads(threads)

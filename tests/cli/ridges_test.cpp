@@ -193,7 +193,7 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
   TempDir out;
   const std::string vtk = out.path("r.vtk"), json = out.path("r.json"), png = out.path("r.png");
   const std::string outputs = " -o " + shell_quoted(vtk) + " --report " + shell_quoted(json) + " --png " + shell_quoted(png);
-  const std::string cloud = out.write("c.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n");
+  const std::string cloud = out.write("c.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0\n");  // flat: no surface through it
   const std::string empty = out.write("empty.off", "");
   const std::string text = out.write("x.txt", "hello\n");
   struct Case {

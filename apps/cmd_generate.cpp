@@ -26,10 +26,17 @@ GridSpec grid_spec(const std::string& name) {
   return {-0.5, 0.5, -0.5, 0.5, 64};
 }
 
+// --points N: a random area-uniform sample of N points instead of a mesh, as XYZ.
+struct CloudArgs {
+  std::size_t points = 0;
+  bool normals = false;
+};
+
 struct GridArgs {
   int n = 0;  // 0: the surface's default resolution
   double perturbation = 0.0;
   std::uint64_t seed = 1;
+  CloudArgs cloud;
 };
 
 struct EllipsoidArgs {
@@ -37,6 +44,8 @@ struct EllipsoidArgs {
   std::size_t vertices = 10242;
   int frequency = 0;
   int relax = -1;  // 8 n
+  std::uint64_t seed = 1;
+  CloudArgs cloud;
 };
 
 struct TorusArgs {
@@ -49,6 +58,7 @@ struct BlendArgs {
   std::size_t vertices = 40000;
   double angle = 30, radius = 0, distance = 0, error_bound = 1e-7;
   std::uint64_t seed = 1;
+  CloudArgs cloud;
 };
 
 // A finite number > 0 (kPositive's message prints DBL_MAX in full).
@@ -72,6 +82,27 @@ void check_output(const std::string& path) {
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".off") throw std::invalid_argument(path + ": the mesh is written as OFF: name the output *.off");
+}
+
+void add_cloud_options(CLI::App* cmd, CloudArgs& cloud) {
+  cmd->add_option("--points", cloud.points,
+                  "Write a point cloud instead: N random points, area-uniform on the surface (no mesh), as XYZ "
+                  "(*.xyz), from --seed")
+      ->check(CLI::Range(4, 100000000));
+  cmd->add_flag("--normals", cloud.normals, "With --points: write the exact unit normals too (x y z nx ny nz)");
+}
+
+// Only XYZ holds a cloud.
+void check_cloud_output(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".xyz") throw std::invalid_argument(path + ": the point cloud is written as XYZ: name the output *.xyz");
+}
+
+void write_cloud(const std::string& output, const jetridge::PointCloud& cloud, double seconds) {
+  jetridge::write_xyz(output, cloud);
+  std::printf("%s: %zu points%s (%.2f s)\n", output.c_str(), cloud.num_points(), cloud.has_normals() ? " with normals" : "",
+              seconds);
 }
 
 void write(const std::string& output, const jetridge::TriMesh& mesh, double seconds) {
@@ -101,8 +132,18 @@ void add_grid_command(CLI::App* generate, const std::string& name, const std::st
   cmd->add_option("--perturb", args->perturbation,
                   "Move each grid point by (delta h, delta' h), delta, delta' uniform in [0, P] (the thesis uses 0.9)")
       ->check(CLI::Range(0.0, 0.99));
-  cmd->add_option("--seed", args->seed, "Random seed of the perturbation")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed of the perturbation or of --points")->capture_default_str();
+  add_cloud_options(cmd, args->cloud);
   cmd->callback([args, output, name] {
+    if (args->cloud.points > 0) {
+      check_cloud_output(*output);
+      const auto t0 = std::chrono::steady_clock::now();
+      const GridSpec g = grid_spec(name);
+      const jetridge::PointCloud c = jetridge::sample_height_field(jetridge::HeightField::from_name(name), g.u0, g.u1, g.v0,
+                                                                   g.v1, args->cloud.points, args->seed, args->cloud.normals);
+      write_cloud(*output, c, since(t0));
+      return;
+    }
     check_output(*output);
     const auto t0 = std::chrono::steady_clock::now();
     const jetridge::TriMesh mesh = generate_height_field(name, args->n, args->perturbation, args->seed);
@@ -133,10 +174,19 @@ void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string
   cmd->add_option("--relax", args->relax,
                   "Relaxation steps on the surface (default 8 n, converged; 0: the scaled geodesic sphere)")
       ->check(CLI::Range(0, 1000000));
+  cmd->add_option("--seed", args->seed, "Random seed of --points")->capture_default_str();
+  add_cloud_options(cmd, args->cloud);
   cmd->callback([args, output] {
+    const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
+    if (args->cloud.points > 0) {
+      check_cloud_output(*output);
+      const auto t0 = std::chrono::steady_clock::now();
+      const jetridge::PointCloud c = jetridge::sample_ellipsoid(e, args->cloud.points, args->seed, args->cloud.normals);
+      write_cloud(*output, c, since(t0));  // cloud made before the time is read
+      return;
+    }
     check_output(*output);
     const auto t0 = std::chrono::steady_clock::now();
-    const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
     const int n = args->frequency > 0 ? args->frequency : jetridge::ellipsoid_frequency(args->vertices);
     const jetridge::TriMesh mesh = jetridge::ellipsoid_mesh(e, n, args->relax);
     write(*output, mesh, since(t0));
@@ -207,9 +257,11 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
                   "Precision of the mesher's surface intersections, relative to the bounding radius")
       ->check(CLI::Range(1e-15, 1e-2))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points, and of --points")->capture_default_str();
+  add_cloud_options(cmd, args->cloud);
   cmd->callback([args, output] {
-    check_output(*output);
+    if (args->cloud.points > 0) check_cloud_output(*output);
+    else check_output(*output);
     const auto t0 = std::chrono::steady_clock::now();
     jetridge::SurfaceMesherCriteria c = jetridge::blend_criteria(args->vertices);
     c.angle = args->angle;
@@ -220,7 +272,14 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
     if (args->distance > 0) c.distance = args->distance;
     c.error_bound = args->error_bound;
     c.seed = args->seed;
-    const jetridge::TriMesh mesh = jetridge::blend_mesh(jetridge::EllipsoidBlend(), c);
+    const jetridge::EllipsoidBlend blend;
+    const jetridge::TriMesh mesh = jetridge::blend_mesh(blend, c);
+    if (args->cloud.points > 0) {
+      // Sampled on the mesh's triangles (--vertices sets its fineness), each point projected onto the surface.
+      const jetridge::PointCloud cloud = jetridge::sample_implicit(blend, mesh, args->cloud.points, args->seed, args->cloud.normals);
+      write_cloud(*output, cloud, since(t0));
+      return;
+    }
     write(*output, mesh, since(t0));
   });
 }

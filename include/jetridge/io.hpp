@@ -63,6 +63,9 @@ void write_quantities_csv(const std::string& path, std::span<const double> posit
 void write_quantities_ply(const std::string& path, std::span<const double> positions,
                           std::span<const index_t> triangles, std::span<const MongeForm> quantities);
 
+// A point cloud as XYZ text: "x y z" per point, or "x y z nx ny nz" when it has normals.
+void write_xyz(const std::string& path, const PointCloud& cloud);
+
 // Any bytes, atomically: the file appears only complete (std::runtime_error on failure).
 void write_file_atomic(const std::string& path, std::string_view bytes);
 

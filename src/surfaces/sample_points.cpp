@@ -78,8 +78,12 @@ PointCloud sample_height_field(const HeightField& f, double u0, double u1, doubl
     const double u = u0 + (u1 - u0) * unit_uniform(rng), v = v0 + (v1 - v0) * unit_uniform(rng);
     if (unit_uniform(rng) * most > area_element(u, v)) continue;
     const double p[3] = {u, v, f.value(u, v)};
-    const ExactQuantities q = exact_quantities(f, u, v);
-    push_point(cloud, p, normals ? q.n : nullptr);
+    if (normals) {
+      const ExactQuantities q = exact_quantities(f, u, v);
+      push_point(cloud, p, q.n);
+    } else {
+      push_point(cloud, p, nullptr);
+    }
   }
   return cloud;
 }

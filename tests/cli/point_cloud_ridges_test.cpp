@@ -1,6 +1,7 @@
 // `jetridge ridges CLOUD`: a point cloud (XYZ with or without normals, PLY without faces)
 // goes through the surface reconstruction; the outputs are those of a mesh plus what the
 // reconstruction did. CGAL's sample clouds (kitten, oni, hippo) run and give a picture.
+#include <jetridge/io.hpp>
 #include <jetridge/surfaces.hpp>
 
 #include <gtest/gtest.h>
@@ -81,6 +82,30 @@ TEST(CliPointCloudRidges, RingsNeedAMeshAndAFlatCloudIsRefusedInOneLine) {
   EXPECT_NE(r.err.find("do not span 3D space"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path("r.json")));
+}
+
+TEST(CliPointCloudRidges, GenerateWritesTheSeededSampleExactly) {
+  TempDir dir;
+  const std::string out = dir.path("e.xyz");
+  CliRun r = run_cli(dir, "generate ellipsoid --points 1000 --normals --seed 3 -o " + shell_quoted(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const SurfaceSample s = read_surface(out);
+  ASSERT_FALSE(s.is_mesh);
+  const PointCloud c = sample_ellipsoid(Ellipsoid(1, 0.8, 0.6), 1000, 3, true);
+  EXPECT_EQ(s.cloud.positions, c.positions);  // shortest round-trip decimals: the same doubles
+  EXPECT_EQ(s.cloud.normals, c.normals);
+  r = run_cli(dir, "generate bezier --points 500 -o " + shell_quoted(dir.path("b.xyz")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const SurfaceSample b = read_surface(dir.path("b.xyz"));
+  EXPECT_EQ(b.cloud.num_points(), 500u);
+  EXPECT_FALSE(b.cloud.has_normals());
+  for (std::size_t i = 0; i < 500; ++i) {
+    EXPECT_GE(b.cloud.positions[3 * i], 0.0);
+    EXPECT_LE(b.cloud.positions[3 * i], 1.0);
+  }
+  r = run_cli(dir, "generate ellipsoid --points 100 -o " + shell_quoted(dir.path("e.off")));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("*.xyz"), std::string::npos) << r.err;
 }
 
 // CGAL's sample point clouds, from Debian's libcgal-dev (skipped without it).

@@ -109,5 +109,7 @@ endif()
 # cloud_bench: the point-cloud ridge pipeline (jets on the points, advancing-front surface,
 # ch. 5) against the mesh pipeline on the grid of the same Bézier surface, stage by stage.
 #   cmake --build build --target cloud_bench && build/bench/cloud_bench --points 1000000
+#   build/bench/cloud_bench --sweep bezier --points 50000 --seeds 20   # umbilics found, sample by sample
 add_executable(cloud_bench cloud_bench.cpp)
+target_include_directories(cloud_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(cloud_bench PRIVATE jetridge nlohmann_json::nlohmann_json)

@@ -3,12 +3,16 @@
 // stage: a random area-uniform sample of the thesis's (4,4) Bézier surface
 // against the regular grid with as many vertices. Not a test.
 //   cmake --build build --target cloud_bench && build/bench/cloud_bench [--points N] [--threads T] [--json F]
+// --sweep SURFACE (ellipsoid, bezier, blend) --seeds S: instead, the umbilics of S random samples of
+// N points (seeds 1..S) against the exact ones: how often all are found, one to one within a tolerance.
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/reconstruct.hpp>
 #include <jetridge/ridges.hpp>
 #include <jetridge/surfaces.hpp>
 
 #include <nlohmann/json.hpp>
+
+#include "reconstruct/cloud_helpers.hpp"  // exact umbilics of a height field, matching
 
 #include <chrono>
 #include <cmath>
@@ -50,22 +54,74 @@ double load_average() {
   return getloadavg(l, 1) == 1 ? l[0] : -1;
 }
 
+// Umbilics of `seeds` samples of `points` points of the surface, matched to the exact ones.
+int sweep(const std::string& surface, std::size_t points, int seeds, int threads) {
+  using namespace jetridge::testing_detail;
+  std::vector<std::array<double, 3>> exact;
+  std::vector<double> index;
+  const EllipsoidBlend blend;
+  TriMesh blend_surface;
+  double tol = 0;
+  if (surface == "ellipsoid") {
+    for (const auto& p : Ellipsoid(1, 0.8, 0.6).umbilics()) exact.push_back(p), index.push_back(0.5);
+    tol = 0.03;
+  } else if (surface == "bezier") {
+    for (const ExactUmbilic& u : height_field_umbilics(HeightField::from_name("bezier")))
+      exact.push_back(u.position), index.push_back(u.index);
+    tol = 0.015;
+  } else if (surface == "blend") {
+    blend_surface = blend_mesh(blend, blend_criteria(20000));
+    for (const ImplicitUmbilic& u : find_umbilics(blend, blend_surface)) exact.push_back(u.position), index.push_back(u.index);
+    tol = 0.02;
+  } else {
+    std::fprintf(stderr, "cloud_bench: --sweep ellipsoid, bezier or blend\n");
+    return 2;
+  }
+  EstimateOptions fit;
+  fit.threads = threads;
+  RidgeOptions ro;
+  ro.threads = threads;
+  int all = 0;
+  std::printf("| seed | umbilics (exact %zu) | matched within %.3f, same index | worst distance | lines |\n|---|---|---|---|---|\n",
+              exact.size(), tol);
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const PointCloud cloud = surface == "ellipsoid" ? sample_ellipsoid(Ellipsoid(1, 0.8, 0.6), points, seed)
+                             : surface == "bezier"  ? sample_height_field(HeightField::from_name("bezier"), 0, 1, 0, 1, points, seed)
+                                                    : sample_implicit(blend, blend_surface, points, seed);
+    const PointCloudRidges r = extract_ridges_point_cloud(cloud, fit, ro);
+    const auto m = match_umbilics(r.report.umbilics, exact);
+    int good = 0;
+    double worst = 0;
+    for (std::size_t k = 0; k < m.size(); ++k)
+      if (m[k].second >= 0 && m[k].first < tol && r.report.umbilics[m[k].second].index == index[k]) ++good, worst = std::max(worst, m[k].first);
+    all += good == static_cast<int>(exact.size()) && r.report.umbilics.size() == exact.size();
+    std::printf("| %d | %zu | %d | %.4f | %zu |\n", seed, r.report.umbilics.size(), good, worst, r.report.lines.size());
+    std::fflush(stdout);
+  }
+  std::printf("\n%s, %zu points: exactly the %zu umbilics in %d of %d samples\n", surface.c_str(), points, exact.size(), all, seeds);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t points = 1000000;
   int threads = 0;
-  std::string json_path;
+  std::string json_path, sweep_surface;
+  int seeds = 10;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--sweep" && i + 1 < argc) { sweep_surface = argv[++i]; continue; }
+    if (a == "--seeds" && i + 1 < argc) { seeds = std::stoi(argv[++i]); continue; }
     if (a == "--points" && i + 1 < argc) points = std::stoul(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) threads = std::stoi(argv[++i]);
     else if (a == "--json" && i + 1 < argc) json_path = argv[++i];
     else {
-      std::fprintf(stderr, "usage: cloud_bench [--points N] [--threads T] [--json FILE]\n");
+      std::fprintf(stderr, "usage: cloud_bench [--points N] [--threads T] [--json FILE] [--sweep SURFACE --seeds S]\n");
       return 2;
     }
   }
+  if (!sweep_surface.empty()) return sweep(sweep_surface, points, seeds, threads);
   const HeightField f = HeightField::from_name("bezier");
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(points)))) - 1;  // (side+1)^2 vertices
   EstimateOptions fit;

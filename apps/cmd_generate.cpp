@@ -26,10 +26,17 @@ GridSpec grid_spec(const std::string& name) {
   return {-0.5, 0.5, -0.5, 0.5, 64};
 }
 
+// --points N: a random area-uniform sample of N points instead of a mesh, as XYZ.
+struct CloudArgs {
+  std::size_t points = 0;
+  bool normals = false;
+};
+
 struct GridArgs {
   int n = 0;  // 0: the surface's default resolution
   double perturbation = 0.0;
   std::uint64_t seed = 1;
+  CloudArgs cloud;
 };
 
 struct EllipsoidArgs {
@@ -38,6 +45,7 @@ struct EllipsoidArgs {
   int frequency = 0;
   int relax = -1;  // 8 n
   std::uint64_t seed = 1;
+  CloudArgs cloud;
 };
 
 struct TorusArgs {
@@ -50,6 +58,7 @@ struct BlendArgs {
   std::size_t vertices = 40000;
   double angle = 30, radius = 0, distance = 0, error_bound = 1e-7;
   std::uint64_t seed = 1;
+  CloudArgs cloud;
 };
 
 // Imperfections of any generated mesh: irregular vertices (Delaunay refinement) and
@@ -99,6 +108,27 @@ void check_output(const std::string& path) {
   if (ext != ".off") throw std::invalid_argument(path + ": the mesh is written as OFF: name the output *.off");
 }
 
+void add_cloud_options(CLI::App* cmd, CloudArgs& cloud) {
+  cmd->add_option("--points", cloud.points,
+                  "Write a point cloud instead: N random points, area-uniform on the surface (no mesh), as XYZ "
+                  "(*.xyz), from --seed")
+      ->check(CLI::Range(4, 100000000));
+  cmd->add_flag("--normals", cloud.normals, "With --points: write the exact unit normals too (x y z nx ny nz)");
+}
+
+// Only XYZ holds a cloud.
+void check_cloud_output(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".xyz") throw std::invalid_argument(path + ": the point cloud is written as XYZ: name the output *.xyz");
+}
+
+void write_cloud(const std::string& output, const jetridge::PointCloud& cloud, double seconds) {
+  jetridge::write_xyz(output, cloud);
+  std::printf("%s: %zu points%s (%.2f s)\n", output.c_str(), cloud.num_points(), cloud.has_normals() ? " with normals" : "",
+              seconds);
+}
+
 void write(const std::string& output, const jetridge::TriMesh& mesh, double seconds) {
   jetridge::write_off(output, jetridge::view(mesh));
   std::printf("%s: %zu vertices, %zu faces (%.2f s)\n", output.c_str(), mesh.num_vertices(), mesh.num_faces(), seconds);
@@ -127,12 +157,22 @@ void add_grid_command(CLI::App* generate, const std::string& name, const std::st
   cmd->add_option("--perturb", args->perturbation,
                   "Move each grid point by (delta h, delta' h), delta, delta' uniform in [0, P] (the thesis uses 0.9)")
       ->check(CLI::Range(0.0, 0.99));
-  cmd->add_option("--seed", args->seed, "Random seed of the perturbation")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed of the perturbation or of --points")->capture_default_str();
   cmd->add_flag("--irregular", imperfect->irregular,
                 "An irregular mesh instead of the grid: CGAL's 2D Delaunay refinement of the domain with about as "
                 "many vertices as the grid, lifted onto the surface");
   add_noise_options(cmd, *imperfect);
+  add_cloud_options(cmd, args->cloud);
   cmd->callback([args, imperfect, output, name] {
+    if (args->cloud.points > 0) {
+      check_cloud_output(*output);
+      const auto t0 = std::chrono::steady_clock::now();
+      const GridSpec g = grid_spec(name);
+      const jetridge::PointCloud c = jetridge::sample_height_field(jetridge::HeightField::from_name(name), g.u0, g.u1, g.v0,
+                                                                   g.v1, args->cloud.points, args->seed, args->cloud.normals);
+      write_cloud(*output, c, since(t0));
+      return;
+    }
     check_output(*output);
     if (imperfect->irregular && args->perturbation != 0)
       throw std::invalid_argument("--perturb moves grid points: it does not apply to --irregular");
@@ -178,14 +218,23 @@ void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string
   cmd->add_flag("--irregular", imperfect->irregular,
                 "An irregular mesh instead: CGAL's Surface_mesher (Delaunay refinement) with about --vertices "
                 "vertices and its default error bound, vertices left off the surface by a few % of an edge");
-  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points (--irregular)")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points (--irregular) and of --points")
+      ->capture_default_str();
   add_noise_options(cmd, *imperfect);
+  add_cloud_options(cmd, args->cloud);
   cmd->callback([args, imperfect, output] {
+    const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
+    if (args->cloud.points > 0) {
+      check_cloud_output(*output);
+      const auto t0 = std::chrono::steady_clock::now();
+      const jetridge::PointCloud c = jetridge::sample_ellipsoid(e, args->cloud.points, args->seed, args->cloud.normals);
+      write_cloud(*output, c, since(t0));  // cloud made before the time is read
+      return;
+    }
     check_output(*output);
     if (imperfect->irregular && (args->frequency > 0 || args->relax >= 0))
       throw std::invalid_argument("--frequency and --relax shape the geodesic mesh: they do not apply to --irregular");
     const auto t0 = std::chrono::steady_clock::now();
-    const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
     jetridge::TriMesh mesh;
     if (imperfect->irregular) {
       mesh = jetridge::irregular_ellipsoid_mesh(e, args->vertices, args->seed);
@@ -266,15 +315,17 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
                   "Precision of the mesher's surface intersections, relative to the bounding radius")
       ->check(CLI::Range(1e-15, 1e-2))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points, and of --points")->capture_default_str();
   auto* irregular = cmd->add_flag("--irregular", imperfect->irregular,
                                   "Leave the vertices where the mesher puts them with CGAL's default error bound "
                                   "1e-3 (off the surface by a few % of an edge, like a scan) instead of moving them "
                                   "onto the surface; about --vertices vertices");
   add_noise_options(cmd, *imperfect);
+  add_cloud_options(cmd, args->cloud);
   for (const char* o : {"--angle", "--radius", "--distance", "--error-bound"}) irregular->excludes(cmd->get_option(o));
   cmd->callback([args, imperfect, output] {
-    check_output(*output);
+    if (args->cloud.points > 0) check_cloud_output(*output);
+    else check_output(*output);
     const auto t0 = std::chrono::steady_clock::now();
     const jetridge::EllipsoidBlend blend;
     if (imperfect->irregular) {
@@ -293,6 +344,12 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
     c.error_bound = args->error_bound;
     c.seed = args->seed;
     jetridge::TriMesh mesh = jetridge::blend_mesh(blend, c);
+    if (args->cloud.points > 0) {
+      // Sampled on the mesh's triangles (--vertices sets its fineness), each point projected onto the surface.
+      const jetridge::PointCloud cloud = jetridge::sample_implicit(blend, mesh, args->cloud.points, args->seed, args->cloud.normals);
+      write_cloud(*output, cloud, since(t0));
+      return;
+    }
     apply_noise(mesh, blend, *imperfect);
     write(*output, mesh, since(t0));
   });

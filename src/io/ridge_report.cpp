@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace jetridge {
 
@@ -126,6 +127,14 @@ std::string ridge_report_json(const RidgeReport& report, const RidgeRunInfo& inf
                         {"singular_triangles", report.singular_triangles},
                         {"cancelled_groups", report.cancelled_groups}};
     j["warnings"] = warnings;
+  }
+  if (!info.point_cloud_surface.empty()) {
+    json surface = json::object();
+    for (const auto& [name, v] : info.point_cloud_surface) {
+      if (v == std::floor(v) && std::abs(v) < 9e15) surface[name] = static_cast<std::int64_t>(v);  // counts
+      else surface[name] = v;
+    }
+    j["point_cloud_surface"] = std::move(surface);
   }
 
   // Counts first: what a reader looks for before the lists.

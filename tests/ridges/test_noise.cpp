@@ -15,25 +15,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <string>
 
 using namespace jetridge;
 
 namespace {
 
-// Each vertex moved along its area-weighted normal by N(0, (sigma x mean edge)^2).
-double add_noise(TriMesh& mesh, double sigma, unsigned seed) {
-  const Csr adj = vertex_adjacency(mesh.triangles, mesh.num_vertices());
-  const double edge = mean_edge_length(adj, mesh.positions);
-  const std::vector<double> n = vertex_normals(view(mesh));
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, sigma * edge);
-  for (std::size_t v = 0; v < mesh.num_vertices(); ++v) {
-    const double l = std::hypot(n[3 * v], n[3 * v + 1], n[3 * v + 2]);
-    const double e = normal(rng);
-    for (int k = 0; k < 3; ++k) mesh.positions[3 * v + k] += e * n[3 * v + k] / l;
-  }
+// Each vertex moved along the exact normal by N(0, (sigma x mean edge)^2); the mean edge.
+template <class Surface>
+double add_noise(TriMesh& mesh, const Surface& surface, double sigma, unsigned seed) {
+  const double edge = mean_edge_length(vertex_adjacency(mesh.triangles, mesh.num_vertices()), mesh.positions);
+  perturb_along_normals(mesh, exact_normals(surface, view(mesh)), sigma, seed);
   return edge;
 }
 
@@ -89,7 +81,7 @@ TEST(AutomaticScale, MeasuresTheNoiseAndGrowsWithIt) {
   double previous_radius = 0;
   for (const double sigma : {0.01, 0.02, 0.05}) {
     TriMesh mesh = ellipsoid_mesh(e, 32);
-    const double edge = add_noise(mesh, sigma, 11);
+    const double edge = add_noise(mesh, e, sigma, 11);
     const Csr adj = vertex_adjacency(mesh.triangles, mesh.num_vertices());
     const ScaleChoice c = choose_scale(view(mesh), adj, JetOptions{});
     // The noise along the normal is sigma x edge; the vertex normals are not the
@@ -117,7 +109,7 @@ TEST(TriangleIndices, SumToTheEulerCharacteristicEvenUnderNoise) {
   // triangles, and still the sum is exactly 2 chi on a closed mesh.
   for (const int frequency : {12, 32}) {
     TriMesh mesh = ellipsoid_mesh(Ellipsoid{}, frequency);
-    add_noise(mesh, 0.02, 5);
+    add_noise(mesh, Ellipsoid{}, 0.02, 5);
     const std::vector<MongeForm> monge = estimate_mesh(mesh, EstimateOptions{});
     const EdgeTopology topo = edge_topology(view(mesh));
     const detail::TriangleIndices t = detail::triangle_indices(view(mesh), topo, monge, 0);
@@ -140,7 +132,7 @@ TEST(NoisyUmbilics, EllipsoidFourUmbilicsUpToFivePercent) {
   std::vector<double> index(4, 0.5);
   for (const double sigma : {0.01, 0.02, 0.05}) {
     TriMesh mesh = ellipsoid_mesh(e, 32);
-    const double edge = add_noise(mesh, sigma, 3);
+    const double edge = add_noise(mesh, e, sigma, 3);
     const Pipeline r = run(mesh);
     const std::string what = "ellipsoid, noise " + std::to_string(sigma);
     EXPECT_EQ(r.report.umbilics.size(), 4u) << what;
@@ -163,7 +155,7 @@ TEST(NoisyUmbilics, BlendSixLemonsTwoStarsAtTwoPercent) {
   ASSERT_EQ(exact.size(), 8u);
   for (const double sigma : {0.01, 0.02}) {
     TriMesh mesh = exact_mesh;
-    const double edge = add_noise(mesh, sigma, 7);
+    const double edge = add_noise(mesh, blend, sigma, 7);
     const Pipeline r = run(mesh);
     const std::string what = "blend, noise " + std::to_string(sigma);
     EXPECT_EQ(r.report.umbilics.size(), 8u) << what;
@@ -187,7 +179,7 @@ TEST(NoisyUmbilics, BezierEightCertifiedUmbilicsAtTwoPercent) {
     exact.push_back({uu, vv, f.value(uu, vv)});
   }
   TriMesh mesh = height_field_grid(f, 0, 1, 0, 1, 245, 245);
-  const double edge = add_noise(mesh, 0.02, 9);
+  const double edge = add_noise(mesh, f, 0.02, 9);
   const Pipeline r = run(mesh);
   EXPECT_EQ(r.report.umbilics.size(), 8u);
   // Three 3-ridge umbilics of index -1/2 (Fig. 7.4), the rest 1-ridge.
@@ -204,6 +196,33 @@ TEST(NoisyUmbilics, BezierEightCertifiedUmbilicsAtTwoPercent) {
   EXPECT_EQ(index_sum(r.report), -2);
   EXPECT_FALSE(r.report.closed);
   EXPECT_LE(r.report.lines.size(), 40u);
+}
+
+TEST(NoisyUmbilics, IrregularMeshesOffTheSurfaceAndNoisy) {
+  // Delaunay refinement with CGAL's default error bound: vertices off the
+  // surface by a few % of an edge, irregular triangles; then 1 % noise on top.
+  const Ellipsoid e;
+  for (const double sigma : {0.0, 0.01}) {
+    TriMesh mesh = irregular_ellipsoid_mesh(e, 12000, 3);
+    const double edge = add_noise(mesh, e, sigma, 21);
+    const Pipeline r = run(mesh);
+    const std::string what = "irregular ellipsoid, noise " + std::to_string(sigma);
+    EXPECT_FALSE(r.scale.negligible) << what;
+    EXPECT_EQ(r.report.umbilics.size(), 4u) << what;
+    expect_matched(r.report, e.umbilics(), std::vector<double>(4, 0.5), 3 * edge, what);
+  }
+  const EllipsoidBlend blend;
+  TriMesh mesh = irregular_blend_mesh(blend, 12000, 3);
+  const double edge = add_noise(mesh, blend, 0.01, 22);
+  std::vector<std::array<double, 3>> exact;
+  std::vector<double> index;
+  for (const ImplicitUmbilic& u : find_umbilics(blend, blend_mesh(blend, blend_criteria(12000))))
+    exact.push_back(u.position), index.push_back(u.index);
+  ASSERT_EQ(exact.size(), 8u);
+  const Pipeline r = run(mesh);
+  EXPECT_EQ(r.report.umbilics.size(), 8u);
+  // The field is known at the fit's scale: positions to half the fit radius.
+  expect_matched(r.report, exact, index, std::max(4 * edge, 0.5 * r.scale.radius), "irregular blend, noise 1 %");
 }
 
 TEST(NoisyUmbilics, ExactDataKeepTheThesisPipeline) {
@@ -224,7 +243,7 @@ TEST(NoisyUmbilics, ThesisPatchesUnderNoiseAreFlagged) {
   // The thesis's patches at the default neighbourhood under 1 % noise: many
   // umbilics whose indices do not sum to 2, and the report says so.
   TriMesh mesh = ellipsoid_mesh(Ellipsoid{}, 32);
-  add_noise(mesh, 0.01, 4);
+  add_noise(mesh, Ellipsoid{}, 0.01, 4);
   const std::vector<MongeForm> monge = estimate_mesh(mesh, EstimateOptions{});
   const RidgeReport r = extract_ridges(view(mesh), monge, RidgeOptions{});
   EXPECT_GT(r.umbilics.size(), 20u);

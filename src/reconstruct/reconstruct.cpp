@@ -27,7 +27,8 @@ int direction(const index_t* f, index_t u, index_t v) {
 
 // Orients the faces: breadth-first over each component across manifold edges,
 // each face made to run against its parent along their common edge; then the
-// component's sign from its volume (closed) or the normals' vote (open).
+// component's sign from its volume (closed) or the normals' vote (open). Then
+// removes the folded faces and counts the boundary and non-manifold edges.
 void orient_faces(Reconstruction& r, std::span<const double> normals) {
   TriMesh& m = r.mesh;
   const std::size_t nf = m.num_faces();

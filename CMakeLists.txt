@@ -73,6 +73,8 @@ find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 target_include_directories(jetridge PUBLIC ${FLINT_INCLUDE_DIR} PRIVATE ${ARB_INCLUDE_DIR})
 target_link_libraries(jetridge PUBLIC ${FLINT_LIBRARY} ${GMP_LIBRARY} PRIVATE ${ARB_LIBRARY})
+# The HTML viewer (src/view/, its browser script bundled from viewer/).
+add_subdirectory(src/view)
 
 file(GLOB JETRIDGE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(jetridge_cli ${JETRIDGE_APP_SOURCES})

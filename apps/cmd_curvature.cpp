@@ -2,10 +2,13 @@
 #include "commands.hpp"
 #include "fit_options.hpp"
 #include "progress.hpp"
+#include "render_options.hpp"
 #include "summary.hpp"
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
+#include <jetridge/render.hpp>
+#include <jetridge/ridges.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -15,9 +18,10 @@
 namespace {
 
 struct CurvatureArgs {
-  std::string input, output;
+  std::string input, output, png, view, size = "1200x900";
   FitCliOptions fit;
-  bool lenient = false, quiet = false;
+  PictureCliOptions picture;
+  bool lenient = false, quiet = false, white = false, no_legend = false;
 };
 
 std::string lower_extension(const std::string& path) {
@@ -32,11 +36,23 @@ void run_curvature(const CurvatureArgs& a) {
   if (ext != ".csv" && ext != ".ply")
     throw std::invalid_argument(a.output + ": output must end in .csv or .ply");
   jetridge::EstimateOptions options = a.fit.resolve();
+  jetridge::RenderOptions render;
+  a.picture.check();
+  if (!a.png.empty()) {
+    if (lower_extension(a.png) != ".png") throw std::invalid_argument("--png " + a.png + ": must end in .png");
+    parse_picture_size(a.size, render.width, render.height);
+    if (!a.view.empty()) render.automatic_view = false, render.view = parse_view_angles(a.view);
+    render.white_background = a.white;
+    render.legend = !a.no_legend;
+    render.threads = a.fit.threads;
+  }
 
   const auto t0 = clock::now();
   jetridge::ReadOptions ro;
   ro.lenient = a.lenient;
   const jetridge::SurfaceSample sample = jetridge::read_surface(a.input, ro);
+  if (!sample.is_mesh && !a.png.empty())
+    throw std::invalid_argument(a.input + ": --png needs a mesh; this file is a point cloud");
   if (!sample.is_mesh && a.fit.rings > 0)
     throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
   const auto t1 = clock::now();
@@ -55,7 +71,18 @@ void run_curvature(const CurvatureArgs& a) {
 
   static const std::vector<jetridge::index_t> no_faces;
   if (ext == ".csv") jetridge::write_quantities_csv(a.output, positions, q);
-  else jetridge::write_quantities_ply(a.output, positions, sample.is_mesh ? sample.mesh.triangles : no_faces, q);
+  else {
+    // Vertex colours of --color (mean curvature by default) and the scalars MeshLab and ParaView show.
+    jetridge::PlyColors colors;
+    if (!a.picture.color.empty()) colors.quantity = jetridge::parse_quantity(a.picture.color);
+    if (!a.picture.range.empty()) colors.range = jetridge::parse_range(a.picture.range);
+    jetridge::write_quantities_ply(a.output, positions, sample.is_mesh ? sample.mesh.triangles : no_faces, q, colors);
+  }
+  if (!a.png.empty()) {
+    const std::vector<float> values = a.picture.values(q);
+    a.picture.apply(render, values);
+    jetridge::write_png(a.png, jetridge::render_ridges(jetridge::view(sample.mesh), jetridge::RidgeReport{}, render));
+  }
   const auto t3 = clock::now();
 
   if (!a.quiet) {
@@ -86,6 +113,12 @@ void register_curvature_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "OUT.csv (one row per input vertex, in input order) or OUT.ply (binary, per-vertex properties)")
       ->required();
+  auto* png = cmd->add_option("--png", args->png, "Picture of the shaded mesh, coloured by --color (PNG)");
+  cmd->add_option("--view", args->view, "Viewing direction AZ,EL in degrees around the up axis (see jetridge ridges)")->needs(png);
+  cmd->add_option("--size", args->size, "Picture size WxH in pixels")->needs(png)->capture_default_str();
+  cmd->add_flag("--white", args->white, "White background in the picture (default dark)")->needs(png);
+  cmd->add_flag("--no-legend", args->no_legend, "No colour bar in the picture")->needs(png);
+  args->picture.add_to(*cmd, nullptr, false, "the PLY output's vertex colours (default mean) and the picture");
   args->fit.add_to(*cmd);
   cmd->add_flag("--lenient", args->lenient,
                 "Accept isolated vertices (flagged, NaN) and non-manifold edges instead of refusing the file");

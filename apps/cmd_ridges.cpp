@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "fit_options.hpp"
 #include "progress.hpp"
+#include "render_options.hpp"
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
@@ -30,6 +31,7 @@ struct RidgesArgs {
   std::string input, output, report, png;
   std::string view, size = "1200x900";
   FitCliOptions fit;
+  PictureCliOptions picture;  // --color, --range, --up, marker filters (render_options.hpp)
   int tag = 3;
   double umbilic_patch = 3;
   std::string filter = "none";
@@ -194,6 +196,7 @@ void run_ridges(const RidgesArgs& a) {
     render.white_background = a.white;
     render.legend = !a.no_legend;
     render.threads = a.fit.threads;
+    a.picture.check();
   }
   // The outputs differ from each other by their extensions; none may be the input.
   for (const std::string* out : {&a.output, &a.report, &a.png}) {
@@ -243,6 +246,7 @@ void run_ridges(const RidgesArgs& a) {
     StageTicker ticker("umbilics and ridges", !a.quiet);
     report = extract_ridges(view(mesh), monge, ro);
   }
+  const std::vector<float> colour_values = a.picture.values(monge);  // --color
   std::vector<MongeForm>().swap(monge);
 
   if (!a.output.empty()) {
@@ -255,6 +259,7 @@ void run_ridges(const RidgesArgs& a) {
   if (!a.png.empty()) {
     t = Clock::now();
     StageTicker ticker("rendering " + a.png, !a.quiet);
+    a.picture.apply(render, colour_values);
     write_png(a.png, render_ridges(view(mesh), report, render));
     after.emplace_back("render", seconds_since(t));
   }
@@ -300,6 +305,7 @@ void register_ridges_command(CLI::App& app) {
   cmd->add_option("--size", args->size, "Picture size WxH in pixels")->needs(png)->capture_default_str();
   cmd->add_flag("--white", args->white, "White background in the picture (default dark)")->needs(png);
   cmd->add_flag("--no-legend", args->no_legend, "No legend in the picture")->needs(png);
+  args->picture.add_to(*cmd, png, true);
   args->fit.add_to(*cmd);
   cmd->add_option("--tag", args->tag,
                   "Elliptic/hyperbolic tag: 3, the third-order rule on each triangle (§5.4.4); 4, the sign of P1 "

@@ -8,6 +8,7 @@ void register_generate_command(CLI::App& app);
 void register_demo_command(CLI::App& app);
 void register_study_command(CLI::App& app);
 void register_ridges_command(CLI::App& app);
+void register_view_command(CLI::App& app);
 // `polysurf` and its subcommands curve, turning; returns it so more subcommands can attach.
 CLI::App* register_polysurf_command(CLI::App& app);
 // `polysurf plot` (cmd_polysurf_plot.cpp), attached to the `polysurf` subcommand.

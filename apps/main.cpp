@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "jetridge 0.1.0");
   register_curvature_command(app);
   register_ridges_command(app);
+  register_view_command(app);
   register_generate_command(app);
   register_demo_command(app);
   register_study_command(app);

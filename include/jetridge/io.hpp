@@ -8,8 +8,10 @@
 #pragma once
 
 #include <jetridge/mesh.hpp>
+#include <jetridge/palette.hpp>
 #include <jetridge/monge_form.hpp>
 
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -62,6 +64,17 @@ void write_quantities_csv(const std::string& path, std::span<const double> posit
 // plus the faces when `triangles` is not empty.
 void write_quantities_ply(const std::string& path, std::span<const double> positions,
                           std::span<const index_t> triangles, std::span<const MongeForm> quantities);
+// With `colors`, each vertex also gets (after degree) the float properties mean_curvature,
+// gaussian_curvature, shape_index, curvedness, quality (the value coloured, MeshLab's vertex
+// quality) and the uchar red green blue of that quantity's colour map (palette.hpp), so that
+// MeshLab opens the mesh coloured and ParaView lists the scalars.
+struct PlyColors {
+  Quantity quantity = Quantity::mean;
+  std::optional<ColorRange> range;  // default robust_range
+};
+void write_quantities_ply(const std::string& path, std::span<const double> positions,
+                          std::span<const index_t> triangles, std::span<const MongeForm> quantities,
+                          const PlyColors& colors);
 
 // Any bytes, atomically: the file appears only complete (std::runtime_error on failure).
 void write_file_atomic(const std::string& path, std::string_view bytes);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <jetridge/differential_quantities.hpp>
+#include <jetridge/palette.hpp>
 #include <jetridge/ridges.hpp>
 
 #include <array>
@@ -21,7 +22,7 @@
 namespace jetridge {
 
 // ---------------------------------------------------------------- colour classes
-using Rgb8 = std::array<std::uint8_t, 3>;
+// Rgb8 and the colours themselves: palette.hpp.
 // 0 blue elliptic, 1 blue hyperbolic, 2 red elliptic, 3 red hyperbolic.
 inline int ridge_class(RidgeColor c, RidgeType segment_type) {
   return 2 * static_cast<int>(c) + (segment_type == RidgeType::hyperbolic ? 1 : 0);

@@ -24,16 +24,13 @@ const char* ridge_class_name(int c) {
   return c >= 0 && c < 4 ? names[c] : "unknown";
 }
 
-Rgb8 ridge_class_rgb(int c) {
-  static constexpr Rgb8 rgb[] = {{{30, 70, 255}}, {{0, 190, 40}}, {{235, 20, 20}}, {{255, 215, 0}}};
-  return c >= 0 && c < 4 ? rgb[c] : Rgb8{{128, 128, 128}};
-}
+Rgb8 ridge_class_rgb(int c) { return c >= 0 && c < 4 ? palette::ridge_class[c] : palette::missing; }
 
 Rgb8 umbilic_rgb(UmbilicKind k) {
   switch (k) {
-    case UmbilicKind::lemon: return {{255, 140, 0}};   // orange
-    case UmbilicKind::monstar: return {{200, 0, 220}}; // magenta
-    default: return {{0, 210, 230}};                    // cyan: star
+    case UmbilicKind::lemon: return palette::lemon;
+    case UmbilicKind::monstar: return palette::monstar;
+    default: return palette::star;
   }
 }
 

@@ -7,7 +7,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <cstdlib>
 #include <memory>
@@ -50,32 +52,53 @@ struct Camera {
   }
 };
 
-Camera make_camera(const MeshView& mesh, ViewAngles view, int width, int height, int threads) {
+struct UpFrame {
+  Vec3 a, b, u;  // azimuth 0, azimuth 90, up
+};
+UpFrame up_frame(UpAxis up) {
+  Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  UpFrame f;
+  f.u = (up.negative ? -1.0 : 1.0) * axes[up.axis % 3];
+  f.a = axes[(up.axis + 1) % 3];
+  f.b = cross(f.u, f.a);
+  return f;
+}
+
+Vec3 eye_direction(ViewAngles view, const UpFrame& f) {
   const double az = view.azimuth * pi / 180, el = view.elevation * pi / 180;
+  return std::cos(el) * (std::cos(az) * f.a + std::sin(az) * f.b) + std::sin(el) * f.u;
+}
+
+// The camera for a view, the model fitted (90%) into columns [x0, x1) of the frame.
+Camera make_camera(const MeshView& mesh, ViewAngles view, UpAxis up, int width, int height, double x0, double x1,
+                   int threads) {
+  const UpFrame f = up_frame(up);
   Camera c;
-  c.eye = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-  Vec3 r = cross(-1 * c.eye, Vec3{0, 0, 1});
-  if (dot(r, r) < 1e-12) r = cross(-1 * c.eye, Vec3{0, 1, 0});  // looking straight along z
+  c.eye = eye_direction(view, f);
+  Vec3 r = cross(-1 * c.eye, f.u);
+  if (dot(r, r) < 1e-12) r = cross(-1 * c.eye, f.b);  // looking straight along the up axis
   c.right = normalized(r);
   c.up = normalized(cross(c.right, -1 * c.eye));
   c.width = width;
   c.height = height;
-  // Fit the projected vertices with a margin of 5% on each side.
   double lo_x = std::numeric_limits<double>::infinity(), hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
   const std::size_t n = mesh.num_vertices();
-  const Vec3 right = c.right, up = c.up;
+  const Vec3 right = c.right, upv = c.up;
 #pragma omp parallel for num_threads(threads) reduction(min : lo_x, lo_y) reduction(max : hi_x, hi_y) schedule(static)
   for (std::size_t v = 0; v < n; ++v) {
     const Vec3 p = load(&mesh.positions[3 * v]);
-    const double x = dot(p, right), y = dot(p, up);
+    const double x = dot(p, right), y = dot(p, upv);
     lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
     lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
   }
-  c.cx = 0.5 * (lo_x + hi_x);
-  c.cy = 0.5 * (lo_y + hi_y);
   const double wx = std::max(hi_x - lo_x, 1e-300), wy = std::max(hi_y - lo_y, 1e-300);
-  c.scale = std::min(0.9 * width / wx, 0.9 * height / wy);
-  if (!std::isfinite(c.scale)) c.scale = 1;
+  c.scale = std::min(0.9 * (x1 - x0) / wx, 0.9 * height / wy);
+  if (!std::isfinite(c.scale) || c.scale <= 0) c.scale = 1;
+  // The model's centre at the centre of the region.
+  c.cx = 0.5 * (lo_x + hi_x) - (0.5 * (x0 + x1) - 0.5 * width) / c.scale;
+  c.cy = 0.5 * (lo_y + hi_y);
+  if (!std::isfinite(c.cx)) c.cx = 0;
+  if (!std::isfinite(c.cy)) c.cy = 0;
   return c;
 }
 
@@ -140,13 +163,14 @@ void for_bands(int height, int threads, DrawBand draw) {
 }
 
 struct Projected {
-  float x, y, depth, shade;
+  float x, y, depth;
+  float r, g, b;  // shaded colour
 };
 
 // Writes the shaded surface colour where a triangle is nearest. Triangles are first binned
 // by the bands of rows they reach (in face order, so that ties of depth go the same way
 // whatever the number of threads), then each band draws its own.
-void rasterize_mesh(const MeshView& mesh, const std::vector<Projected>& pv, Canvas& cv, Rgbf surface, int threads) {
+void rasterize_mesh(const MeshView& mesh, const std::vector<Projected>& pv, Canvas& cv, int threads) {
   const std::size_t nf = mesh.num_faces();
   const index_t* tri = mesh.triangles.data();
   const int bands = std::min(cv.height, 8 * threads);
@@ -222,16 +246,16 @@ void rasterize_mesh(const MeshView& mesh, const std::vector<Projected>& pv, Canv
         const int k0 = static_cast<int>(std::ceil(lo)), k1 = static_cast<int>(std::floor(hi));
         const float z0 = a.depth + wb0 * (b.depth - a.depth) + wc0 * (c.depth - a.depth);
         const float zx = wbx * (b.depth - a.depth) + wcx * (c.depth - a.depth);
-        const float s0 = a.shade + wb0 * (b.shade - a.shade) + wc0 * (c.shade - a.shade);
-        const float shx = wbx * (b.shade - a.shade) + wcx * (c.shade - a.shade);
+        const float r0 = a.r + wb0 * (b.r - a.r) + wc0 * (c.r - a.r), rx = wbx * (b.r - a.r) + wcx * (c.r - a.r);
+        const float g0 = a.g + wb0 * (b.g - a.g) + wc0 * (c.g - a.g), gx = wbx * (b.g - a.g) + wcx * (c.g - a.g);
+        const float bl0 = a.b + wb0 * (b.b - a.b) + wc0 * (c.b - a.b), blx = wbx * (b.b - a.b) + wcx * (c.b - a.b);
         float* depth = &cv.depth[cv.at(px0, py)];
         Packed* color = &cv.color[cv.at(px0, py)];
         for (int k = k0; k <= k1; ++k) {
           const float z = z0 + zx * k;
           if (z < depth[k]) {
             depth[k] = z;
-            const float sh = s0 + shx * k;
-            color[k] = pack({surface.r * sh, surface.g * sh, surface.b * sh});
+            color[k] = pack({r0 + rx * k, g0 + gx * k, bl0 + blx * k});
           }
         }
       }
@@ -311,48 +335,210 @@ Rgbf to_rgbf(Rgb8 c) { return {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f}; }
 
 }  // namespace
 
-ViewAngles default_view(const MeshView& mesh) {
+UpAxis parse_up_axis(const std::string& text) {
+  std::string t = text;
+  bool negative = false;
+  if (!t.empty() && (t[0] == '-' || t[0] == '+')) negative = t[0] == '-', t.erase(0, 1);
+  if (t.size() == 1 && (t[0] == 'x' || t[0] == 'y' || t[0] == 'z' || t[0] == 'X' || t[0] == 'Y' || t[0] == 'Z'))
+    return {std::tolower(static_cast<unsigned char>(t[0])) - 'x', negative};
+  throw std::invalid_argument("up axis '" + text + "': expected x, y, z, -x, -y or -z");
+}
+
+ViewAngles default_view(const MeshView& mesh, UpAxis up) {
+  const UpFrame f = up_frame(up);
   // Area-weighted mean normal against the total area: near 1 for a height field, near 0 for
   // a closed surface.
-  double n[3] = {0, 0, 0}, area = 0;
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const Vec3 a = load(&mesh.positions[3 * mesh.triangles[3 * f]]);
-    const Vec3 b = load(&mesh.positions[3 * mesh.triangles[3 * f + 1]]);
-    const Vec3 c = load(&mesh.positions[3 * mesh.triangles[3 * f + 2]]);
+  Vec3 n = {0, 0, 0};
+  double area = 0;
+  for (std::size_t t = 0; t < mesh.num_faces(); ++t) {
+    const Vec3 a = load(&mesh.positions[3 * mesh.triangles[3 * t]]);
+    const Vec3 b = load(&mesh.positions[3 * mesh.triangles[3 * t + 1]]);
+    const Vec3 c = load(&mesh.positions[3 * mesh.triangles[3 * t + 2]]);
     const Vec3 x = cross(b + -1 * a, c + -1 * a);
     if (!std::isfinite(dot(x, x))) continue;
-    n[0] += x.x, n[1] += x.y, n[2] += x.z;
+    n = n + x;
     area += std::sqrt(dot(x, x));
   }
   ViewAngles v;
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double len = std::sqrt(dot(n, n));
   if (area > 0 && len > 0.6 * area) {
-    const Vec3 m = {n[0] / len, n[1] / len, n[2] / len};
-    if (std::abs(m.z) > 0.7) {
+    const Vec3 m = (1 / len) * n;
+    const double mu = dot(m, f.u);
+    if (std::abs(mu) > 0.7) {
       v.azimuth = -60;
-      v.elevation = m.z > 0 ? 55 : -55;
+      v.elevation = mu > 0 ? 55 : -55;
     } else {  // facing sideways: look from that side, a little above
-      v.azimuth = std::atan2(m.y, m.x) * 180 / pi;
-      v.elevation = std::asin(std::clamp(m.z, -1.0, 1.0)) * 180 / pi + 20;
+      v.azimuth = std::atan2(dot(m, f.b), dot(m, f.a)) * 180 / pi;
+      v.elevation = std::asin(std::clamp(mu, -1.0, 1.0)) * 180 / pi + 20;
     }
+    return v;
+  }
+  // Any other surface: from a little above, the azimuth with the largest projected box
+  // (a subsample of at most ~100k vertices is enough for the extents).
+  const std::size_t nv = mesh.num_vertices(), stride = std::max<std::size_t>(1, nv / 100000);
+  double best = -1;
+  v.elevation = 25;
+  for (int k = 0; k < 24; ++k) {
+    const ViewAngles cand{30.0 + 15.0 * k, 25};
+    const Vec3 eye = eye_direction(cand, f);
+    const Vec3 right = normalized(cross(-1 * eye, f.u)), upv = normalized(cross(right, -1 * eye));
+    double lx = std::numeric_limits<double>::infinity(), hx = -lx, ly = lx, hy = -lx;
+    for (std::size_t i = 0; i < nv; i += stride) {
+      const Vec3 p = load(&mesh.positions[3 * i]);
+      const double x = dot(p, right), y = dot(p, upv);
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      lx = std::min(lx, x), hx = std::max(hx, x), ly = std::min(ly, y), hy = std::max(hy, y);
+    }
+    const double a = (hx - lx) * (hy - ly);
+    if (a > best * (1 + 1e-9)) best = a, v.azimuth = cand.azimuth > 180 ? cand.azimuth - 360 : cand.azimuth;
   }
   return v;
 }
 
-RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const RenderOptions& o) {
+namespace {
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// Legend entries: a line swatch or a marker disc, and a text.
+struct Entry {
+  std::string text;
+  Rgbf color;
+  bool line;
+  Rgbf ring, rim;  // markers: as drawn in the picture
+};
+
+// Sizes of the overlays in samples: font pixel, line height, padding, swatch.
+struct LegendMetrics {
+  int px, line_h, pad, swatch;
+  int width(const std::vector<Entry>& entries) const {
+    std::size_t longest = 0;
+    for (const Entry& e : entries) longest = std::max(longest, e.text.size());
+    return pad * 3 + swatch + static_cast<int>(longest) * 6 * px;
+  }
+  int height(std::size_t n) const { return pad * 2 + line_h * static_cast<int>(n); }
+};
+
+}  // namespace
+
+RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const RenderOptions& o, PictureLayout* layout) {
   if (o.width < 16 || o.height < 16 || o.width > 16384 || o.height > 16384 ||
       static_cast<long long>(o.width) * o.height > max_picture_pixels)
     throw std::invalid_argument("picture size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                                 ": each side must be 16..16384 pixels, at most 64 megapixels");
   if (mesh.num_faces() == 0) throw std::invalid_argument("picture: the mesh has no faces");
+  if (o.coloring && o.coloring->values.size() != mesh.num_vertices())
+    throw std::invalid_argument("picture: " + std::to_string(o.coloring->values.size()) + " colouring values for " +
+                                std::to_string(mesh.num_vertices()) + " vertices");
+  if (o.coloring && !(o.coloring->range.lo < o.coloring->range.hi))
+    throw std::invalid_argument("picture: the colour range must have lo < hi");
   // Supersampling within 64M samples (8 bytes each).
   int ss = std::clamp(o.supersample, 1, 4);
   while (ss > 1 && static_cast<long long>(o.width) * o.height * ss * ss > max_picture_pixels) --ss;
   const int threads = thread_count(o.threads);
-  const ViewAngles view = o.automatic_view ? default_view(mesh) : o.view;
-  const Camera cam = make_camera(mesh, view, o.width * ss, o.height * ss, threads);
+  const ViewAngles view = o.automatic_view ? default_view(mesh, o.up) : o.view;
+  const int W = o.width * ss, H = o.height * ss;
 
-  Canvas cv(o.width * ss, o.height * ss);
+  // Which markers are drawn. Many turning or purple points (noisy tags on a fine mesh) would
+  // hide the lines, and so would the hundreds of umbilics of a scan.
+  const bool draw_turning = o.turning_points && report.turning_points.size() <= o.max_points;
+  const bool draw_purple = o.purple_points && report.purple_points.size() <= o.max_points;
+  std::vector<char> umbilic_drawn(report.umbilics.size(), 0);
+  UmbilicMarkers which = o.umbilics;
+  if (which == UmbilicMarkers::automatic)
+    which = report.umbilics.size() <= o.max_umbilics ? UmbilicMarkers::all : UmbilicMarkers::on_lines;
+  if (which == UmbilicMarkers::all) std::fill(umbilic_drawn.begin(), umbilic_drawn.end(), 1);
+  if (which == UmbilicMarkers::on_lines)
+    for (const RidgeLine& line : report.lines)
+      for (index_t u : line.umbilics)
+        if (u >= 0 && static_cast<std::size_t>(u) < umbilic_drawn.size()) umbilic_drawn[u] = 1;
+
+  const Rgbf white = {1, 1, 1}, dark = {0.08f, 0.08f, 0.08f}, purple = to_rgbf(palette::purple);
+  // Legend: the classes present; counts of umbilics and points (a mixed line has several classes).
+  std::vector<Entry> entries;
+  if (o.legend) {
+    std::size_t lines_of[4] = {}, kinds[3] = {}, drawn[3] = {};
+    for (const RidgeLine& line : report.lines) {
+      bool has[4] = {};
+      for (std::size_t s = 0; s < ridge_segment_count(line); ++s) has[ridge_class(line.color, ridge_segment_type(line, s))] = true;
+      for (int c = 0; c < 4; ++c) lines_of[c] += has[c];
+    }
+    for (std::size_t i = 0; i < report.umbilics.size(); ++i) {
+      const int k = static_cast<int>(report.umbilics[i].kind) % 3;
+      ++kinds[k];
+      drawn[k] += umbilic_drawn[i];
+    }
+    for (int c = 0; c < 4; ++c)
+      if (lines_of[c]) entries.push_back({ridge_class_name(c), to_rgbf(ridge_class_rgb(c)), true, dark, dark});
+    for (UmbilicKind k : {UmbilicKind::lemon, UmbilicKind::monstar, UmbilicKind::star}) {
+      const int i = static_cast<int>(k);
+      if (!kinds[i]) continue;
+      std::string text = std::string(to_string(k)) + " " + std::to_string(kinds[i]);
+      if (drawn[i] != kinds[i]) text += drawn[i] ? " (" + std::to_string(drawn[i]) + " on lines drawn)" : " (not drawn)";
+      entries.push_back({text, to_rgbf(umbilic_rgb(k)), false, white, dark});
+    }
+    if (o.turning_points && !report.turning_points.empty())
+      entries.push_back({"turning points " + std::to_string(report.turning_points.size()) + (draw_turning ? "" : " (not drawn)"),
+                         white, false, dark, dark});
+    if (o.purple_points && !report.purple_points.empty())
+      entries.push_back({"purple points " + std::to_string(report.purple_points.size()) + (draw_purple ? "" : " (not drawn)"),
+                         purple, false, white, white});
+  }
+  // Font pixels in samples: 2 picture pixels at 900, at least 1; the colour bar's a little smaller.
+  const int fpx = std::max(ss, static_cast<int>(std::lround(ss * std::min(o.width, o.height) / 450.0)));
+  const LegendMetrics lm{fpx, 11 * fpx, 4 * fpx, 14 * fpx};
+  const int bpx = std::max(ss, static_cast<int>(std::lround(ss * std::min(o.width, o.height) / 600.0)));
+  const int gap = 3 * lm.pad;
+  std::array<int, 4> legend_box{}, bar_box{};  // samples
+  int region0 = 0, region1 = W;
+  if (!entries.empty()) {
+    legend_box = {gap, gap, gap + lm.width(entries), gap + lm.height(entries.size())};
+    region0 = legend_box[2] + gap / 2;
+  }
+  // Colour bar: the title above a vertical bar with its range's labels, in a right margin;
+  // flags get a swatch per flag present instead.
+  std::vector<std::string> bar_labels;
+  std::vector<Entry> flag_swatches;
+  std::string bar_title;
+  const bool colour_bar = o.coloring && o.legend;
+  if (colour_bar) {
+    const QuantityInfo& info = quantity_info(o.coloring->quantity);
+    bar_title = info.label;
+    int w = static_cast<int>(bar_title.size()) * 6 * bpx;
+    if (info.map == ColorMapKind::categorical) {
+      std::vector<std::size_t> count(flag_entries().size() + 1, 0);
+      for (float x : o.coloring->values) {
+        const std::uint32_t bits = std::isnan(x) ? 0 : static_cast<std::uint32_t>(x);
+        std::size_t i = 0;
+        while (i < flag_entries().size() && !(bits & flag_entries()[i].bit)) ++i;
+        ++count[i];
+      }
+      for (std::size_t i = 0; i < count.size(); ++i)
+        if (count[i])
+          flag_swatches.push_back({(i < flag_entries().size() ? flag_entries()[i].name : "none") + std::string(" ") +
+                                       std::to_string(count[i]),
+                                   to_rgbf(i < flag_entries().size() ? flag_entries()[i].rgb : flags_rgb(0)), false, dark, dark});
+      const LegendMetrics bm{bpx, 11 * bpx, 4 * bpx, 14 * bpx};
+      w = std::max(w, bm.width(flag_swatches));
+    } else {
+      const ColorRange r = o.coloring->range;
+      bar_labels = {short_number(r.hi), short_number(r.lo)};
+      if (r.lo < 0 && r.hi > 0) bar_labels.push_back("0");
+      std::size_t longest = 0;
+      for (const auto& l : bar_labels) longest = std::max(longest, l.size());
+      w = std::max(w, 16 * bpx + static_cast<int>(longest) * 6 * bpx);
+    }
+    bar_box = {W - gap - w, H / 5, W - gap, H - H / 5};
+    region1 = bar_box[0] - gap / 2;
+  }
+  // The model keeps at least a third of the width.
+  if (region1 - region0 < W / 3) region0 = 0, region1 = W;
+  const Camera cam = make_camera(mesh, view, o.up, W, H, region0, region1, threads);
+
+  Canvas cv(W, H);
   const std::size_t samples = static_cast<std::size_t>(cv.width) * cv.height;
   {
     float* depth = cv.depth.get();
@@ -362,23 +548,29 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
 
   // Vertices: position on screen and Lambert shading of the vertex normal turned toward the
   // viewer (open surfaces show both sides): ambient 0.25, a key light from the upper left of
-  // the viewer (0.6) and a fill light from the right (0.3).
+  // the viewer (0.6) and a fill light from the right (0.3). A colour map is lit more softly
+  // (0.45 + 0.55 of that) so that its colours stay readable in the shadows.
   const std::vector<double> normals = vertex_normals(mesh);
   const Vec3 key = normalized(0.8 * cam.eye + 0.5 * cam.up + -0.35 * cam.right);
   const Vec3 fill = normalized(0.5 * cam.eye + -0.2 * cam.up + 0.8 * cam.right);
   const std::size_t nv = mesh.num_vertices();
   std::vector<Projected> pv(nv);
+  const Rgbf surface = to_rgbf(palette::surface);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t v = 0; v < nv; ++v) {
     Projected& p = pv[v];
     cam.project(&mesh.positions[3 * v], p.x, p.y, p.depth);
     Vec3 n = normalized(load(&normals[3 * v]));
     if (dot(n, cam.eye) < 0) n = -1 * n;
-    const double s = 0.25 + 0.6 * std::max(0.0, dot(n, key)) + 0.3 * std::max(0.0, dot(n, fill));
-    p.shade = static_cast<float>(std::min(1.0, s));
+    float s = static_cast<float>(std::min(1.0, 0.25 + 0.6 * std::max(0.0, dot(n, key)) + 0.3 * std::max(0.0, dot(n, fill))));
+    Rgbf c = surface;
+    if (o.coloring) {
+      c = to_rgbf(quantity_rgb(o.coloring->quantity, o.coloring->values[v], o.coloring->range));
+      s = 0.45f + 0.55f * s;
+    }
+    p.r = c.r * s, p.g = c.g * s, p.b = c.b * s;
   }
-  const Rgbf surface = {0.80f, 0.80f, 0.78f};
-  rasterize_mesh(mesh, pv, cv, surface, threads);
+  rasterize_mesh(mesh, pv, cv, threads);
 
   // The background where no triangle is.
   const Rgbf bg_top = o.white_background ? Rgbf{1, 1, 1} : Rgbf{0.16f, 0.17f, 0.20f};
@@ -413,7 +605,7 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
     }
   }
   outlines = segments;
-  for (Segment& g : outlines) g.color = pack({0.08f, 0.08f, 0.08f});
+  for (Segment& g : outlines) g.color = pack(dark);
   draw_segments(outlines, half + outline, bias, cv, threads);
   draw_segments(segments, half, bias, cv, threads);
 
@@ -434,79 +626,88 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
       }
     return z <= front + marker_bias;
   };
-  const Rgbf white = {1, 1, 1}, dark = {0.08f, 0.08f, 0.08f}, purple = {0.55f, 0.1f, 0.85f};
   float x, y;
-  // Many turning or purple points (noisy tags on a fine mesh) would hide the lines.
-  const bool draw_turning = o.turning_points && report.turning_points.size() <= o.max_points;
-  const bool draw_purple = o.purple_points && report.purple_points.size() <= o.max_points;
   if (draw_turning)
     for (const auto& p : report.turning_points)
       if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, white, dark);
   if (draw_purple)
     for (const auto& p : report.purple_points)
       if (visible(p.data(), x, y)) draw_disc(cv, x, y, 0.42f * marker, outline, purple, white);
-  for (const Umbilic& u : report.umbilics)
-    if (visible(u.position.data(), x, y)) {
+  for (std::size_t i = 0; i < report.umbilics.size(); ++i) {
+    const Umbilic& u = report.umbilics[i];
+    if (umbilic_drawn[i] && visible(u.position.data(), x, y)) {
       draw_disc(cv, x, y, marker + 0.35f * marker, outline, white, dark);
       draw_disc(cv, x, y, marker, 0, to_rgbf(umbilic_rgb(u.kind)), white);
     }
+  }
 
-  // Legend: the classes present; counts of umbilics and points (a mixed line has several classes).
-  if (o.legend) {
-    struct Entry {
-      std::string text;
-      Rgbf color;
-      bool line;
-      Rgbf ring, rim;  // markers: as drawn in the picture
-    };
-    std::vector<Entry> entries;
-    std::size_t lines_of[4] = {}, kinds[3] = {};
-    for (const RidgeLine& line : report.lines) {
-      bool has[4] = {};
-      for (std::size_t s = 0; s < ridge_segment_count(line); ++s) has[ridge_class(line.color, ridge_segment_type(line, s))] = true;
-      for (int c = 0; c < 4; ++c) lines_of[c] += has[c];
+  const Rgbf ink = o.white_background ? Rgbf{0.05f, 0.05f, 0.05f} : Rgbf{0.95f, 0.95f, 0.95f};
+  auto panel = [&](const std::array<int, 4>& b) {
+    if (o.white_background) {
+      fill_rect(cv, b[0], b[1], b[2], b[3], Rgbf{0.55f, 0.55f, 0.55f}, 0.8f);
+      fill_rect(cv, b[0] + fpx / 2, b[1] + fpx / 2, b[2] - fpx / 2, b[3] - fpx / 2, Rgbf{0.97f, 0.97f, 0.97f}, 0.85f);
+    } else {
+      fill_rect(cv, b[0], b[1], b[2], b[3], Rgbf{0, 0, 0}, 0.6f);
     }
-    for (const Umbilic& u : report.umbilics) ++kinds[static_cast<int>(u.kind) % 3];
-    for (int c = 0; c < 4; ++c)
-      if (lines_of[c]) entries.push_back({ridge_class_name(c), to_rgbf(ridge_class_rgb(c)), true, dark, dark});
-    for (UmbilicKind k : {UmbilicKind::lemon, UmbilicKind::monstar, UmbilicKind::star})
-      if (kinds[static_cast<int>(k)])
-        entries.push_back({std::string(to_string(k)) + " " + std::to_string(kinds[static_cast<int>(k)]),
-                           to_rgbf(umbilic_rgb(k)), false, white, dark});
-    if (o.turning_points && !report.turning_points.empty())
-      entries.push_back({"turning points " + std::to_string(report.turning_points.size()) + (draw_turning ? "" : " (not drawn)"),
-                         white, false, dark, dark});
-    if (o.purple_points && !report.purple_points.empty())
-      entries.push_back({"purple points " + std::to_string(report.purple_points.size()) + (draw_purple ? "" : " (not drawn)"),
-                         purple, false, white, white});
-    if (!entries.empty()) {
-      // Font pixels in samples: 2 picture pixels at 900, at least 1.
-      const int px = std::max(ss, static_cast<int>(std::lround(ss * std::min(o.width, o.height) / 450.0)));
-      const int line_h = 11 * px, pad = 4 * px, swatch = 14 * px;
-      std::size_t longest = 0;
-      for (const Entry& e : entries) longest = std::max(longest, e.text.size());
-      const int w = pad * 3 + swatch + static_cast<int>(longest) * 6 * px, h = pad * 2 + line_h * static_cast<int>(entries.size());
-      const int x0 = 3 * pad, y0 = 3 * pad;
-      if (o.white_background) {
-        fill_rect(cv, x0, y0, x0 + w, y0 + h, Rgbf{0.55f, 0.55f, 0.55f}, 0.8f);
-        fill_rect(cv, x0 + px / 2, y0 + px / 2, x0 + w - px / 2, y0 + h - px / 2, Rgbf{0.97f, 0.97f, 0.97f}, 0.85f);
+  };
+  auto draw_entries = [&](const std::vector<Entry>& list, const LegendMetrics& m, int x0, int y0) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const int px = m.px;
+      const int ty = y0 + m.pad + static_cast<int>(i) * m.line_h + 2 * px, cy = ty + 3 * px + px / 2;
+      const Entry& e = list[i];
+      if (e.line) {
+        fill_rect(cv, x0 + m.pad, cy - 2 * px, x0 + m.pad + m.swatch, cy + 2 * px, dark, 1);
+        fill_rect(cv, x0 + m.pad, cy - px, x0 + m.pad + m.swatch, cy + px, e.color, 1);
       } else {
-        fill_rect(cv, x0, y0, x0 + w, y0 + h, Rgbf{0, 0, 0}, 0.6f);
+        draw_disc(cv, x0 + m.pad + m.swatch * 0.5f, static_cast<float>(cy), 4.3f * px, 0.5f * px, e.ring, e.rim);
+        draw_disc(cv, x0 + m.pad + m.swatch * 0.5f, static_cast<float>(cy), 3.2f * px, 0, e.color, e.color);
       }
-      const Rgbf ink = o.white_background ? Rgbf{0.05f, 0.05f, 0.05f} : Rgbf{0.95f, 0.95f, 0.95f};
-      for (std::size_t i = 0; i < entries.size(); ++i) {
-        const int ty = y0 + pad + static_cast<int>(i) * line_h + 2 * px, cy = ty + 3 * px + px / 2;
-        const Entry& e = entries[i];
-        if (e.line) {
-          fill_rect(cv, x0 + pad, cy - 2 * px, x0 + pad + swatch, cy + 2 * px, dark, 1);
-          fill_rect(cv, x0 + pad, cy - px, x0 + pad + swatch, cy + px, e.color, 1);
-        } else {
-          draw_disc(cv, x0 + pad + swatch * 0.5f, static_cast<float>(cy), 4.3f * px, 0.5f * px, e.ring, e.rim);
-          draw_disc(cv, x0 + pad + swatch * 0.5f, static_cast<float>(cy), 3.2f * px, 0, e.color, e.color);
-        }
-        draw_text(cv, x0 + 2 * pad + swatch, ty, e.text, px, ink);
-      }
+      draw_text(cv, x0 + 2 * m.pad + m.swatch, ty, e.text, px, ink);
     }
+  };
+  if (!entries.empty() && o.draw_overlays) {
+    panel(legend_box);
+    draw_entries(entries, lm, legend_box[0], legend_box[1]);
+  }
+  if (colour_bar && o.draw_overlays) {
+    const int x0 = bar_box[0], y0 = bar_box[1], y1 = bar_box[3];
+    draw_text(cv, x0, y0, bar_title, bpx, ink);
+    const int top = y0 + 14 * bpx;
+    if (!flag_swatches.empty()) {
+      const LegendMetrics bm{bpx, 11 * bpx, 4 * bpx, 14 * bpx};
+      draw_entries(flag_swatches, bm, x0 - bm.pad, top);
+    } else {
+      // The bar: high at the top; labels at its ends and at 0.
+      const int bx0 = x0, bx1 = x0 + 10 * bpx, by0 = top + 4 * bpx, by1 = y1 - 4 * bpx;
+      const ColorRange r = o.coloring->range;
+      const Quantity q = o.coloring->quantity;
+      fill_rect(cv, bx0 - bpx, by0 - bpx, bx1 + bpx, by1 + bpx, ink, 1);
+      for (int yy = by0; yy < by1; ++yy) {
+        const double t = 1 - (yy + 0.5 - by0) / (by1 - by0);
+        fill_rect(cv, bx0, yy, bx1, yy + 1, to_rgbf(quantity_rgb(q, r.lo + t * (r.hi - r.lo), r)), 1);
+      }
+      auto label_at = [&](double value, const std::string& text) {
+        const int yy = static_cast<int>(std::lround(by0 + (r.hi - value) / (r.hi - r.lo) * (by1 - by0)));
+        fill_rect(cv, bx1 + bpx, yy - bpx / 2, bx1 + 3 * bpx, yy + bpx - bpx / 2, ink, 1);
+        draw_text(cv, bx1 + 4 * bpx, yy - 3 * bpx - bpx / 2, text, bpx, ink);
+      };
+      label_at(r.hi, bar_labels[0]);
+      label_at(r.lo, bar_labels[1]);
+      if (bar_labels.size() > 2) label_at(0, "0");
+    }
+  }
+
+  if (layout) {
+    auto to_pixels = [&](const std::array<int, 4>& b) {
+      return std::array<int, 4>{b[0] / ss, b[1] / ss, (b[2] + ss - 1) / ss, (b[3] + ss - 1) / ss};
+    };
+    layout->legend = entries.empty() ? std::array<int, 4>{} : to_pixels(legend_box);
+    layout->colorbar = colour_bar ? to_pixels(bar_box) : std::array<int, 4>{};
+    layout->right = {cam.right.x, cam.right.y, cam.right.z};
+    layout->up = {cam.up.x, cam.up.y, cam.up.z};
+    layout->cx = cam.cx, layout->cy = cam.cy, layout->scale = cam.scale / ss;
+    layout->width = o.width, layout->height = o.height;
+    layout->model = {static_cast<int>(region0 / ss), 0, static_cast<int>(region1 / ss), o.height};
   }
 
   // Box filter down to the picture.

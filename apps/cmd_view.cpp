@@ -1,0 +1,75 @@
+// jetridge view INPUT [--ridges REPORT.json] [--curvature CSV|PLY] -o VIEW.html: an interactive
+// viewer in one self-contained HTML file (no network, no server).
+#include "commands.hpp"
+#include "fit_options.hpp"
+
+#include <jetridge/differential_quantities.hpp>
+#include <jetridge/io.hpp>
+#include <jetridge/render.hpp>
+#include <jetridge/view.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace {
+
+struct ViewArgs {
+  std::string input, output, ridges, curvature, up;
+  FitCliOptions fit;
+  bool no_jets = false, lenient = false, quiet = false;
+};
+
+void run_view(const ViewArgs& a) {
+  using namespace jetridge;
+  std::string ext = std::filesystem::path(a.output).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".html" && ext != ".htm") throw std::invalid_argument("-o " + a.output + ": must end in .html");
+  if (!viewer_available())
+    throw std::invalid_argument("this jetridge was built without the viewer's script: run npm ci in viewer/ and rebuild");
+  ViewOptions vo;
+  vo.title = std::filesystem::path(a.input).filename().string();
+  if (!a.up.empty()) vo.up = parse_up_axis(a.up);
+  const EstimateOptions fit = a.fit.resolve();
+  ReadOptions ro;
+  ro.lenient = a.lenient;
+  const TriMesh mesh = read_mesh(a.input, ro);
+  RidgeReport report;
+  if (!a.ridges.empty()) report = read_ridge_report(a.ridges);
+  // The quantities: from the file given, else fitted here (the default jets of `curvature`).
+  std::vector<MongeForm> forms;
+  if (!a.curvature.empty()) forms = read_quantities(a.curvature, mesh.num_vertices());
+  else if (!a.no_jets) forms = estimate_mesh(mesh, fit);
+  write_viewer_html(a.output, view(mesh), forms, a.ridges.empty() ? nullptr : &report, vo);
+  if (!a.quiet)
+    std::printf("view       %s: %zu vertices, %zu faces%s%s -> %s (%.1f MB)\n", a.input.c_str(), mesh.num_vertices(),
+                mesh.num_faces(), forms.empty() ? "" : ", quantities",
+                a.ridges.empty() ? "" : (", " + std::to_string(report.lines.size()) + " ridge lines").c_str(),
+                a.output.c_str(), std::filesystem::file_size(a.output) / 1e6);
+}
+
+}  // namespace
+
+void register_view_command(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "view",
+      "Write an interactive viewer: one self-contained HTML file (WebGL, no network, no server) with the mesh "
+      "coloured by any curvature quantity, the ridges by class with strength/sharpness filters, umbilics, turning "
+      "and purple points, principal directions, and the values of a clicked vertex");
+  cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL)")->required();
+  cmd->add_option("-o,--output", args->output, "VIEW.html")->required();
+  cmd->add_option("--ridges", args->ridges, "The JSON report of jetridge ridges --report (of the same mesh)");
+  auto* curv = cmd->add_option("--curvature", args->curvature,
+                               "Per-vertex quantities: the CSV or PLY of jetridge curvature (of the same mesh). "
+                               "Default: fitted here with the options below");
+  cmd->add_option("--up", args->up, "World axis up at first: x, y, z, -x, -y, -z (default z)");
+  cmd->add_flag("--no-jets", args->no_jets, "No quantities (shading and ridges only)")->excludes(curv);
+  args->fit.add_to(*cmd);
+  cmd->add_flag("--lenient", args->lenient, "Accept isolated vertices and non-manifold edges");
+  cmd->add_flag("--quiet,-q", args->quiet, "No summary");
+  cmd->footer(
+      "Example: jetridge ridges m.off --report r.json && jetridge view m.off --ridges r.json -o m.html\n"
+      "Open the file in a browser: drag to orbit, right-drag to pan, wheel to zoom; click a vertex for its values.");
+  cmd->callback([args] { run_view(*args); });
+}

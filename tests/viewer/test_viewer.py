@@ -1,0 +1,248 @@
+#!/usr/bin/python3
+"""The HTML viewer in a real browser (headless Chromium through Selenium and chromedriver).
+
+For the Bezier grid and for CGAL's fandisk, `jetridge view` writes a page that must load with no
+console error; its screenshot has ridge-coloured pixels and colour-map pixels; turning a ridge
+class off and moving the strength slider change the pixel counts; clicking a known vertex shows
+its values (those of the CSV given to the page).
+
+  /usr/bin/python3 tests/viewer/test_viewer.py --cli build/bin/jetridge [--keep DIR]
+Exits 77 (skipped) when Chromium, chromedriver or Selenium are missing.
+"""
+import argparse
+import csv
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tarfile
+import tempfile
+import time
+
+SKIP = 77
+
+
+def browser():
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        print("skipped: python3-selenium is not installed")
+        sys.exit(SKIP)
+    chromium = shutil.which("chromium")
+    driver = shutil.which("chromedriver")
+    if not chromium or not driver:
+        print("skipped: chromium or chromium-driver is not installed")
+        sys.exit(SKIP)
+    profile = tempfile.mkdtemp(prefix="jetridge-chromium-")
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = chromium
+    for a in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+              "--disable-background-networking", "--disable-component-update", "--disable-sync",
+              "--disable-dev-shm-usage", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+              "--window-size=1000,700", "--user-data-dir=" + profile]:
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    d = webdriver.Chrome(service=Service(driver), options=opts)
+    d.set_window_size(1000, 700)
+    return d, profile
+
+
+def run(cmd):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
+    return r.stdout
+
+
+def page_for(cli, mesh, work, name, ridge_args=()):
+    report = os.path.join(work, name + ".json")
+    quantities = os.path.join(work, name + ".csv")
+    page = os.path.join(work, name + ".html")
+    run([cli, "ridges", mesh, "--report", report, "-q", *ridge_args])
+    run([cli, "curvature", mesh, "-o", quantities, "-q"])
+    run([cli, "view", mesh, "--ridges", report, "--curvature", quantities, "-o", page, "-q"])
+    with open(quantities) as f:
+        rows = list(csv.DictReader(f))
+    return page, rows
+
+
+SHOTS = []
+
+
+def pixels(driver):
+    from PIL import Image
+    img = Image.open(io.BytesIO(driver.get_screenshot_as_png())).convert("RGB")
+    SHOTS.append(img)
+    # Only the picture: right of the panel (whose swatches have the ridge colours too).
+    left = int(driver.execute_script("return document.getElementById('jr-panel').getBoundingClientRect().right")) + 2
+    return img, list(img.crop((left, 0, img.width, img.height)).getdata())
+
+
+RIDGE = [(30, 70, 255), (0, 190, 40), (235, 20, 20), (255, 215, 0)]
+
+
+def ridge_counts(data):
+    counts = [0, 0, 0, 0]
+    for p in data:
+        for k, c in enumerate(RIDGE):
+            if abs(p[0] - c[0]) + abs(p[1] - c[1]) + abs(p[2] - c[2]) < 40:
+                counts[k] += 1
+                break
+    return counts
+
+
+def saturated(data):
+    """Pixels of the colour map: clearly coloured, and not a ridge colour."""
+    n = 0
+    for p in data:
+        if max(p) - min(p) > 45 and all(abs(p[0] - c[0]) + abs(p[1] - c[1]) + abs(p[2] - c[2]) >= 60 for c in RIDGE):
+            n += 1
+    return n
+
+
+def wait_ready(driver, timeout=120):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        state = driver.execute_script("return window.jetridge && {ready: window.jetridge.ready, errors: window.jetridge.errors}")
+        if state and state["errors"]:
+            raise AssertionError("page errors: " + "; ".join(state["errors"]))
+        if state and state["ready"]:
+            return
+        time.sleep(0.1)
+    raise AssertionError("the page was not ready in %d s" % timeout)
+
+
+def settle(driver):
+    # Two animation frames: the render requested by the last change is on the screen.
+    driver.execute_async_script("const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(done));")
+
+
+def check(cond, what):
+    if not cond:
+        raise AssertionError(what)
+    print("  ok:", what)
+
+
+def exercise(driver, page, rows, name):
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    print(name)
+    driver.get("file://" + os.path.abspath(page))
+    wait_ready(driver)
+    settle(driver)
+    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    check(not errors, "no console errors (%s)" % "; ".join(e["message"] for e in errors))
+    # Markers off: the ridge lines and the colour map alone.
+    driver.execute_script("for (const b of document.querySelectorAll('input[id^=jr-marker-]')) if (b.checked && b.id !== 'jr-marker-onLines') b.click();")
+    settle(driver)
+    _, data = pixels(driver)
+    ridges = ridge_counts(data)
+    colour = saturated(data)
+    print("  ridge pixels by class", ridges, "colour-map pixels", colour)
+    check(sum(ridges) > 300, "ridge-coloured pixels on the screen")
+    check(colour > 5000, "colour-map pixels on the mesh")
+
+    # Without the ridges (their antialiased edges are coloured too), shaded instead of coloured:
+    # the colour-map pixels go.
+    toggle_classes = "for (const b of document.querySelectorAll('input[id^=jr-class-]')) b.click();"
+    driver.execute_script(toggle_classes)
+    settle(driver)
+    _, data = pixels(driver)
+    coloured = saturated(data)
+    driver.execute_script("const s = document.getElementById('jr-quantity'); s.value = 'shaded'; s.dispatchEvent(new Event('change'));")
+    settle(driver)
+    _, data = pixels(driver)
+    shaded = saturated(data)
+    check(shaded < 0.05 * coloured, "shaded: the colour-map pixels go (%d -> %d)" % (coloured, shaded))
+    driver.execute_script("const s = document.getElementById('jr-quantity'); s.value = 'mean'; s.dispatchEvent(new Event('change'));")
+    driver.execute_script(toggle_classes)
+    settle(driver)
+
+    # Turn the most visible class off: its pixels go, the others stay.
+    k = max(range(4), key=lambda c: ridges[c])
+    driver.find_element(By.ID, "jr-class-%d" % k).click()
+    settle(driver)
+    _, data = pixels(driver)
+    after = ridge_counts(data)
+    print("  class", k, "off:", after)
+    check(after[k] < 0.1 * ridges[k], "class %d toggled off: %d -> %d pixels" % (k, ridges[k], after[k]))
+    driver.find_element(By.ID, "jr-class-%d" % k).click()
+    settle(driver)
+
+    # Strength slider to the 90th percentile of the lines: fewer ridge pixels.
+    before_segments = driver.execute_script("return window.jetridge.visibleSegments")
+    driver.execute_script("const s = document.getElementById('jr-strength'); s.value = 90; s.dispatchEvent(new Event('input'));")
+    settle(driver)
+    _, data = pixels(driver)
+    strong = ridge_counts(data)
+    segments = driver.execute_script("return window.jetridge.visibleSegments")
+    print("  strength >= 90th percentile:", strong, "segments", before_segments, "->", segments)
+    check(segments < before_segments, "the slider drops segments")
+    check(sum(strong) < 0.8 * sum(ridges), "the slider changes the picture: %d -> %d ridge pixels" % (sum(ridges), sum(strong)))
+    driver.execute_script("const s = document.getElementById('jr-strength'); s.value = 0; s.dispatchEvent(new Event('input'));")
+    settle(driver)
+
+    # Click a vertex near the middle of the screen that is visible there; the panel shows its k1, k2.
+    canvas = driver.find_element(By.ID, "jr-canvas")
+    w, h = canvas.size["width"], canvas.size["height"]
+    vertex = driver.execute_script("""
+      const api = window.jetridge, n = arguments[0], w = arguments[1], h = arguments[2];
+      let best = -1, bd = Infinity;
+      for (let v = 0; v < n; v += Math.max(1, Math.floor(n / 4000))) {
+        const s = api.vertexToScreen(v);
+        const d = Math.hypot(s.x - 0.6 * w, s.y - 0.5 * h);
+        if (d < bd && api.pick(s.x, s.y) === v) { bd = d; best = v; }
+      }
+      return best;""", len(rows), w, h)
+    check(vertex >= 0, "a visible vertex to click")
+    pos = driver.execute_script("return window.jetridge.vertexToScreen(arguments[0])", vertex)
+    ActionChains(driver).move_to_element_with_offset(canvas, int(round(pos["x"] - w / 2)), int(round(pos["y"] - h / 2))).click().perform()
+    settle(driver)
+    info = driver.find_element(By.ID, "jr-info").text
+    print("  clicked vertex", vertex, "->", info.replace("\n", "; "))
+    fields = dict(line.split(" ", 1) for line in info.splitlines() if " " in line)
+    check(fields.get("vertex") == str(vertex), "the panel names the clicked vertex")
+    for key in ("k1", "k2"):
+        want = float(rows[vertex][key])
+        got = float(fields[key])
+        check(abs(got - want) <= 1e-5 * max(1.0, abs(want)), "%s shown %s = CSV %s" % (key, got, want))
+    check("normal" in fields and "condition" in fields and "flags" in fields, "normal, condition and flags shown")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cli", required=True)
+    ap.add_argument("--keep", help="keep the pages and screenshots in this directory")
+    args = ap.parse_args()
+    driver, profile = browser()
+    work = args.keep or tempfile.mkdtemp(prefix="jetridge-view-test-")
+    os.makedirs(work, exist_ok=True)
+    try:
+        bez = os.path.join(work, "bezier.off")
+        run([args.cli, "generate", "bezier", "-n", "120", "-o", bez])
+        exercise(driver, *page_for(args.cli, bez, work, "bezier"), "bezier grid")
+        tarball = "/usr/share/doc/libcgal-dev/data.tar.gz"
+        if os.path.exists(tarball):
+            with tarfile.open(tarball) as t:
+                member = t.getmember("data/meshes/fandisk.off")
+                with open(os.path.join(work, "fandisk.off"), "wb") as out:
+                    out.write(t.extractfile(member).read())
+            exercise(driver, *page_for(args.cli, os.path.join(work, "fandisk.off"), work, "fandisk", ["--rings", "3"]), "fandisk")
+        else:
+            print("fandisk: skipped (no %s)" % tarball)
+    finally:
+        if args.keep:
+            for i, img in enumerate(SHOTS):
+                img.save(os.path.join(work, "shot-%02d.png" % i))
+        driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)
+        if not args.keep:
+            shutil.rmtree(work, ignore_errors=True)
+    print("viewer browser test passed")
+
+
+if __name__ == "__main__":
+    main()

@@ -3,6 +3,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# The viewer's npm packages (three.js, esbuild), exactly as locked; offline once installed.
+if [ ! -d viewer/node_modules ] || [ viewer/package-lock.json -nt viewer/node_modules ]; then
+  (cd viewer && npm ci --no-audit --no-fund --loglevel=error) && touch viewer/node_modules
+fi
 # ccache (when installed) lets work trees of one repository share compiled objects.
 LAUNCHER=()
 if command -v ccache >/dev/null; then

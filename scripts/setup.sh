@@ -9,7 +9,11 @@ PKGS=(
   libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)
   libcgal-dev libcgal-demo
   singular  # benchmarks only (polysurf_bench, study_singular.sh): Singular, for comparison
+  chromium chromium-driver python3-selenium python3-pil  # the viewer's browser test (tests/viewer/)
 )
+# The viewer's script is bundled with npm packages (viewer/package-lock.json): node and npm,
+# from Debian when the machine has none.
+command -v npm >/dev/null || PKGS+=(nodejs npm)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,3 +32,6 @@ if(CGAL_FOUND AND MPFI_LIBRARY AND MPFI_INCLUDE_DIR)
 else()
   message(WARNING "CGAL or MPFI not found: the topology cross-check against CGAL is not built")
 endif()
+
+# The HTML viewer in a headless browser (tests/viewer/).
+add_subdirectory(viewer)

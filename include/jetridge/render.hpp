@@ -48,7 +48,7 @@ struct ViewAngles {
 // The view used when none is given: an open surface that mostly faces one way along the up
 // axis (a height field) is seen from above that way, tilted (azimuth -60, elevation 55); one
 // that faces sideways from that side, a little above; any other surface from elevation 25 and
-// the azimuth (every 15 degrees, from 30) where its projection's bounding box is largest.
+// the azimuth (every 15 degrees, from 30) where its projection is widest across the picture.
 ViewAngles default_view(const MeshView& mesh, UpAxis up = {});
 
 // Colouring of the mesh by a per-vertex quantity (palette.hpp), with a colour bar.

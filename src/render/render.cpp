@@ -373,8 +373,8 @@ ViewAngles default_view(const MeshView& mesh, UpAxis up) {
     }
     return v;
   }
-  // Any other surface: from a little above, the azimuth with the largest projected box
-  // (a subsample of at most ~100k vertices is enough for the extents).
+  // Any other surface: from a little above, the azimuth where the model is widest across the
+  // picture (a long model is seen from its side; at most ~100k vertices sampled for the extents).
   const std::size_t nv = mesh.num_vertices(), stride = std::max<std::size_t>(1, nv / 100000);
   double best = -1;
   v.elevation = 25;
@@ -389,7 +389,8 @@ ViewAngles default_view(const MeshView& mesh, UpAxis up) {
       if (!std::isfinite(x) || !std::isfinite(y)) continue;
       lx = std::min(lx, x), hx = std::max(hx, x), ly = std::min(ly, y), hy = std::max(hy, y);
     }
-    const double a = (hx - lx) * (hy - ly);
+    (void)ly, (void)hy;
+    const double a = hx - lx;
     if (a > best * (1 + 1e-9)) best = a, v.azimuth = cand.azimuth > 180 ? cand.azimuth - 360 : cand.azimuth;
   }
   return v;

@@ -90,7 +90,7 @@ TEST(Palette, MapsAndRanges) {
   v.push_back(NAN);
   const ColorRange s = robust_range(v, Quantity::k1);
   EXPECT_EQ(s.lo, -s.hi);
-  EXPECT_NEAR(s.hi, 294, 1);
+  EXPECT_NEAR(s.hi, 292, 1);  // |values|: 0, 1, 1, ..., 100, 100, 101, ..., 300
   const ColorRange u = robust_range(v, Quantity::curvedness);
   EXPECT_NEAR(u.lo, -92, 1);
   EXPECT_NEAR(u.hi, 292, 1);
@@ -139,11 +139,13 @@ TEST(ColorMaps, BezierGridExtremesAndSignOfK) {
       const int i = static_cast<int>(v % (n + 1)), j = static_cast<int>(v / (n + 1));
       if (i < 2 || j < 2 || i > n - 2 || j > n - 2) continue;  // pixels half off the mesh
       // A vertex whose neighbours are beyond the range too (the pixel is the vertex's colour).
+      // Within 5% of the ends (the shape index's fixed range [-1, 1] is never quite reached).
+      const double top = c.range.hi - 0.05 * (c.range.hi - c.range.lo), bottom = c.range.lo + 0.05 * (c.range.hi - c.range.lo);
       const float x = values[v];
-      const bool above = x >= c.range.hi && values[v - 1] >= c.range.hi && values[v + 1] >= c.range.hi &&
-                         values[v - n - 1] >= c.range.hi && values[v + n + 1] >= c.range.hi;
-      const bool below = x <= c.range.lo && values[v - 1] <= c.range.lo && values[v + 1] <= c.range.lo &&
-                         values[v - n - 1] <= c.range.lo && values[v + n + 1] <= c.range.lo;
+      const bool above = x >= top && values[v - 1] >= top && values[v + 1] >= top && values[v - n - 1] >= top &&
+                         values[v + n + 1] >= top;
+      const bool below = x <= bottom && values[v - 1] <= bottom && values[v + 1] <= bottom &&
+                         values[v - n - 1] <= bottom && values[v + n + 1] <= bottom;
       if (!above && !below) continue;
       double px, py;
       layout.project(&mesh.positions[3 * v], px, py);
@@ -210,7 +212,7 @@ TEST(ColorMaps, EllipsoidUmbilicsAtTheBottomOfK1MinusK2) {
   layout.project(pole, px, py);
   const double t_pole = map_position(img.at(static_cast<int>(px), static_cast<int>(py)), false);
   EXPECT_GT(t_side, 0.85);
-  EXPECT_GT(t_pole, 0.15);
+  EXPECT_GT(t_pole, 0.08);  // k1 - k2 = 0.34 there, 1.42 at (0, b, 0), 0 at the umbilics
   EXPECT_LT(t_pole, t_side - 0.3);
 }
 
@@ -242,6 +244,12 @@ TEST(Pictures, BunnyUprightWithUpY) {
   o.legend = false;
   o.up = parse_up_axis("y");
   PictureLayout layout;
+  // The automatic view: y up on the screen, tilted by the elevation (25 degrees) only.
+  render_ridges(view(mesh), RidgeReport{}, o, &layout);
+  EXPECT_NEAR(layout.up[1], std::cos(25 * M_PI / 180), 1e-9);
+  // From the side (elevation 0), the silhouette's top and bottom rows are the extremes in y.
+  o.automatic_view = false;
+  o.view = {default_view(view(mesh), o.up).azimuth, 0};
   const RgbImage up_y = render_ridges(view(mesh), RidgeReport{}, o, &layout);
   const auto [first, last] = silhouette_rows(up_y);
   double x, y_top, y_bottom;

@@ -190,11 +190,17 @@ TEST(Render, SameImageWhateverTheThreadsAndAViewMovesIt) {
   o.view = {120, -20};
   const RgbImage other = render_ridges(view(m), r, o);
   EXPECT_NE(one.pixels, other.pixels);
-  // A closed surface keeps the standard view.
-  const TriMesh tet = {{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}};
-  const ViewAngles tv = default_view(view(tet));
-  EXPECT_EQ(tv.azimuth, 30);
-  EXPECT_EQ(tv.elevation, 35);
+  // A closed surface is seen from elevation 25, from the azimuth where it is widest across the
+  // picture: a box long in x is seen from the side (azimuth +-90, not along x).
+  TriMesh box = {{0, 0, 0, 4, 0, 0, 4, 1, 0, 0, 1, 0, 0, 0, 1, 4, 0, 1, 4, 1, 1, 0, 1, 1},
+                 {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7}};
+  const ViewAngles bv = default_view(view(box));
+  EXPECT_EQ(bv.elevation, 25);
+  EXPECT_NEAR(std::abs(bv.azimuth), 90, 15);  // 75: the footprint's diagonal is a little wider
+  // With y up, the long axis x stays across the picture: seen along z (azimuth 0 from +z).
+  const ViewAngles yv = default_view(view(box), parse_up_axis("y"));
+  const double along_z = std::fmod(std::abs(yv.azimuth), 180.0);
+  EXPECT_LE(std::min(along_z, 180 - along_z), 15);
 }
 
 TEST(Render, LegendListsThePresentClasses) {

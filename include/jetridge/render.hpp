@@ -59,7 +59,8 @@ struct SurfaceColoring {
 };
 
 // Which umbilics get a marker: all; those at an end of a drawn ridge line; none; automatic:
-// all when there are at most `max_umbilics`, else those on lines (a scan has hundreds).
+// all when there are at most `max_umbilics`, else those on lines (a scan has hundreds), and
+// if they are still more, the `max_umbilics` ending the strongest lines.
 enum class UmbilicMarkers : std::uint8_t { automatic, all, on_lines, none };
 
 // Largest picture, and largest supersampled frame (width x height x supersample^2).

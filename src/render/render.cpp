@@ -452,10 +452,26 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
   if (which == UmbilicMarkers::automatic)
     which = report.umbilics.size() <= o.max_umbilics ? UmbilicMarkers::all : UmbilicMarkers::on_lines;
   if (which == UmbilicMarkers::all) std::fill(umbilic_drawn.begin(), umbilic_drawn.end(), 1);
-  if (which == UmbilicMarkers::on_lines)
+  if (which == UmbilicMarkers::on_lines) {
+    // Each umbilic ending a line, with the strength of its strongest line.
+    std::vector<double> strongest(report.umbilics.size(), -1);
     for (const RidgeLine& line : report.lines)
       for (index_t u : line.umbilics)
-        if (u >= 0 && static_cast<std::size_t>(u) < umbilic_drawn.size()) umbilic_drawn[u] = 1;
+        if (u >= 0 && static_cast<std::size_t>(u) < umbilic_drawn.size())
+          umbilic_drawn[u] = 1, strongest[u] = std::max(strongest[u], line.strength);
+    // Automatic and still too many (unfiltered lines on a scan): those of the strongest lines.
+    const std::size_t on = static_cast<std::size_t>(std::count(umbilic_drawn.begin(), umbilic_drawn.end(), 1));
+    if (o.umbilics == UmbilicMarkers::automatic && on > o.max_umbilics) {
+      std::vector<double> s;
+      for (std::size_t i = 0; i < strongest.size(); ++i)
+        if (umbilic_drawn[i]) s.push_back(strongest[i]);
+      std::nth_element(s.begin(), s.end() - static_cast<std::ptrdiff_t>(o.max_umbilics), s.end());
+      const double cut = *(s.end() - static_cast<std::ptrdiff_t>(o.max_umbilics));
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < strongest.size(); ++i)
+        if (umbilic_drawn[i]) umbilic_drawn[i] = strongest[i] >= cut && kept < o.max_umbilics, kept += umbilic_drawn[i];
+    }
+  }
 
   const Rgbf white = {1, 1, 1}, dark = {0.08f, 0.08f, 0.08f}, purple = to_rgbf(palette::purple);
   // Legend: the classes present; counts of umbilics and points (a mixed line has several classes).
@@ -478,7 +494,7 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
       const int i = static_cast<int>(k);
       if (!kinds[i]) continue;
       std::string text = std::string(to_string(k)) + " " + std::to_string(kinds[i]);
-      if (drawn[i] != kinds[i]) text += drawn[i] ? " (" + std::to_string(drawn[i]) + " on lines drawn)" : " (not drawn)";
+      if (drawn[i] != kinds[i]) text += drawn[i] ? " (" + std::to_string(drawn[i]) + " drawn)" : " (not drawn)";
       entries.push_back({text, to_rgbf(umbilic_rgb(k)), false, white, dark});
     }
     if (o.turning_points && !report.turning_points.empty())
@@ -537,7 +553,22 @@ RgbImage render_ridges(const MeshView& mesh, const RidgeReport& report, const Re
   }
   // The model keeps at least a third of the width.
   if (region1 - region0 < W / 3) region0 = 0, region1 = W;
-  const Camera cam = make_camera(mesh, view, o.up, W, H, region0, region1, threads);
+  // The model fitted left of the colour bar when the legend's corner stays clear of it (no vertex
+  // within a margin of the legend's box), else beside the legend.
+  Camera cam = make_camera(mesh, view, o.up, W, H, 0, region1, threads);
+  if (region0 > 0) {
+    const float x1 = static_cast<float>(legend_box[2] + gap), y1 = static_cast<float>(legend_box[3] + gap);
+    bool clear = true;
+    const std::size_t n = mesh.num_vertices();
+#pragma omp parallel for num_threads(threads) reduction(&& : clear) schedule(static)
+    for (std::size_t v = 0; v < n; ++v) {
+      float x, y, z;
+      cam.project(&mesh.positions[3 * v], x, y, z);
+      clear = clear && !(x < x1 && y < y1);
+    }
+    if (clear) region0 = 0;
+    else cam = make_camera(mesh, view, o.up, W, H, region0, region1, threads);
+  }
 
   Canvas cv(W, H);
   const std::size_t samples = static_cast<std::size_t>(cv.width) * cv.height;

@@ -363,6 +363,19 @@ TEST(Pictures, UmbilicMarkersFilter) {
   img = render_ridges(view(m), r, o, &layout);
   EXPECT_TRUE(lemon_at(img, 0));
   EXPECT_FALSE(lemon_at(img, 1));
+  // Both on lines and still above the cap: the one ending the stronger line.
+  l.points = {0.5, 0.2, 0, 0.6, 0.1, 0};
+  l.umbilics = {1, -1};
+  l.strength = 5;
+  r.lines[0].strength = 1;
+  r.lines.push_back(l);
+  img = render_ridges(view(m), r, o, &layout);
+  EXPECT_FALSE(lemon_at(img, 0));
+  EXPECT_TRUE(lemon_at(img, 1));
+  o.umbilics = UmbilicMarkers::on_lines;  // asked for: all those on lines
+  img = render_ridges(view(m), r, o, &layout);
+  EXPECT_TRUE(lemon_at(img, 0));
+  EXPECT_TRUE(lemon_at(img, 1));
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace {
 struct ViewArgs {
   std::string input, output, ridges, curvature, up;
   FitCliOptions fit;
-  bool no_jets = false, lenient = false, quiet = false;
+  bool no_jets = false, no_deflate = false, lenient = false, quiet = false;
 };
 
 void run_view(const ViewArgs& a) {
@@ -30,6 +30,7 @@ void run_view(const ViewArgs& a) {
   ViewOptions vo;
   vo.title = std::filesystem::path(a.input).filename().string();
   if (!a.up.empty()) vo.up = parse_up_axis(a.up);
+  vo.deflate = !a.no_deflate;
   const EstimateOptions fit = a.fit.resolve();
   ReadOptions ro;
   ro.lenient = a.lenient;
@@ -65,6 +66,7 @@ void register_view_command(CLI::App& app) {
                                "Default: fitted here with the options below");
   cmd->add_option("--up", args->up, "World axis up at first: x, y, z, -x, -y, -z (default z)");
   cmd->add_flag("--no-jets", args->no_jets, "No quantities (shading and ridges only)")->excludes(curv);
+  cmd->add_flag("--no-deflate", args->no_deflate, "Arrays not deflated: a larger file (about 1.6 times) that opens faster");
   args->fit.add_to(*cmd);
   cmd->add_flag("--lenient", args->lenient, "Accept isolated vertices and non-manifold edges");
   cmd->add_flag("--quiet,-q", args->quiet, "No summary");

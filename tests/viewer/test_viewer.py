@@ -6,7 +6,7 @@ console error; its screenshot has ridge-coloured pixels and colour-map pixels; t
 class off and moving the strength slider change the pixel counts; clicking a known vertex shows
 its values (those of the CSV given to the page).
 
-  /usr/bin/python3 tests/viewer/test_viewer.py --cli build/bin/jetridge [--keep DIR]
+  /usr/bin/python3 tests/viewer/test_viewer.py --cli build/bin/jetridge [--keep DIR] [--figure PNG]
 Exits 77 (skipped) when Chromium, chromedriver or Selenium are missing.
 """
 import argparse
@@ -47,6 +47,7 @@ def browser():
     opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     d = webdriver.Chrome(service=Service(driver), options=opts)
     d.set_window_size(1000, 700)
+    d.set_script_timeout(300)
     return d, profile
 
 
@@ -70,6 +71,7 @@ def page_for(cli, mesh, work, name, ridge_args=()):
 
 
 SHOTS = []
+FIGURE = None
 
 
 def pixels(driver):
@@ -135,6 +137,8 @@ def exercise(driver, page, rows, name):
     settle(driver)
     errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
     check(not errors, "no console errors (%s)" % "; ".join(e["message"] for e in errors))
+    if FIGURE and not os.path.exists(FIGURE):  # the page as it opens (docs/figures/viewer-bezier.png)
+        driver.save_screenshot(FIGURE)
     # Markers off: the ridge lines and the colour map alone.
     driver.execute_script("for (const b of document.querySelectorAll('input[id^=jr-marker-]')) if (b.checked && b.id !== 'jr-marker-onLines') b.click();")
     settle(driver)
@@ -216,7 +220,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cli", required=True)
     ap.add_argument("--keep", help="keep the pages and screenshots in this directory")
+    ap.add_argument("--figure", help="save the Bezier page as it opens to this PNG")
     args = ap.parse_args()
+    global FIGURE
+    FIGURE = args.figure
     driver, profile = browser()
     work = args.keep or tempfile.mkdtemp(prefix="jetridge-view-test-")
     os.makedirs(work, exist_ok=True)

@@ -25,3 +25,29 @@ export function colorOf(palette, map, value, range) {
 export function rangeLabel(x) {
   return Number(x).toPrecision(3).replace(/\.?0+e/, 'e').replace(/(\.\d*?)0+$/, '$1').replace(/\.$/, '');
 }
+
+// All the colours of an array of values at once (3 bytes each into `out`), without allocating.
+export function colorInto(out, palette, map, values, range) {
+  const n = values.length;
+  if (map === 'categorical') {
+    for (let i = 0; i < n; ++i) out.set(colorOf(palette, map, values[i], range), 3 * i);
+    return;
+  }
+  const table = map === 'diverging' ? palette.diverging : palette.sequential;
+  const m = table.length - 1, flat = new Float32Array(3 * table.length);
+  table.forEach((c, i) => flat.set(c, 3 * i));
+  const miss = palette.missing, lo = range[0], scale = 1 / (range[1] - range[0]);
+  for (let i = 0; i < n; ++i) {
+    const v = values[i];
+    if (v !== v) {
+      out[3 * i] = miss[0]; out[3 * i + 1] = miss[1]; out[3 * i + 2] = miss[2];
+      continue;
+    }
+    let t = (v - lo) * scale;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    const x = t * m, j = Math.min(x | 0, m - 1), f = x - j, a = 3 * j;
+    out[3 * i] = Math.round(flat[a] + f * (flat[a + 3] - flat[a]));
+    out[3 * i + 1] = Math.round(flat[a + 1] + f * (flat[a + 4] - flat[a + 1]));
+    out[3 * i + 2] = Math.round(flat[a + 2] + f * (flat[a + 5] - flat[a + 2]));
+  }
+}

@@ -5,7 +5,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { colorOf, rangeLabel } from './colors.js';
+import { colorInto, rangeLabel } from './colors.js';
 import { buildPanel } from './panel.js';
 
 // Colours are used as given (sRGB, as in the PNG and PLY outputs), not converted.
@@ -17,30 +17,50 @@ window.addEventListener('error', (e) => api.errors.push(String(e.message)));
 
 const TYPES = { f32: Float32Array, u32: Uint32Array, i16: Int16Array, u8: Uint8Array };
 
+// Base64 to bytes: the browser's own decoder where there is one, else a table lookup per character.
+const B64 = new Uint8Array(128);
+'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/'.split('').forEach((c, i) => (B64[c.charCodeAt(0)] = i));
+function decodeBase64(text) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(text);
+  let n = text.length;
+  while (n > 0 && text.charCodeAt(n - 1) === 61) --n;  // '='
+  const out = new Uint8Array((n * 3) >> 2);
+  let o = 0, i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const v = (B64[text.charCodeAt(i)] << 18) | (B64[text.charCodeAt(i + 1)] << 12) | (B64[text.charCodeAt(i + 2)] << 6) | B64[text.charCodeAt(i + 3)];
+    out[o++] = v >> 16; out[o++] = (v >> 8) & 255; out[o++] = v & 255;
+  }
+  if (n - i >= 2) {
+    const v = (B64[text.charCodeAt(i)] << 18) | (B64[text.charCodeAt(i + 1)] << 12) | (n - i > 2 ? B64[text.charCodeAt(i + 2)] << 6 : 0);
+    out[o++] = v >> 16;
+    if (n - i > 2) out[o++] = (v >> 8) & 255;
+  }
+  return out;
+}
+
 // One array of the page: base64 (deflated) in its own script element.
 async function readArray(meta, name) {
   const a = meta.arrays[name];
   if (!a) return null;
   const text = document.getElementById(a.id).textContent;
-  let bytes;
-  try {
-    bytes = await (await fetch('data:application/octet-stream;base64,' + text)).blob();
-  } catch (e) {
-    const raw = atob(text);
-    const u = new Uint8Array(raw.length);
-    for (let i = 0; i < raw.length; ++i) u[i] = raw.charCodeAt(i);
-    bytes = new Blob([u]);
-  }
+  const t0 = performance.now();
+  const raw = decodeBase64(text);
+  api.base64Ms = (api.base64Ms || 0) + performance.now() - t0;
   const buffer = a.deflate
-    ? await new Response(bytes.stream().pipeThrough(new DecompressionStream('deflate'))).arrayBuffer()
-    : await bytes.arrayBuffer();
+    ? await new Response(new Blob([raw]).stream().pipeThrough(new DecompressionStream('deflate'))).arrayBuffer()
+    : raw.buffer;
   return new TYPES[a.type](buffer, 0, a.count);
 }
 
 async function main() {
+  // Milliseconds since navigation start at each stage (for the benchmark).
+  const timings = (api.timings = { start: performance.now() });
   const meta = JSON.parse(document.getElementById('jr-meta').textContent);
   const names = Object.keys(meta.arrays);
   const arrays = Object.fromEntries(await Promise.all(names.map(async (n) => [n, await readArray(meta, n)])));
+  timings.decoded = performance.now();
+  timings.base64 = api.base64Ms;
+  timings.fromBase64 = typeof Uint8Array.fromBase64 === 'function';
   const nv = meta.vertices;
   const size = meta.size || 1;
 
@@ -70,7 +90,9 @@ async function main() {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(arrays.positions, 3));
   geometry.setIndex(new THREE.BufferAttribute(arrays.indices, 1));
-  geometry.computeVertexNormals();
+  // Shading normals: the fitted ones (unit int16) when the page has them, else from the triangles.
+  if (arrays.normal) geometry.setAttribute('normal', new THREE.BufferAttribute(arrays.normal, 3, true));
+  else geometry.computeVertexNormals();
   const colors = new Uint8Array(3 * nv);
   const colorAttr = new THREE.BufferAttribute(colors, 3, true);
   geometry.setAttribute('color', colorAttr);
@@ -86,19 +108,25 @@ async function main() {
 
   // Scalars by name, from k1, k2, the condition number and the flags.
   const quantities = meta.quantities || [];
-  const scalar = {};
-  if (arrays.k1) {
-    const k1 = arrays.k1, k2 = arrays.k2;
-    const make = (f) => { const v = new Float32Array(nv); for (let i = 0; i < nv; ++i) v[i] = f(k1[i], k2[i], i); return v; };
-    scalar.k1 = k1;
-    scalar.k2 = k2;
-    scalar.mean = make((a, b) => 0.5 * (a + b));
-    scalar.gauss = make((a, b) => a * b);
-    scalar['shape-index'] = make((a, b) => (2 / Math.PI) * Math.atan2(a + b, a - b));
-    scalar.curvedness = make((a, b) => Math.sqrt(0.5 * (a * a + b * b)));
-    scalar['k1-k2'] = make((a, b) => a - b);
-    scalar.condition = arrays.log10_condition;
-    scalar.flags = make((a, b, i) => arrays.flags[i]);
+  // Each computed when first shown.
+  const formulas = {
+    mean: (a, b) => 0.5 * (a + b),
+    gauss: (a, b) => a * b,
+    'shape-index': (a, b) => (2 / Math.PI) * Math.atan2(a + b, a - b),
+    curvedness: (a, b) => Math.sqrt(0.5 * (a * a + b * b)),
+    'k1-k2': (a, b) => a - b,
+  };
+  const cache = {};
+  function scalarOf(name) {
+    if (name === 'k1' || name === 'k2') return arrays[name];
+    if (name === 'condition') return arrays.log10_condition;
+    if (name === 'flags') return arrays.flags;
+    if (!cache[name]) {
+      const k1 = arrays.k1, k2 = arrays.k2, f = formulas[name], v = new Float32Array(nv);
+      for (let i = 0; i < nv; ++i) v[i] = f(k1[i], k2[i]);
+      cache[name] = v;
+    }
+    return cache[name];
   }
   const view = { quantity: quantities.length ? 'mean' : 'shaded', range: null };
   function colorMesh() {
@@ -107,8 +135,7 @@ async function main() {
       const s = meta.palette.surface;
       for (let i = 0; i < nv; ++i) colors.set(s, 3 * i);
     } else {
-      const v = scalar[q.name];
-      for (let i = 0; i < nv; ++i) colors.set(colorOf(meta.palette, q.map, v[i], view.range), 3 * i);
+      colorInto(colors, meta.palette, q.map, scalarOf(q.name), view.range);
     }
     colorAttr.needsUpdate = true;
     requestRender();
@@ -370,7 +397,10 @@ async function main() {
   api.pick = pick;
   api.vertexInfo = vertexInfo;
 
+  timings.built = performance.now();
   renderer.render(scene, camera);
+  renderer.getContext().finish();
+  timings.rendered = performance.now();
   // The first frame is on the screen at the next animation frame.
   requestAnimationFrame(() => {
     api.firstFrameMs = performance.now();

@@ -164,8 +164,8 @@ export function buildPanel(ctx) {
       barLabels.append(el('span', {}, ctx.rangeLabel(r[0])));
       if (r[0] < 0 && r[1] > 0) barLabels.append(el('span', {}, '0'));
       barLabels.append(el('span', {}, ctx.rangeLabel(r[1])));
-      lo.value = r[0];
-      hi.value = r[1];
+      lo.value = Number(r[0].toPrecision(4));
+      hi.value = Number(r[1].toPrecision(4));
     },
   };
 }

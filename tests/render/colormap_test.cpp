@@ -216,6 +216,36 @@ TEST(ColorMaps, EllipsoidUmbilicsAtTheBottomOfK1MinusK2) {
   EXPECT_LT(t_pole, t_side - 0.3);
 }
 
+// Every signed map on the convex ellipsoid (outward normal): k1, k2, H < 0 and the shape index
+// near -1 (a convex cap) are blue everywhere seen; K > 0 red; no vertex flagged (light grey).
+TEST(ColorMaps, EllipsoidSignsOfEveryMap) {
+  const Ellipsoid e(1, 0.8, 0.6);
+  const TriMesh mesh = ellipsoid_mesh(e, ellipsoid_frequency(5000));
+  const std::vector<MongeForm> forms = estimate_mesh(mesh, EstimateOptions{});
+  RenderOptions o = picture(300, 300);
+  o.automatic_view = false;
+  o.view = {60, 30};
+  o.legend = false;
+  for (Quantity q : {Quantity::k1, Quantity::k2, Quantity::mean, Quantity::gauss, Quantity::shape_index, Quantity::flags}) {
+    SCOPED_TRACE(quantity_info(q).name);
+    const std::vector<float> values = quantity_values(forms, q);
+    o.coloring = SurfaceColoring{q, values, robust_range(values, q)};
+    const RgbImage img = render_ridges(view(mesh), RidgeReport{}, o);
+    int seen = 0, right = 0;
+    for (int y = 0; y < img.height; y += 3)
+      for (int x = 0; x < img.width; x += 3) {
+        const std::uint8_t* p = img.at(x, y);
+        if (is_background(p)) continue;
+        ++seen;
+        if (q == Quantity::flags) right += std::abs(p[0] - p[2]) < 20;
+        else if (q == Quantity::gauss) right += p[0] > p[2] + 20;
+        else right += p[2] > p[0] + 20;
+      }
+    EXPECT_GT(seen, 2000);
+    EXPECT_GE(right, 0.99 * seen) << right << " of " << seen;
+  }
+}
+
 // CGAL's bunny00 (y up): with up y, its highest vertex is at the top of the silhouette and its
 // lowest at the bottom; with the default z up it lies on its side.
 TEST(Pictures, BunnyUprightWithUpY) {

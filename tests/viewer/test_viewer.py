@@ -189,6 +189,17 @@ def exercise(driver, page, rows, name):
     driver.execute_script("const s = document.getElementById('jr-strength'); s.value = 0; s.dispatchEvent(new Event('input'));")
     settle(driver)
 
+    # Principal directions on demand: drawn, no error.
+    _, data = pixels(driver)
+    driver.execute_script("document.getElementById('jr-directions').click();")  # below the panel's fold
+    settle(driver)
+    _, glyphs = pixels(driver)
+    changed = sum(1 for p, q in zip(data, glyphs) if p != q)
+    check(changed > 2000 and not driver.execute_script("return window.jetridge.errors.length"),
+          "principal direction glyphs drawn (%d pixels changed)" % changed)
+    driver.execute_script("document.getElementById('jr-directions').click();")  # below the panel's fold
+    settle(driver)
+
     # Click a vertex near the middle of the screen that is visible there; the panel shows its k1, k2.
     canvas = driver.find_element(By.ID, "jr-canvas")
     w, h = canvas.size["width"], canvas.size["height"]

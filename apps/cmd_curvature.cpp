@@ -38,6 +38,7 @@ void run_curvature(const CurvatureArgs& a) {
   jetridge::EstimateOptions options = a.fit.resolve();
   jetridge::RenderOptions render;
   a.picture.check();
+  if (a.png.empty() && !a.picture.up.empty()) throw std::invalid_argument("--up needs --png");
   if (!a.png.empty()) {
     if (lower_extension(a.png) != ".png") throw std::invalid_argument("--png " + a.png + ": must end in .png");
     parse_picture_size(a.size, render.width, render.height);

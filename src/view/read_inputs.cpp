@@ -239,6 +239,8 @@ RidgeReport read_ridge_report(const std::string& path) {
     for (const char* key : {"purple_points", "turning_points"})
       for (const auto& p : j.value(key, nlohmann::json::array()))
         (key[0] == 'p' ? r.purple_points : r.turning_points).push_back(point3(p));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not a JSON ridge report (" + e.what() + ")");
   } catch (const std::exception& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -87,3 +87,18 @@ endif()
 if(JETRIDGE_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The Python package (python/, pybind11 from Debian: python3-pybind11), for Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise (setup.py passes its own).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+option(JETRIDGE_BUILD_PYTHON "Build the Python package (needs pybind11 and Python's headers)" ${pybind11_FOUND})
+if(JETRIDGE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -9,6 +9,8 @@ PKGS=(
   libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)
   libcgal-dev libcgal-demo
   singular  # benchmarks only (polysurf_bench, study_singular.sh): Singular, for comparison
+  python3-dev python3-pybind11 python3-numpy python3-setuptools python3-wheel python3-pip python3-venv  # Python package
+  python3-pytest python3-meshio python3-open3d python3-matplotlib  # its tests: interop and the tutorial
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -4,3 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+# The Python package's tests (python/tests), on the build tree's package, with Debian's Python.
+/usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests

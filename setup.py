@@ -3,12 +3,14 @@
     pip install --no-build-isolation .
 
 Environment: JETRIDGE_CMAKE_ARGS (extra arguments to the configure step), JETRIDGE_BUILD_JOBS
-(parallel jobs, default all cores). ccache is used when installed.
+(parallel jobs, default all cores), JETRIDGE_PIP_BUILD_DIR (CMake's build directory, default
+build-pip/ in the source tree). ccache is used when installed.
 """
 import os
 import re
 import shutil
 import subprocess
+import sysconfig
 import sys
 from pathlib import Path
 
@@ -21,7 +23,9 @@ VERSION = re.search(r"project\(jetridge VERSION ([0-9.]+)", (ROOT / "CMakeLists.
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
-        build = Path(self.build_temp).resolve() / "cmake"
+        # One level below the source tree, as scripts/build.sh's build/: compile commands are then
+        # the same relative to ccache's base directory, so the objects build/ compiled are reused.
+        build = Path(os.environ.get("JETRIDGE_PIP_BUILD_DIR", ROOT / "build-pip"))
         build.mkdir(parents=True, exist_ok=True)
         args = [
             "-DCMAKE_BUILD_TYPE=Release",
@@ -42,7 +46,8 @@ class CMakeBuild(build_ext):
         subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build)] + args, check=True, env=env)
         jobs = os.environ.get("JETRIDGE_BUILD_JOBS", str(os.cpu_count() or 1))
         subprocess.run(["cmake", "--build", str(build), "--target", "_jetridge", "--parallel", jobs], check=True, env=env)
-        built = list((build / "python" / "jetridge").glob("_jetridge*.so"))
+        suffix = sysconfig.get_config_var("EXT_SUFFIX")
+        built = list((build / "python" / "jetridge").glob("_jetridge" + suffix))
         if len(built) != 1:
             raise RuntimeError(f"expected one _jetridge*.so in {build}/python/jetridge, found {built}")
         target = Path(self.get_ext_fullpath(ext.name))

@@ -325,9 +325,11 @@ class Topology:
 
 def topology(surface, *, width=Fraction(1, 10**6), threads=1, time_limit=None, progress=None):
     """The certified topology of the ridge curve of ``surface``: study points (Table 7.1) and
-    the graph G (§7.7). About a minute for the (4,4) Bézier patch; ``time_limit`` in seconds.
-    Returns :class:`Topology`."""
+    the graph G (§7.7), as ``jetridge polysurf topology`` computes them. About a minute for the
+    (4,4) Bézier patch; ``time_limit`` in seconds (TimeoutError); ``threads`` for the study
+    points' modular subresultants (0: all cores). Returns :class:`Topology`."""
     s = _surface(surface)
     if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 1024:
-        raise ValueError(f"threads {threads!r}: must be an integer 0..1024")
+        raise ValueError(f"threads {threads!r}: must be an integer 0..1024 (0: all cores)")
+    threads = threads or os.cpu_count() or 1
     return Topology(_jetridge._topology(s._s, _width(width), threads, _time_limit(time_limit), _progress(progress)))

@@ -1,5 +1,6 @@
 """The package gives the command line's results bit for bit on the same input."""
 import json
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -156,3 +157,26 @@ def test_polysurf_P_Q_and_umbilics_of_bezier44(cli, tmp_path):
         assert r == (e["ridges"] or 0)
     assert (u.complex_solutions, u.real_solutions, u.in_domain) == (
         expected["complex"], expected["real"], expected["in_domain"])
+
+
+def test_polysurf_topology_counts_and_graph(cli, tmp_path):
+    # A small generic height function (a few seconds): one 3-ridge umbilic, purple, critical and border points.
+    surf = tmp_path / "small.surf"
+    surf.write_text("domain -1 1 -1 1\nheight u^3 - 2*u*v^2 + (u^2 + 2*v^2)/2 + u*v/3 + v^3/5\n")
+    cli("polysurf", "topology", surf, "--json", tmp_path / "G.json")
+    g = json.loads((tmp_path / "G.json").read_text())
+    t = polysurf.topology(surf)
+    for kind, n in t.counts.items():
+        assert g["counts"][kind] == n
+    assert t.counts["umbilic-3"] + t.counts["umbilic-1"] >= 1 and t.counts["border"] > 0
+    assert g["counts"]["components"] == t.components and g["counts"]["edges"] == len(t.edges)
+    assert [polysurf.VERTEX_KINDS[k] for k in t.kind] == [v["kind"] for v in g["vertices"]]
+    assert [(Fraction(v["box"]["u_exact"][0]), Fraction(v["box"]["u_exact"][1]),
+             Fraction(v["box"]["v_exact"][0]), Fraction(v["box"]["v_exact"][1])) for v in g["vertices"]] == t.boxes
+    assert t.edges.tolist() == [[e["a"], e["b"]] for e in g["edges"]]
+    assert [polysurf.EDGE_COLOURS[c] for c in t.edge_color] == [e["color"] for e in g["edges"]]
+    for name, system in t.systems.items():
+        e = g["systems"][name]
+        assert (system["complex_solutions"], system["real_solutions"], system["in_domain"]) == (
+            e["complex"], e["real"], e["in_domain"])
+    assert t.degree_violations == g["degree_violations"] == []

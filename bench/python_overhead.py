@@ -45,6 +45,7 @@ def main():
     import jetridge
 
     print(f"jetridge {jetridge.__version__}, threads {a.threads or os.cpu_count()}, best of {a.reps}")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print("| mesh | vertices | stage | C++ (s) | Python (s) | Python / C++ |")
     print("|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
@@ -65,8 +66,11 @@ def main():
                 jets.append(stages["jets"])
                 ridges.append(sum(stages.values()))
             # Python: the calls on arrays in memory.
-            py_fit, py_ridges = [], []
+            py_fit, py_ridges, checks = [], [], []
             for _ in range(a.reps):
+                t0 = time.perf_counter()
+                jetridge._jetridge._check_mesh(V, F, False)
+                checks.append(time.perf_counter() - t0)
                 t0 = time.perf_counter()
                 jetridge.curvature(V, F, threads=a.threads)
                 py_fit.append(time.perf_counter() - t0)
@@ -77,6 +81,7 @@ def main():
             for stage, c, p in (("curvature (jets)", min(fit), min(py_fit)),
                                 ("ridges (jets + ridges)", min(ridges), min(py_ridges))):
                 print(f"| {name} | {len(V)} | {stage} | {c:.3f} | {p:.3f} | {p / c:.3f} |")
+            print(f"| {name} | {len(V)} | input checks (finite, indices, manifold) | | {min(checks):.3f} | |")
             del V, F
 
 

@@ -95,7 +95,7 @@ EstimateOptions fit_options(int degree, int monge_degree, bool interpolate, bool
 std::vector<MongeForm> mesh_jets(const MeshView& mesh, EstimateOptions& options, Watch& watch) {
   const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), options.threads);
   std::vector<MongeForm> out(mesh.num_vertices());
-  options.progress = [&watch](std::size_t done, std::size_t total) { watch.poll(done, total); };
+  options.progress = [&watch](std::size_t done, std::size_t total) { watch.poll(done == total, done, total); };
   estimate_mesh(mesh, adjacency, {}, options, out);
   options.progress = nullptr;
   return out;
@@ -180,7 +180,7 @@ py::array curvature_arrays(const py::object& V, const py::object& F, const py::o
         throw py::value_error("N has " + std::to_string(n.rows()) + " rows, V " + std::to_string(v.rows()));
       cloud.normals.assign(n.values.begin(), n.values.end());
     }
-    options.progress = [&watch](std::size_t done, std::size_t total) { watch.poll(done, total); };
+    options.progress = [&watch](std::size_t done, std::size_t total) { watch.poll(done == total, done, total); };
     py::gil_scoped_release release;
     q = estimate_point_cloud(cloud, options);
   }
@@ -389,6 +389,12 @@ void register_mesh(py::module_& m) {
   });
 
   m.def("_monge_dtype", &monge_dtype);
+  // The input checks and conversion of curvature() and ridges() alone (benchmarks).
+  m.def("_check_mesh", [](const py::object& V, const py::object& F, bool lenient) {
+    const Coordinates v = coordinates(V, "V");
+    const Triangles f = triangles(F, "F", v.rows());
+    check_manifold({v.values, f.values}, lenient);
+  });
   m.def("_read_mesh", &read_mesh_arrays, py::arg("path"), py::arg("lenient"));
   m.def("_read_points", &read_points_arrays, py::arg("path"));
   m.def("_write_off", &write_off_arrays, py::arg("path"), py::arg("V"), py::arg("F"));

@@ -154,7 +154,7 @@ void register_polysurf(py::module_& m) {
              o.resolution = resolution;
              o.threads = threads;
              // Called inside the parallel region: recorded, raised once the plot is done.
-             o.progress = [&w](long done, long total) { w.poll(done, total); };
+             o.progress = [&w](long done, long total) { w.poll(done == total, done, total); };
              CertifiedPlot p;
              {
                py::gil_scoped_release release;

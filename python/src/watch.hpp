@@ -41,9 +41,14 @@ class Watch {
 
   // From a hook that may not throw (inside a parallel region): records a pending
   // KeyboardInterrupt or callback error, re-raised by finish(). Returns false once stopped.
+  // `final`: the last call (always made); others at most every 20 ms, so that the GIL is
+  // taken rarely even when other Python threads hold it for their whole switch interval.
   template <class... Args>
-  bool poll(Args&&... args) noexcept {
+  bool poll(bool final, Args&&... args) noexcept {
     if (stopped_) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (!final && now - last_ < std::chrono::milliseconds(20)) return true;
+    last_ = now;
     py::gil_scoped_acquire gil;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
@@ -68,7 +73,7 @@ class Watch {
   // From a hook that may throw (between steps): raises at once.
   template <class... Args>
   void check(Args&&... args) {
-    if (!poll(std::forward<Args>(args)...)) finish();
+    if (!poll(true, std::forward<Args>(args)...)) finish();
   }
   // After the computation (GIL held or not): raises what poll recorded.
   void finish() {
@@ -89,6 +94,7 @@ class Watch {
   std::optional<std::chrono::steady_clock::time_point> deadline_;
   double limit_s_ = 0;
   bool stopped_ = false, timed_out_ = false;
+  std::chrono::steady_clock::time_point last_{};
   std::unique_ptr<py::error_already_set> error_;
 };
 

@@ -159,6 +159,18 @@ def test_polysurf_P_Q_and_umbilics_of_bezier44(cli, tmp_path):
         expected["complex"], expected["real"], expected["in_domain"])
 
 
+def test_polysurf_plot(cli, tmp_path):
+    surf = ROOT / "examples" / "bezier44.surf"
+    cli("polysurf", "plot", surf, "-n", 64, "-o", tmp_path / "plot.png", "--json", tmp_path / "plot.json")
+    expected = json.loads((tmp_path / "plot.json").read_text())
+    p = polysurf.plot(polysurf.read_surface(surf), resolution=64)
+    assert [[int(i), int(j), polysurf.PIXEL_COLOURS[c]] for i, j, c in p.lit] == expected["lit"]
+    assert len(p.lit) == expected["counts"]["lit"] > 64 and p.counts["roots"] == expected["roots"]
+    lit = np.zeros((64, 64), bool)
+    lit[p.lit[:, 1], p.lit[:, 0]] = True
+    assert np.array_equal(lit, (p.flags & 1) == 1)
+
+
 def test_polysurf_topology_counts_and_graph(cli, tmp_path):
     # A small generic height function (a few seconds): one 3-ridge umbilic, purple, critical and border points.
     surf = tmp_path / "small.surf"

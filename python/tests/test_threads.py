@@ -64,15 +64,18 @@ def test_other_threads_run_while_jets_are_fitted():
 
 
 def test_ctrl_c_raises_keyboard_interrupt():
-    V, F = grid(300)
+    V, F = grid(300)  # about half a second on one thread: the signal comes during the call
+    returned = []
     timer = threading.Timer(0.05, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            jetridge.curvature(V, F, threads=1, progress=lambda d, t: None)
-            time.sleep(0.5)  # the call was too fast for the timer: the signal lands here
+            jetridge.curvature(V, F, threads=1)
+            returned.append(time.perf_counter() - start)
     finally:
         timer.cancel()
+    assert returned == []  # raised by the call itself, not after it
 
 
 def test_polysurf_time_limit_and_callback():

@@ -7,7 +7,8 @@ grid (60k vertices) and a 1M-vertex grid.
 The C++ figures are the command's: `jetridge curvature` prints the fit's time (estimate_mesh,
 adjacency included) and `jetridge ridges --report` the jets and ridge stages; the Python
 figures time the calls on arrays already in memory, with the input checks and conversion
-included. Both run with the command's malloc tunables (huge pages, apps/huge_pages.hpp): this
+included, and the library's own time inside each call (Curvature.seconds, Ridges.timings_s):
+their difference is what Python adds. Both run with the command's malloc tunables (huge pages, apps/huge_pages.hpp): this
 script re-executes itself with them, as the command does.
 """
 import argparse
@@ -46,8 +47,9 @@ def main():
 
     print(f"jetridge {jetridge.__version__}, threads {a.threads or os.cpu_count()}, best of {a.reps}")
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    print("| mesh | vertices | stage | C++ (s) | Python (s) | Python / C++ |")
-    print("|---|---|---|---|---|---|")
+    print("| mesh | vertices | call | C++ command (s) | library inside the Python call (s) | Python call (s) "
+          "| overhead (s) | overhead / library |")
+    print("|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for n in map(int, a.sizes.split(",")):
             mesh = Path(tmp) / f"bezier{n}.off"
@@ -65,23 +67,29 @@ def main():
                 stages = {k: v for k, v in t.items() if k not in ("read", "total", "write", "render")}
                 jets.append(stages["jets"])
                 ridges.append(sum(stages.values()))
-            # Python: the calls on arrays in memory.
+            # Python: the calls on arrays in memory, and the library's own time inside each call.
             py_fit, py_ridges, checks = [], [], []
             for _ in range(a.reps):
                 t0 = time.perf_counter()
                 jetridge._jetridge._check_mesh(V, F, False)
                 checks.append(time.perf_counter() - t0)
                 t0 = time.perf_counter()
-                jetridge.curvature(V, F, threads=a.threads)
-                py_fit.append(time.perf_counter() - t0)
+                q = jetridge.curvature(V, F, threads=a.threads)
+                py_fit.append((time.perf_counter() - t0, q.seconds))
+                del q
                 t0 = time.perf_counter()
-                jetridge.ridges(V, F, threads=a.threads)
-                py_ridges.append(time.perf_counter() - t0)
+                r = jetridge.ridges(V, F, threads=a.threads)
+                py_ridges.append((time.perf_counter() - t0, sum(r.timings_s.values())))
+                del r
             name = f"Bézier grid {n + 1}x{n + 1}"
-            for stage, c, p in (("curvature (jets)", min(fit), min(py_fit)),
-                                ("ridges (jets + ridges)", min(ridges), min(py_ridges))):
-                print(f"| {name} | {len(V)} | {stage} | {c:.3f} | {p:.3f} | {p / c:.3f} |")
-            print(f"| {name} | {len(V)} | input checks (finite, indices, manifold) | | {min(checks):.3f} | |")
+            for stage, c, p in (("curvature", min(fit), py_fit), ("ridges", min(ridges), py_ridges)):
+                total = min(t for t, _ in p)
+                inner = min(i for _, i in p)
+                over = min(t - i for t, i in p)
+                print(f"| {name} | {len(V)} | {stage} | {c:.3f} | {inner:.3f} | {total:.3f} | {over:.4f} "
+                      f"| {over / inner:.2%} |")
+            print(f"| {name} | {len(V)} | of which the input checks (finite, indices, manifold) | | | | "
+                  f"{min(checks):.4f} | |")
             del V, F
 
 

@@ -215,10 +215,12 @@ class Curvature:
     :attr:`shape_index`, :attr:`curvedness`.
     """
 
-    __slots__ = ("data",)
+    __slots__ = ("data", "seconds")
 
-    def __init__(self, data):
+    def __init__(self, data, seconds=0.0):
         self.data = data
+        #: Wall time of the library's work (adjacency or neighbour search, jets), in seconds.
+        self.seconds = seconds
 
     def __len__(self):
         return len(self.data)
@@ -313,8 +315,8 @@ def curvature(V, F=None, *, degree=4, monge_degree=None, fit="approx", frame="pc
         ``jetridge curvature`` on the same input, bit for bit.
     """
     fit_args = _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition)
-    data = _jetridge._curvature(V, F, normals, *fit_args, bool(lenient), _callable(progress))
-    return Curvature(data)
+    data, seconds = _jetridge._curvature(V, F, normals, *fit_args, bool(lenient), _callable(progress))
+    return Curvature(data, seconds)
 
 
 # ---------------------------------------------------------------- ridges

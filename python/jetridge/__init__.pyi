@@ -27,6 +27,7 @@ def write_curvature(path: _Path, V: _Float3, result: Curvature, F: Optional[_Ind
 
 class Curvature:
     data: np.ndarray
+    seconds: float
     def __len__(self) -> int: ...
     @property
     def normal(self) -> npt.NDArray[np.float64]: ...

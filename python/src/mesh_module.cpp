@@ -155,7 +155,7 @@ void write_curvature_arrays(const std::string& path, const py::object& V, const 
 }
 
 // ---------------------------------------------------------------- curvature
-py::array curvature_arrays(const py::object& V, const py::object& F, const py::object& N, int degree, int monge_degree,
+py::tuple curvature_arrays(const py::object& V, const py::object& F, const py::object& N, int degree, int monge_degree,
                            bool interpolate, bool axis_frame, int rings, int neighbors, int threads,
                            double max_condition, bool lenient, const py::object& progress) {
   const Coordinates v = coordinates(V, "V");
@@ -163,13 +163,16 @@ py::array curvature_arrays(const py::object& V, const py::object& F, const py::o
       fit_options(degree, monge_degree, interpolate, axis_frame, rings, neighbors, threads, max_condition);
   Watch watch(progress, 0, "curvature");
   std::vector<MongeForm> q;
+  double seconds = 0;  // the library's work alone (adjacency and jets), for Curvature.seconds
   if (!F.is_none()) {
     if (!N.is_none()) throw py::value_error("N (normals) is for point clouds; a mesh orients its normals by its faces");
     const Triangles f = triangles(F, "F", v.rows());
     const MeshView mesh{v.values, f.values};
     check_manifold(mesh, lenient);
     py::gil_scoped_release release;
+    const auto t = Clock::now();
     q = mesh_jets(mesh, options, watch);
+    seconds = seconds_since(t);
   } else {
     if (rings > 0) throw py::value_error("rings needs a mesh; these points are a cloud (F=None): use neighbors=K");
     PointCloud cloud;
@@ -182,11 +185,13 @@ py::array curvature_arrays(const py::object& V, const py::object& F, const py::o
     }
     options.progress = [&watch](std::size_t done, std::size_t total) { watch.poll(done == total, done, total); };
     py::gil_scoped_release release;
+    const auto t = Clock::now();
     q = estimate_point_cloud(cloud, options);
+    seconds = seconds_since(t);
   }
   watch.finish();
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-  return monge_array(std::move(q));
+  return py::make_tuple(monge_array(std::move(q)), seconds);
 }
 
 // ---------------------------------------------------------------- ridges

@@ -45,7 +45,7 @@ nlohmann::json system_json(const ps::StudySystem& s, const char* kind_key) {
 void run_study(const StudyArgs& a) {
   const std::optional<ps::Rational> width = ps::Rational::parse(a.width);
   if (!width || width->sign() <= 0) throw std::invalid_argument("--width must be a positive number, not '" + a.width + "'");
-  if (a.threads < 1) throw std::invalid_argument("--threads must be at least 1");
+  if (a.threads < 0) throw std::invalid_argument("--threads must be 0 (all cores) or more");
   polysurf_cli::StepTicker ticker;
   ps::StudyOptions options;
   options.width = *width;
@@ -111,6 +111,6 @@ void register_polysurf_study_command(CLI::App* polysurf) {
   c->add_option("--width", a->width, "Largest box width in u and in v (exact decimal or fraction, > 0)")
       ->capture_default_str();
   c->add_flag("--no-critical", a->no_critical, "Skip S_c (the largest system)");
-  c->add_option("--threads", a->threads, "Threads for the modular subresultants")->capture_default_str();
+  c->add_option("--threads", a->threads, "Threads for the modular subresultants (0: all cores)")->capture_default_str();
   c->callback([a] { run_study(*a); });
 }

@@ -115,7 +115,7 @@ std::string lifted_obj(const ps::RidgeGraph& g, const ps::Surface& surface) {
 }
 
 void run_topology(const TopologyArgs& a) {
-  if (a.threads < 1) throw std::invalid_argument("--threads must be at least 1");
+  if (a.threads < 0) throw std::invalid_argument("--threads must be 0 (all cores) or more");
   if (a.time_limit < 0) throw std::invalid_argument("--time-limit must be positive");
   const Clock::time_point start = Clock::now();
   std::optional<Clock::time_point> deadline;
@@ -229,6 +229,6 @@ void register_polysurf_topology_command(CLI::App* polysurf) {
                                  "yellow, purple points pink, critical points black)");
   c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)");
   c->add_option("--time-limit", a->time_limit, "Stop cleanly after this many seconds (checked between stages)");
-  c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants")->capture_default_str();
+  c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants (0: all cores)")->capture_default_str();
   c->callback([a] { run_topology(*a); });
 }

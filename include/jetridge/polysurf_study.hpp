@@ -42,7 +42,7 @@ struct StudyError : std::runtime_error {
 struct StudyOptions {
   Rational width{1, 1000000};  // every box at most this wide in u and in v
   bool critical = true;        // compute S_c (the largest system)
-  int threads = 1;             // threads for the modular subresultants
+  int threads = 1;             // threads for the modular subresultants (0: all cores)
   // Stop cleanly at the first stage boundary after this time: the systems computed so far keep
   // computed = true, the others false, and StudyPoints::stopped says where it stopped.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();

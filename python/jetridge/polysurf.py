@@ -331,5 +331,4 @@ def topology(surface, *, width=Fraction(1, 10**6), threads=1, time_limit=None, p
     s = _surface(surface)
     if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 1024:
         raise ValueError(f"threads {threads!r}: must be an integer 0..1024 (0: all cores)")
-    threads = threads or os.cpu_count() or 1
     return Topology(_jetridge._topology(s._s, _width(width), threads, _time_limit(time_limit), _progress(progress)))

@@ -367,7 +367,8 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     }
     _nmod_poly_tree_free(tree, N);
   };
-  threads = std::max(1, threads);
+  // 0: all cores, the rule of every threads option.
+  if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (threads == 1) {
     for (std::size_t k = 0; k < np && failure.empty(); ++k) run_prime(k);
   } else {

@@ -46,7 +46,7 @@ TEST(cli_polysurf_topology, BadInputOneLineNoOutput) {
         "polysurf topology " + shell_quoted(bad_surface) + " --json " + shell_quoted(json),
         "polysurf topology " + shell_quoted(flat) + " --json " + shell_quoted(json),
         "polysurf topology " + shell_quoted(example("bezier44_height.surf")) + " --json " + shell_quoted(json) +
-            " --threads 0",
+            " --threads -1",
         "polysurf topology " + shell_quoted(example("bezier44_height.surf")) + " --json " + shell_quoted(json) +
             " --time-limit -1"}) {
     const CliRun r = run_cli(dir, args);

@@ -1,5 +1,6 @@
 """The package gives the command line's results bit for bit on the same input."""
 import json
+import re
 from fractions import Fraction
 
 import numpy as np
@@ -134,19 +135,37 @@ def test_derived_curvatures_on_a_sphere_like_grid(bezier_off):
     assert np.all(s[cap] < -0.5) and np.all(q.curvedness >= np.abs(q.k2) / np.sqrt(2))
 
 
+def _terms(text):
+    """{(i, j): c} of a polynomial written 'c*u^i*v^j + ...' (a coefficient 1 may be left out)."""
+    terms = {}
+    for sign, body in re.findall(r"(^|[-+]) ?([^ ]+)", text.replace(" + ", " +").replace(" - ", " -")):
+        c, i, j = 1, 0, 0
+        for factor in body.split("*"):
+            if factor.startswith("u"):
+                i = int(factor[2:]) if factor.startswith("u^") else 1
+            elif factor.startswith("v"):
+                j = int(factor[2:]) if factor.startswith("v^") else 1
+            else:
+                c = int(factor)
+        terms[(i, j)] = -c if sign == "-" else c
+    return terms
+
+
 def test_polysurf_P_Q_and_umbilics_of_bezier44(cli, tmp_path):
     surf = ROOT / "examples" / "bezier44.surf"
     cli("polysurf", "curve", surf, "-o", tmp_path / "P.txt")
+    cli("polysurf", "turning", surf, "-o", tmp_path / "Q.txt")
     s = polysurf.read_surface(surf)
     assert s.kind == "bezier"
     c = polysurf.ridge_curve(s)
     assert c.P.text + "\n" == (tmp_path / "P.txt").read_text()
-    assert c.P.terms == len(c.P.coefficients) == len(c.P.exponents)
-    assert all(isinstance(x, int) for x in c.P.coefficients)
-    # The exact arrays are the text's polynomial: a term read back from the text.
-    i, j = c.P.exponents[0]
-    first = c.P.text.split(" ")[0]
-    assert str(c.P.coefficients[0]) in first and (f"u^{i}" in first or i <= 1)
+    Q = polysurf.turning_curve(c)
+    assert Q.text + "\n" == (tmp_path / "Q.txt").read_text()
+    for p in (c.P, Q):
+        # The exact arrays are the text's polynomial, term by term.
+        assert all(isinstance(x, int) for x in p.coefficients)
+        assert _terms(p.text) == {(int(i), int(j)): x for (i, j), x in zip(p.exponents, p.coefficients)}
+    assert c.P.terms == len(_terms(c.P.text)) > 1000 and Q.terms > c.P.terms
     cli("polysurf", "umbilics", surf, "--json", tmp_path / "u.json")
     expected = json.loads((tmp_path / "u.json").read_text())
     u = polysurf.umbilics(s)

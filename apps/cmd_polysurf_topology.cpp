@@ -7,13 +7,13 @@
 
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_topology.hpp>
+#include <jetridge/polysurf_topology_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 namespace {
@@ -29,91 +29,6 @@ struct TopologyArgs {
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-nlohmann::json interval(const ps::Rational& lo, const ps::Rational& hi) {
-  const auto [l, h] = ps::enclosing_doubles(lo, hi);
-  return nlohmann::json::array({l, h});
-}
-
-nlohmann::json system_json(const ps::StudySystem& s) {
-  return {{"computed", s.computed}, {"complex", s.complex_solutions}, {"real", s.real_solutions}, {"in_domain", s.in_domain}, {"on_sides", s.on_sides}, {"complex_before_localization", s.complex_before_localization}};
-}
-
-nlohmann::json graph_json(const ps::RidgeGraph& g) {
-  nlohmann::json vs = nlohmann::json::array(), es = nlohmann::json::array();
-  for (const ps::GraphVertex& x : g.vertices)
-    vs.push_back({{"u", x.u.to_double()},
-                  {"v", x.v.to_double()},
-                  {"kind", ps::to_string(x.kind)},
-                  {"box", {{"u", interval(x.box.u0, x.box.u1)},
-                           {"v", interval(x.box.v0, x.box.v1)},
-                           {"u_exact", {x.box.u0.str(), x.box.u1.str()}},
-                           {"v_exact", {x.box.v0.str(), x.box.v1.str()}}}},
-                  {"below", x.below},
-                  {"above", x.above}});
-  for (const ps::GraphEdge& e : g.edges) es.push_back({{"a", e.a}, {"b", e.b}, {"color", ps::to_string(e.color)}});
-  const std::vector<int> n = ps::count_kinds(g);
-  nlohmann::json counts;
-  for (int k = 0; k < 6; ++k) counts[ps::to_string(static_cast<ps::VertexKind>(k))] = n[k];
-  counts["edges"] = g.edges.size();
-  counts["components"] = ps::connected_components(g);
-  counts["fibres"] = g.fibres.size();
-  return {{"vertices", std::move(vs)},
-          {"edges", std::move(es)},
-          {"counts", std::move(counts)},
-          {"degree_violations", ps::degree_violations(g)}};
-}
-
-// G over the domain as in Fig. 7.4: u to the right, v upward.
-std::string graph_svg(const ps::RidgeGraph& g, const ps::Domain& d) {
-  const double size = 800, margin = 20;
-  const double u0 = d.u0.to_double(), du = d.u1.to_double() - u0, v0 = d.v0.to_double(), dv = d.v1.to_double() - v0;
-  const double s = size / std::max(du, dv);
-  auto X = [&](const ps::Rational& u) { return margin + (u.to_double() - u0) * s; };
-  auto Y = [&](const ps::Rational& v) { return margin + (dv - (v.to_double() - v0)) * s; };
-  std::ostringstream o;
-  o.precision(7);
-  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << du * s + 2 * margin << "\" height=\"" << dv * s + 2 * margin
-    << "\">\n<title>Certified topology of the ridge curve (jetridge polysurf topology)</title>\n"
-    << "<rect x=\"" << margin << "\" y=\"" << margin << "\" width=\"" << du * s << "\" height=\"" << dv * s
-    << "\" fill=\"white\" stroke=\"black\" stroke-width=\"1\"/>\n<g stroke-width=\"1.5\" stroke-linecap=\"round\">\n";
-  for (const ps::GraphEdge& e : g.edges) {
-    const ps::GraphVertex &a = g.vertices[e.a], &b = g.vertices[e.b];
-    const char* c = e.color == ps::EdgeColor::blue ? "#1f4fd8" : e.color == ps::EdgeColor::red ? "#d8261f" : "#888888";
-    o << "<line x1=\"" << X(a.u) << "\" y1=\"" << Y(a.v) << "\" x2=\"" << X(b.u) << "\" y2=\"" << Y(b.v) << "\" stroke=\"" << c
-      << "\"/>\n";
-  }
-  o << "</g>\n<g stroke=\"black\" stroke-width=\"0.8\">\n";
-  for (const ps::GraphVertex& x : g.vertices) {
-    const char* fill = nullptr;
-    double r = 5;
-    switch (x.kind) {
-      case ps::VertexKind::umbilic3: fill = "#22b14c"; break;
-      case ps::VertexKind::umbilic1: fill = "#ffd700"; break;
-      case ps::VertexKind::purple: fill = "#ff69b4"; r = 4; break;
-      case ps::VertexKind::critical: fill = "black"; r = 3; break;
-      default: break;
-    }
-    if (fill)
-      o << "<circle cx=\"" << X(x.u) << "\" cy=\"" << Y(x.v) << "\" r=\"" << r << "\" fill=\"" << fill << "\"><title>"
-        << ps::to_string(x.kind) << "</title></circle>\n";
-  }
-  o << "</g>\n</svg>\n";
-  return o.str();
-}
-
-// The graph lifted onto the surface: each vertex at Phi(u, v) of its midpoint, edges as lines.
-std::string lifted_obj(const ps::RidgeGraph& g, const ps::Surface& surface) {
-  std::ostringstream o;
-  o.precision(17);
-  o << "# jetridge polysurf topology: the graph G lifted onto the surface (vertices Phi(u, v), edges l)\n";
-  for (const ps::GraphVertex& x : g.vertices)
-    o << "v " << surface.x.evaluate(x.u, x.v).to_double() << " " << surface.y.evaluate(x.u, x.v).to_double() << " "
-      << surface.z.evaluate(x.u, x.v).to_double() << "\n";
-  for (const ps::GraphEdge& e : g.edges) o << "l " << e.a + 1 << " " << e.b + 1 << "\n";
-  return o.str();
-}
-
 void run_topology(const TopologyArgs& a) {
   if (a.threads < 0) throw std::invalid_argument("--threads must be 0 (all cores) or more");
   if (a.time_limit < 0) throw std::invalid_argument("--time-limit must be positive");
@@ -125,17 +40,15 @@ void run_topology(const TopologyArgs& a) {
   ticker.step("reading " + a.surface);
   const ps::Surface surface = ps::read_surface_file(a.surface);
   const ps::Domain& d = surface.domain;
-  nlohmann::json out = {{"surface", a.surface},
-                        {"kind", polysurf_cli::kind_name(surface.kind)},
-                        {"domain", {d.u0.str(), d.u1.str(), d.v0.str(), d.v1.str()}}};
-  nlohmann::json seconds;
+  ps::TopologyDocument doc;
+  doc.surface = a.surface;
+  // Stopped by the time limit: GRAPH.json has what was certified ("complete": false).
   auto stop = [&](const std::string& before, const ps::RidgeGraph* partial) {
-    out["complete"] = false;
-    out["stopped_before"] = before;
-    if (partial) out.update(graph_json(*partial));
-    seconds["total"] = since(start);
-    out["seconds"] = seconds;
-    polysurf_cli::write_json(a.json, out);
+    doc.complete = false;
+    doc.stopped_before = before;
+    doc.graph = partial;
+    doc.seconds.emplace_back("total", since(start));
+    jetridge::write_file_atomic(a.json, ps::topology_json(surface, doc));
     ticker.step("");
     throw std::runtime_error("time limit of " + std::to_string(a.time_limit) + " s reached before " + before + "; " +
                              a.json + " has what was certified (\"complete\": false)");
@@ -148,7 +61,7 @@ void run_topology(const TopologyArgs& a) {
     co.progress = ticker.callback();
     Clock::time_point t = Clock::now();
     r = ps::ridge_curve(surface, co);
-    seconds["ridge_curve"] = since(t);
+    doc.seconds.emplace_back("ridge_curve", since(t));
     if (deadline && Clock::now() > *deadline) stop("the study points", nullptr);
     ps::StudyOptions so;
     so.threads = a.threads;
@@ -162,10 +75,9 @@ void run_topology(const TopologyArgs& a) {
   } catch (const ps::StudyError& e) {
     throw ps::StudyError(a.surface + ": study points: " + e.what());
   }
-  out["systems"] = {{"S_u", system_json(st.S_u)}, {"S_p", system_json(st.S_p)}, {"S_c", system_json(st.S_c)},
-                    {"S_b", system_json(st.S_b)}};
+  doc.study = &st;
   for (const auto& [name, s] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
-    seconds[name] = s->seconds;
+    doc.seconds.emplace_back(name, s->seconds);
   // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
   if (!st.stopped.empty()) stop("the end of the study points (" + st.stopped + ")", nullptr);
   if (deadline && Clock::now() > *deadline) stop("the topology", nullptr);
@@ -181,19 +93,18 @@ void run_topology(const TopologyArgs& a) {
   } catch (const ps::TopologyError& e) {
     throw ps::TopologyError(a.surface + ": topology: " + e.what());
   }
-  seconds["regularize"] = g.seconds.regularize;
-  seconds["study_fibres"] = g.seconds.study_fibres;
-  seconds["intermediate_fibres"] = g.seconds.intermediate_fibres;
-  seconds["connect"] = g.seconds.connect;
-  seconds["total"] = since(start);
-  out["complete"] = true;
-  out.update(graph_json(g));
-  out["box_refinements"] = g.box_refinements;
-  out["seconds"] = seconds;
+  doc.seconds.insert(doc.seconds.end(), {{"regularize", g.seconds.regularize},
+                                         {"study_fibres", g.seconds.study_fibres},
+                                         {"intermediate_fibres", g.seconds.intermediate_fibres},
+                                         {"connect", g.seconds.connect},
+                                         {"total", since(start)}});
+  doc.complete = true;
+  doc.graph = &g;
   ticker.step("writing the outputs");
   // Every output is built before any is written; each is written atomically.
-  const std::string svg = a.svg.empty() ? "" : graph_svg(g, d), obj = a.obj.empty() ? "" : lifted_obj(g, surface);
-  polysurf_cli::write_json(a.json, out);
+  const std::string json = ps::topology_json(surface, doc);
+  const std::string svg = a.svg.empty() ? "" : ps::graph_svg(g, d), obj = a.obj.empty() ? "" : ps::graph_obj(g, surface);
+  jetridge::write_file_atomic(a.json, json);
   if (!a.svg.empty()) jetridge::write_file_atomic(a.svg, svg);
   if (!a.obj.empty()) jetridge::write_file_atomic(a.obj, obj);
   ticker.step("");

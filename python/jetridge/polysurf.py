@@ -53,6 +53,12 @@ VERTEX_KINDS = ("umbilic-1", "umbilic-3", "purple", "critical", "border", "regul
 EDGE_COLOURS = ("none", "blue", "red")
 
 
+def _fspath(path):
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError("path must be a str or os.PathLike")
+    return os.fspath(path)
+
+
 def _fraction(text):
     return Fraction(text)
 
@@ -306,9 +312,14 @@ class Topology:
     (box midpoints); ``edges`` (E, 2) int32 vertex pairs; ``edge_color`` (E,) int32 into
     :data:`EDGE_COLOURS`; ``counts``: vertices by kind name; ``components``;
     ``systems``: for S_u, S_p, S_c, S_b the counts of complex, real and in-domain solutions;
-    ``degree_violations``: [] when every vertex has its expected degree."""
+    ``degree_violations``: [] when every vertex has its expected degree.
 
-    def __init__(self, d):
+    Files as ``jetridge polysurf topology`` writes them: :meth:`json` / :meth:`write_json`,
+    :meth:`svg` / :meth:`write_svg` (G over the domain), :meth:`obj` / :meth:`write_obj`
+    (G lifted onto the surface)."""
+
+    def __init__(self, d, t):
+        self._t = t
         self.kind = d["kind"]
         self.boxes = [_box(b) for b in d["boxes"]]
         self.positions = [(Fraction(u), Fraction(v)) for u, v in d["positions"]]
@@ -318,6 +329,27 @@ class Topology:
         self.components = d["components"]
         self.systems = {k: dict(v) for k, v in d["systems"].items()}
         self.degree_violations = list(d["degree_violations"])
+
+    def json(self):
+        """The JSON document of ``--json`` as text."""
+        return self._t.json()
+
+    def svg(self):
+        """The picture of ``--svg`` as text."""
+        return self._t.svg()
+
+    def obj(self):
+        """The lifted graph of ``--obj`` as text."""
+        return self._t.obj()
+
+    def write_json(self, path):
+        _jetridge._write_text(_fspath(path), self.json())
+
+    def write_svg(self, path):
+        _jetridge._write_text(_fspath(path), self.svg())
+
+    def write_obj(self, path):
+        _jetridge._write_text(_fspath(path), self.obj())
 
     def __repr__(self):
         return f"<polysurf.Topology: {len(self.kind)} vertices, {len(self.edge_color)} edges, {self.counts}>"
@@ -331,4 +363,4 @@ def topology(surface, *, width=Fraction(1, 10**6), threads=1, time_limit=None, p
     s = _surface(surface)
     if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 1024:
         raise ValueError(f"threads {threads!r}: must be an integer 0..1024 (0: all cores)")
-    return Topology(_jetridge._topology(s._s, _width(width), threads, _time_limit(time_limit), _progress(progress)))
+    return Topology(*_jetridge._topology(s._s, _width(width), threads, _time_limit(time_limit), _progress(progress)))

@@ -8,7 +8,9 @@
 #include <jetridge/polysurf_parse.hpp>
 #include <jetridge/polysurf_plot.hpp>
 #include <jetridge/polysurf_study.hpp>
+#include <jetridge/io.hpp>
 #include <jetridge/polysurf_topology.hpp>
+#include <jetridge/polysurf_topology_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
 #include <pybind11/stl.h>
@@ -56,6 +58,24 @@ py::tuple poly_parts(const ZPoly& p) {
 
 struct PySurface {
   Surface s;
+  std::string source;  // its file, or what the caller named it
+};
+
+// A topology run, kept for its files.
+struct PyTopology {
+  std::shared_ptr<PySurface> surface;
+  StudyPoints study;
+  RidgeGraph graph;
+  std::vector<std::pair<std::string, double>> seconds;
+  std::string json() const {
+    TopologyDocument doc;
+    doc.surface = surface->source;
+    doc.study = &study;
+    doc.graph = &graph;
+    doc.complete = true;
+    doc.seconds = seconds;
+    return topology_json(surface->s, doc);
+  }
 };
 
 struct PyCurve {
@@ -111,6 +131,7 @@ void register_polysurf(py::module_& m) {
                     o.max_degree = max_degree;
                     auto s = std::make_shared<PySurface>();
                     s->s = parse_surface(text, source, o);
+                    s->source = source;
                     return s;
                   })
       .def_property_readonly("kind",
@@ -222,6 +243,11 @@ void register_polysurf(py::module_& m) {
   m.def("_topology", [](const std::shared_ptr<PySurface>& s, const std::string& width, int threads, double time_limit,
                         const py::object& progress) {
     Watch w(progress, time_limit, "topology");
+    using Clock = std::chrono::steady_clock;
+    const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    const Clock::time_point start = Clock::now();
+    auto t = std::make_shared<PyTopology>();
+    t->surface = s;
     StudyOptions so;
     so.width = rational_of(width, "width");
     if (so.width.sign() <= 0) throw py::value_error("width " + width + ": must be positive");
@@ -229,20 +255,29 @@ void register_polysurf(py::module_& m) {
     so.deadline = deadline_after(time_limit);
     so.progress = step_hook(w);
     py::dict d;
-    RidgeGraph g;
-    StudyPoints st;
+    RidgeGraph& g = t->graph;
+    StudyPoints& st = t->study;
     {
       py::gil_scoped_release release;
-      // The ridge curve once; the study points and the graph from it.
+      // As jetridge polysurf topology does: P, then the study points, then the graph.
       ComputeOptions co;
       co.progress = so.progress;
+      Clock::time_point t0 = Clock::now();
       const RidgeCurve r = ridge_curve(s->s, co);
+      t->seconds.emplace_back("ridge_curve", since(t0));
       st = study_points(s->s, so);
       if (!st.stopped.empty()) throw TimeLimit("topology: " + st.stopped);
+      for (const auto& [name, x] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
+        t->seconds.emplace_back(name, x->seconds);
       TopologyOptions to;
       to.progress = so.progress;
       if (time_limit > 0) to.deadline = deadline_after(time_limit);
       g = ridge_topology(r, s->s.domain, st, to);
+      t->seconds.insert(t->seconds.end(), {{"regularize", g.seconds.regularize},
+                                           {"study_fibres", g.seconds.study_fibres},
+                                           {"intermediate_fibres", g.seconds.intermediate_fibres},
+                                           {"connect", g.seconds.connect},
+                                           {"total", since(start)}});
     }
     const auto system = [](const StudySystem& x) {
       py::dict e;
@@ -282,7 +317,16 @@ void register_polysurf(py::module_& m) {
     d["counts"] = counts;
     d["components"] = connected_components(g);
     d["degree_violations"] = degree_violations(g);
-    return d;
+    return py::make_tuple(d, t);
+  });
+
+  py::class_<PyTopology, std::shared_ptr<PyTopology>>(m, "_Topology")
+      .def("json", &PyTopology::json)
+      .def("svg", [](const PyTopology& t) { return graph_svg(t.graph, t.surface->s.domain); })
+      .def("obj", [](const PyTopology& t) { return graph_obj(t.graph, t.surface->s); });
+  m.def("_write_text", [](const std::string& path, const std::string& text) {
+    py::gil_scoped_release release;
+    jetridge::write_file_atomic(path, text);
   });
 }
 

@@ -194,9 +194,17 @@ def test_polysurf_topology_counts_and_graph(cli, tmp_path):
     # A small generic height function (a few seconds): one 3-ridge umbilic, purple, critical and border points.
     surf = tmp_path / "small.surf"
     surf.write_text("domain -1 1 -1 1\nheight u^3 - 2*u*v^2 + (u^2 + 2*v^2)/2 + u*v/3 + v^3/5\n")
-    cli("polysurf", "topology", surf, "--json", tmp_path / "G.json")
+    cli("polysurf", "topology", surf, "--json", tmp_path / "G.json", "--svg", tmp_path / "G.svg", "--obj",
+        tmp_path / "G.obj")
     g = json.loads((tmp_path / "G.json").read_text())
     t = polysurf.topology(surf)
+    # The same files, by the library's one writer (timings aside).
+    t.write_svg(tmp_path / "py.svg")
+    t.write_obj(tmp_path / "py.obj")
+    assert (tmp_path / "py.svg").read_bytes() == (tmp_path / "G.svg").read_bytes()
+    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "G.obj").read_bytes()
+    mine = json.loads(t.json())
+    assert mine.pop("seconds").keys() == g.pop("seconds").keys() and mine == g
     for kind, n in t.counts.items():
         assert g["counts"][kind] == n
     assert t.counts["umbilic-3"] + t.counts["umbilic-1"] >= 1 and t.counts["border"] > 0

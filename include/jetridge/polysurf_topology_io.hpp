@@ -1,0 +1,39 @@
+// jetridge/polysurf_topology_io.hpp — the certified topology's outputs, written by the library
+// so that the command line and the Python package give the same files: the JSON document
+// (systems' counts, graph vertices with their certified boxes, edges, counts by kind), the
+// graph over the domain as SVG (Fig. 7.4) and lifted onto the surface as OBJ.
+#pragma once
+
+#include <jetridge/polysurf_parse.hpp>
+#include <jetridge/polysurf_study.hpp>
+#include <jetridge/polysurf_topology.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jetridge::polysurf {
+
+// What a topology run produced.
+struct TopologyDocument {
+  std::string surface;                 // the surface's file as given
+  const StudyPoints* study = nullptr;  // the systems' counts, when computed
+  const RidgeGraph* graph = nullptr;   // the graph, complete or partial (time limit), when there is one
+  bool complete = false;
+  std::string stopped_before;          // the stage the time limit stopped, when not complete
+  std::vector<std::pair<std::string, double>> seconds;  // wall time by stage, "total" included
+};
+
+// JSON (keys sorted, indented by 2, a final newline): surface, kind, domain (exact), systems
+// {S_u, S_p, S_c, S_b: computed, complex, real, in_domain, on_sides, complex_before_localization},
+// complete, stopped_before, vertices [{u, v, kind, box {u, v (outward-rounded doubles), u_exact,
+// v_exact}, below, above}], edges [{a, b, color}], counts {by kind, edges, components, fibres},
+// degree_violations, box_refinements (complete runs), seconds.
+std::string topology_json(const Surface& surface, const TopologyDocument& doc);
+// G over the domain, u to the right and v upward, 800 pixels on the longer side: edges in their
+// colours, umbilics (3-ridge green, 1-ridge gold), purple and critical points as discs.
+std::string graph_svg(const RidgeGraph& g, const Domain& domain);
+// G lifted onto the surface: each vertex at Phi of its box's midpoint ("v x y z"), edges "l a b".
+std::string graph_obj(const RidgeGraph& g, const Surface& surface);
+
+}  // namespace jetridge::polysurf

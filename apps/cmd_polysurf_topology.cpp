@@ -7,7 +7,7 @@
 
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_topology.hpp>
-#include <jetridge/polysurf_topology_io.hpp>
+#include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
 #include <chrono>

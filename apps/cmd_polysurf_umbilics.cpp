@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "polysurf_cli.hpp"
 
+#include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
 #include <cstdio>
@@ -18,15 +19,6 @@ namespace ps = jetridge::polysurf;
 struct UmbilicArgs {
   std::string surface, json, width = "1e-6";
 };
-
-// [lo, hi] as two JSON numbers (doubles rounded outward) and as exact rational strings.
-nlohmann::json interval(const ps::Rational& lo, const ps::Rational& hi) {
-  const auto [l, h] = ps::enclosing_doubles(lo, hi);
-  return nlohmann::json::array({l, h});
-}
-nlohmann::json exact_interval(const ps::Rational& lo, const ps::Rational& hi) {
-  return nlohmann::json::array({lo.str(), hi.str()});
-}
 
 void run_umbilics(const UmbilicArgs& a) {
   const std::optional<ps::Rational> width = ps::Rational::parse(a.width);
@@ -46,36 +38,7 @@ void run_umbilics(const UmbilicArgs& a) {
     throw ps::UmbilicError(a.surface + ": " + e.what());
   }
   ticker.step("writing " + a.json);
-  nlohmann::json list = nlohmann::json::array();
-  const ps::Rational two(2);
-  for (const ps::Umbilic& m : u.umbilics) {
-    nlohmann::json j;
-    j["u_box"] = interval(m.box.u0, m.box.u1);
-    j["v_box"] = interval(m.box.v0, m.box.v1);
-    j["u"] = ((m.box.u0 + m.box.u1) / two).to_double();
-    j["v"] = ((m.box.v0 + m.box.v1) / two).to_double();
-    if (m.ridges != 0)
-      j["ridges"] = m.ridges;
-    else
-      j["ridges"] = nullptr;  // delta(P3) = 0 to the precision tried: not generic
-    j["u_box_exact"] = exact_interval(m.box.u0, m.box.u1);
-    j["v_box_exact"] = exact_interval(m.box.v0, m.box.v1);
-    list.push_back(std::move(j));
-  }
-  const ps::Domain& d = surface.domain;
-  nlohmann::json out = {{"surface", a.surface},
-                        {"kind", polysurf_cli::kind_name(surface.kind)},
-                        {"domain", {d.u0.str(), d.u1.str(), d.v0.str(), d.v1.str()}},
-                        {"width", width->str()},
-                        {"complex", u.complex_solutions},
-                        {"real", u.real_solutions},
-                        {"in_domain", u.in_domain},
-                        {"umbilics", std::move(list)},
-                        {"method", u.method},
-                        {"resultant_degree", u.resultant_degree},
-                        {"eliminant_degree", u.eliminant_degree},
-                        {"seconds", u.seconds}};
-  polysurf_cli::write_json(a.json, out);
+  jetridge::write_file_atomic(a.json, ps::umbilics_json(u, surface, a.surface, *width));
   ticker.step("");
   long three = 0;
   for (const ps::Umbilic& m : u.umbilics) three += m.ridges == 3;

@@ -236,9 +236,11 @@ class Umbilics:
     ``complex_solutions``, ``real_solutions``, ``in_domain`` (counts of distinct solutions);
     ``boxes``: for each in-domain one, by increasing u, (u0, u1, v0, v1) as Fractions, a closed
     box holding exactly it; ``ridges``: 1 or 3 per umbilic (0 if not certified); ``method``,
-    ``resultant_degree``, ``eliminant_degree``, ``seconds``."""
+    ``resultant_degree``, ``eliminant_degree``, ``seconds``. :meth:`json` / :meth:`write_json`:
+    the document of ``jetridge polysurf umbilics --json``."""
 
-    def __init__(self, d):
+    def __init__(self, d, u):
+        self._u = u
         self.complex_solutions = d["complex_solutions"]
         self.real_solutions = d["real_solutions"]
         self.in_domain = d["in_domain"]
@@ -248,6 +250,13 @@ class Umbilics:
         self.resultant_degree = d["resultant_degree"]
         self.eliminant_degree = d["eliminant_degree"]
         self.seconds = d["seconds"]
+
+    def json(self):
+        """The JSON document of ``jetridge polysurf umbilics --json`` as text."""
+        return self._u.json()
+
+    def write_json(self, path):
+        _jetridge._write_text(_fspath(path), self.json())
 
     @property
     def centres(self):
@@ -263,7 +272,7 @@ def umbilics(surface, *, width=Fraction(1, 10**6), time_limit=None, progress=Non
     """The exact umbilics of ``surface``, each in a certified box at most ``width`` wide
     (a Fraction, an int or a string such as "1/1000000"). Returns :class:`Umbilics`."""
     s = _surface(surface)
-    return Umbilics(_jetridge._umbilics(s._s, _width(width), _time_limit(time_limit), _progress(progress)))
+    return Umbilics(*_jetridge._umbilics(s._s, _width(width), _time_limit(time_limit), _progress(progress)))
 
 
 class Plot:

@@ -10,7 +10,7 @@
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/io.hpp>
 #include <jetridge/polysurf_topology.hpp>
-#include <jetridge/polysurf_topology_io.hpp>
+#include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
 #include <pybind11/stl.h>
@@ -59,6 +59,14 @@ py::tuple poly_parts(const ZPoly& p) {
 struct PySurface {
   Surface s;
   std::string source;  // its file, or what the caller named it
+};
+
+// An umbilic set, kept for its JSON.
+struct PyUmbilics {
+  std::shared_ptr<PySurface> surface;
+  UmbilicSet set;
+  Rational width;
+  std::string json() const { return umbilics_json(set, surface->s, surface->source, width); }
 };
 
 // A topology run, kept for its files.
@@ -217,7 +225,10 @@ void register_polysurf(py::module_& m) {
     o.width = rational_of(width, "width");
     if (o.width.sign() <= 0) throw py::value_error("width " + width + ": must be positive");
     o.progress = step_hook(w);
-    UmbilicSet u;
+    auto keep = std::make_shared<PyUmbilics>();
+    keep->surface = s;
+    keep->width = o.width;
+    UmbilicSet& u = keep->set;
     {
       py::gil_scoped_release release;
       u = umbilics(s->s, o);
@@ -237,8 +248,9 @@ void register_polysurf(py::module_& m) {
     d["resultant_degree"] = u.resultant_degree;
     d["eliminant_degree"] = u.eliminant_degree;
     d["seconds"] = u.seconds;
-    return d;
+    return py::make_tuple(d, keep);
   });
+  py::class_<PyUmbilics, std::shared_ptr<PyUmbilics>>(m, "_Umbilics").def("json", &PyUmbilics::json);
 
   m.def("_topology", [](const std::shared_ptr<PySurface>& s, const std::string& width, int threads, double time_limit,
                         const py::object& progress) {

@@ -176,6 +176,9 @@ def test_polysurf_P_Q_and_umbilics_of_bezier44(cli, tmp_path):
         assert r == (e["ridges"] or 0)
     assert (u.complex_solutions, u.real_solutions, u.in_domain) == (
         expected["complex"], expected["real"], expected["in_domain"])
+    # The same document, by the library's one writer (timing aside).
+    mine = json.loads(u.json())
+    assert mine.pop("seconds") > 0 and expected.pop("seconds") > 0 and mine == expected
 
 
 def test_polysurf_plot(cli, tmp_path):

@@ -1,5 +1,5 @@
-// The certified topology's JSON, SVG and OBJ (polysurf_topology_io.hpp).
-#include <jetridge/polysurf_topology_io.hpp>
+// The certified topology's JSON, SVG and OBJ (polysurf_io.hpp).
+#include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
 #include <nlohmann/json.hpp>

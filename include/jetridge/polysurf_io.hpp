@@ -1,18 +1,27 @@
-// jetridge/polysurf_topology_io.hpp — the certified topology's outputs, written by the library
-// so that the command line and the Python package give the same files: the JSON document
-// (systems' counts, graph vertices with their certified boxes, edges, counts by kind), the
-// graph over the domain as SVG (Fig. 7.4) and lifted onto the surface as OBJ.
+// jetridge/polysurf_io.hpp — the exact layers' outputs, written by the library so that the
+// command line and the Python package give the same files: the exact umbilics' JSON; the
+// certified topology's JSON document (systems' counts, graph vertices with their certified
+// boxes, edges, counts by kind), its graph over the domain as SVG (Fig. 7.4) and lifted onto
+// the surface as OBJ. (The umbilics' writer is in src/polysurf/, the topology's in src/topology/.)
 #pragma once
 
 #include <jetridge/polysurf_parse.hpp>
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_topology.hpp>
+#include <jetridge/polysurf_umbilics.hpp>
 
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace jetridge::polysurf {
+
+// JSON (keys sorted, indented by 2, a final newline): surface (its file as given), kind, domain,
+// width, complex, real, in_domain, umbilics [{u_box, v_box (outward-rounded doubles), u, v (box
+// centres), ridges (1, 3 or null when not certified), u_box_exact, v_box_exact}], method,
+// resultant_degree, eliminant_degree, seconds.
+std::string umbilics_json(const UmbilicSet& set, const Surface& surface, const std::string& source,
+                          const Rational& width);
 
 // What a topology run produced.
 struct TopologyDocument {

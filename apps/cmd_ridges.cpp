@@ -408,7 +408,7 @@ void register_ridges_command(CLI::App& app) {
                         ->check(CLI::NonNegativeNumber)
                         ->needs(filter);
   filter->needs(threshold);
-  cmd->add_option("--umbilics", args->umbilics,
+  cmd->add_option("--umbilic-method", args->umbilics,
                   "Umbilic detection: thesis (§5.4.2: a patch per triangle where k1 - k2 is least, index along its "
                   "contour), regions (the index of every triangle from a discrete connection, summing to the Euler "
                   "characteristic; singular triangles the data cannot resolve taken together), auto (regions when the "

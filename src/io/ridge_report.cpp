@@ -126,6 +126,9 @@ std::string ridge_report_json(const RidgeReport& report, const RidgeRunInfo& inf
                         {"umbilic_index_sum", sum},
                         {"singular_triangles", report.singular_triangles},
                         {"cancelled_groups", report.cancelled_groups}};
+    if (!report.closed)
+      j["consistency"]["note"] = "the mesh is not closed: Poincare-Hopf relates the indices to the Euler characteristic "
+                                 "only with the field's turning along the boundary, so no sum is expected";
     j["warnings"] = warnings;
   }
   if (!info.point_cloud_surface.empty()) {

@@ -61,7 +61,7 @@ void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::s
   std::string why;
   if (options.umbilics == UmbilicMethod::thesis)
     why = "the patch method (§5.4.2) keeps each umbilic alone, and noise makes spurious pairs of opposite index; "
-          "--umbilics regions (with --radius auto on noisy data) keeps only what the data resolve";
+          "--umbilic-method regions (with --radius auto on noisy data) keeps only what the data resolve";
   else if (regions.unresolved > 0)
     why = format("%.0f triangles have a vertex whose fit failed or is unusable, so their index is unknown",
                  static_cast<double>(regions.unresolved));

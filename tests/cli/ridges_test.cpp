@@ -235,7 +235,7 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
       {shell_quoted(mesh_) + outputs + " --radius 100x", "--radius"},
       {shell_quoted(mesh_) + outputs + " --radius 2x --rings 2", "--radius"},
       {shell_quoted(mesh_) + outputs + " --radius 2x --fit interp", "--radius"},
-      {shell_quoted(mesh_) + outputs + " --umbilics patches", "--umbilics"},
+      {shell_quoted(mesh_) + outputs + " --umbilic-method patches", "--umbilic-method"},
   };
   for (const Case& c : cases) {
     const CliRun r = run_cli(out, "ridges " + c.args);
@@ -303,7 +303,7 @@ TEST_F(CliRidges, HelpExplainsTheOptions) {
   ASSERT_EQ(r.status, 0);
   for (const char* opt : {"--output", "--report", "--png", "--view", "--size", "--degree", "--tag", "--umbilic-patch",
                           "--filter", "--threshold", "--crest", "--threads", "--binary", "blue hyperbolic = green",
-                          "--radius", "--umbilics",
+                          "--radius", "--umbilic-method",
                           "=1200x900", "=3"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }

@@ -253,7 +253,7 @@ void run_ridges(const RidgesArgs& a) {
   if (sample.is_mesh) mesh = std::move(sample.mesh);
   else if (fit.neighborhood.kind == NeighborhoodRule::Kind::rings)
     throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
-  else if (a.fit.radius_given() && a.fit.radius != "auto")
+  else if (a.fit.radius_given() && a.fit.radius != "auto" && a.fit.radius != "off")
     throw std::invalid_argument(a.input + ": --radius R needs a mesh; this file is a point cloud (use --neighbors K, "
                                           "or --radius auto: the noise is measured on the surface through the points)");
   before.emplace_back("read", seconds_since(t));
@@ -293,15 +293,8 @@ void run_ridges(const RidgesArgs& a) {
     sample.cloud = PointCloud();
     before.emplace_back("surface", cloud.seconds);
     if (fit.automatic_scale) {
-      // The surface through the points carries their noise: measured on it and, when
-      // there is any, the jets fitted again on its metric neighbourhoods.
       t = Clock::now();
-      const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), fit.threads);
-      const EstimateOptions on_surface = resolve_scale(view(mesh), adjacency, fit, &scale);
-      if (on_surface.neighborhood.kind == NeighborhoodRule::Kind::radius) {
-        fit = on_surface;
-        estimate_mesh(view(mesh), adjacency, {}, fit, monge);
-      }
+      fit = refit_on_surface(mesh, fit, monge, &scale);
       before.emplace_back("scale", seconds_since(t));
     }
   }

@@ -77,14 +77,25 @@ void orient_to_surface(Reconstruction& r, std::span<MongeForm> monge);
 Reconstruction surface_for_ridges(const PointCloud& cloud, std::span<MongeForm> monge,
                                   const ReconstructionOptions& options = {});
 
+// The automatic scale (scale.hpp) on the surface through the points, which
+// carries their noise: when fit.automatic_scale and the noise is not
+// negligible, the jets are fitted again on the surface's metric
+// neighbourhoods (estimate_mesh, oriented by its faces) into `monge`. Returns
+// the options used; `scale` (optional) gets what was measured.
+EstimateOptions refit_on_surface(const TriMesh& surface, const EstimateOptions& fit, std::span<MongeForm> monge,
+                                 ScaleChoice* scale = nullptr);
+
 // The whole chapter-5 pipeline on a point cloud: jets on the cloud
 // (estimate_point_cloud with `fit`), the reconstructed surface oriented by
 // those normals, the Monge forms made to agree with it, and extract_ridges on
-// it. Same options as for meshes.
+// it. Same options as for meshes; with fit.automatic_scale, refit_on_surface
+// and the noise-aware ridge options (noise_aware) when there is noise.
 struct PointCloudRidges {
   Reconstruction surface;
   std::vector<MongeForm> monge;  // per point, oriented with the surface
   RidgeReport report;
+  ScaleChoice scale;        // the automatic scale on the surface (samples == 0: not used)
+  EstimateOptions fit_used;
   double jets_seconds = 0;
 };
 PointCloudRidges extract_ridges_point_cloud(const PointCloud& cloud, const EstimateOptions& fit,

@@ -208,8 +208,21 @@ PointCloudRidges extract_ridges_point_cloud(const PointCloud& cloud, const Estim
   out.monge = estimate_point_cloud(cloud, fit);
   out.jets_seconds = seconds_since(t);
   out.surface = surface_for_ridges(cloud, out.monge, options);
-  out.report = extract_ridges(view(out.surface.mesh), out.monge, ridges);
+  out.fit_used = refit_on_surface(out.surface.mesh, fit, out.monge, &out.scale);
+  out.report = extract_ridges(view(out.surface.mesh), out.monge, noise_aware(ridges, out.scale, out.fit_used));
   return out;
+}
+
+EstimateOptions refit_on_surface(const TriMesh& surface, const EstimateOptions& fit, std::span<MongeForm> monge,
+                                 ScaleChoice* scale) {
+  if (!fit.automatic_scale) return fit;
+  const Csr adjacency = vertex_adjacency(surface.triangles, surface.num_vertices(), fit.threads);
+  ScaleChoice c;
+  const EstimateOptions used = resolve_scale(view(surface), adjacency, fit, &c);
+  if (scale) *scale = c;
+  if (used.neighborhood.kind != NeighborhoodRule::Kind::radius) return fit;
+  estimate_mesh(view(surface), adjacency, {}, used, monge);
+  return used;
 }
 
 }  // namespace jetridge

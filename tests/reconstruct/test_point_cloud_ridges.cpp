@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
+#include <string>
 
 using namespace jetridge;
 using namespace jetridge::testing_detail;
@@ -252,3 +254,37 @@ TEST(PointCloudRidges, BlendSampleSixLemonsOrMonstarsAndTwoStars) {
   EXPECT_EQ(index_sum(r.report), 2.0);
 }
 
+
+// Noisy clouds: each point moved along the exact normal by 1 % and 2 % of the
+// mean spacing. The automatic scale measures the noise on the surface through
+// the points and fits the jets again there: the ellipsoid's four umbilics, its
+// principal sections, nothing of the noise's.
+TEST(PointCloudRidges, NoisyEllipsoidSampleAtTheAutomaticScale) {
+  const Ellipsoid e(1, 0.8, 0.6);
+  Expected exact;
+  for (const auto& p : e.umbilics()) exact.positions.push_back(p), exact.indices.push_back(0.5);
+  const double spacing = std::sqrt(4 * std::numbers::pi * 0.8 / 20000);
+  for (const double sigma : {0.01, 0.02}) {
+    PointCloud cloud = sample_ellipsoid(e, 20000, 11, /*normals=*/true);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> normal(0.0, sigma * spacing);
+    for (std::size_t i = 0; i < cloud.num_points(); ++i) {
+      const double s = normal(rng);
+      for (int k = 0; k < 3; ++k) cloud.positions[3 * i + k] += s * cloud.normals[3 * i + k];
+    }
+    EstimateOptions fit;
+    fit.automatic_scale = true;
+    const PointCloudRidges r = extract_ridges_point_cloud(cloud, fit, RidgeOptions{});
+    const std::string what = "noisy ellipsoid cloud " + std::to_string(sigma);
+    EXPECT_FALSE(r.scale.negligible) << what;
+    EXPECT_EQ(r.fit_used.neighborhood.kind, NeighborhoodRule::Kind::radius) << what;
+    EXPECT_NEAR(r.scale.noise / spacing, sigma, 0.4 * sigma) << what;  // spacing is not the surface's mean edge
+    expect_umbilics(r.report, exact, 4 * spacing, what.c_str());
+    EXPECT_EQ(index_sum(r.report), 2.0) << what;
+    EXPECT_LE(r.report.lines.size(), 10u) << what;
+    const auto [on, total] = length_near(r.report.lines, -1, spacing, [](const double* m) {
+      return std::min({std::abs(m[0]), std::abs(m[1]), std::abs(m[2])});
+    });
+    EXPECT_GT(on / total, 0.9) << what;
+  }
+}

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace jetridge::io_detail {
 
@@ -28,8 +29,20 @@ ExpectedCounts check_obj(std::string_view bytes) {
     } else if (t[0] == "f") {
       if (t.size() < 4)
         throw Problem("line " + std::to_string(n) + ": face with fewer than 3 corners");
-      for (std::size_t i = 1; i < t.size(); ++i)
-        require_integer_token(t[i].substr(0, t[i].find('/')), n, "vertex index");
+      // OpenMesh reads indices as int and silently drops a face whose index
+      // does not fit: every part of every corner must be a 32-bit index.
+      for (std::size_t i = 1; i < t.size(); ++i) {
+        std::string_view corner = t[i];
+        for (int part = 0; !corner.empty() || part == 0; ++part) {
+          const std::size_t slash = corner.find('/');
+          const std::string_view item = corner.substr(0, slash);
+          corner = slash == std::string_view::npos ? std::string_view{} : corner.substr(slash + 1);
+          if (item.empty() && part > 0) continue;  // "1//3": no texture index
+          const long long index = require_integer_token(item, n, part == 0 ? "vertex index" : "texture or normal index");
+          if (index > std::numeric_limits<std::int32_t>::max() || index < -std::numeric_limits<std::int32_t>::max())
+            throw Problem("line " + std::to_string(n) + ": index " + std::string(item) + " out of range");
+        }
+      }
     }
   }
   return {vertices, std::nullopt};

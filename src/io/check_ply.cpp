@@ -54,6 +54,17 @@ ScalarType scalar_type(std::string_view t) {
   return it == types.end() ? ScalarType{} : it->second;
 }
 
+// Digits with at most one '.', up to 8 characters, and the value 1 (the only PLY version).
+bool plain_version(std::string_view v) {
+  if (v.empty() || v.size() > 8 || v.find_first_not_of("0123456789.") != std::string_view::npos) return false;
+  const std::size_t dot = v.find('.');
+  if (dot != std::string_view::npos && (dot == 0 || v.find('.', dot + 1) != std::string_view::npos)) return false;
+  const std::string_view whole = v.substr(0, dot);
+  const std::string_view fraction = dot == std::string_view::npos ? std::string_view{} : v.substr(dot + 1);
+  return whole.find_first_not_of('0') == whole.size() - 1 && whole.back() == '1' &&
+         fraction.find_first_not_of('0') == std::string_view::npos;
+}
+
 [[noreturn]] void bad_header(std::size_t line, const std::string& why) {
   throw Problem("malformed PLY header (line " + std::to_string(line) + "): " + why);
 }
@@ -78,6 +89,9 @@ Header read_header(std::string_view bytes) {
     }
     if (t[0] == "format") {
       if (t.size() != 3) bad_header(n, "expected 'format <kind> 1.0'");
+      // OpenMesh loops forever on a version that does not read as a number
+      // ("x", "1e999", "/1.0"): only plain decimals ("1.0", "1") pass.
+      if (!plain_version(t[2])) bad_header(n, "format version must be 1.0, not '" + excerpt(t[2]) + "'");
       if (t[1] == "ascii") h.format = Format::ascii;
       else if (t[1] == "binary_little_endian") h.format = Format::binary_le;
       else if (t[1] == "binary_big_endian") h.format = Format::binary_be;

@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -109,6 +110,36 @@ TEST(cli_bad_input, LenientAcceptsIsolatedVertexAndFlagsIt) {
   const auto& centre = rows[1 + 24];
   EXPECT_EQ(std::stoul(centre[26]) & isolated, 0u);
   EXPECT_NEAR(std::fabs(std::stod(centre[6])), 1.0, 0.05);
+}
+
+}  // namespace
+}  // namespace jetridge
+
+namespace jetridge {
+namespace {
+
+// PLY versions that made OpenMesh's reader spin forever: refused at once by
+// curvature and ridges (run under timeout(1), so that a regression fails
+// instead of hanging the suite; the bound is a hang detector, not a timing).
+TEST(cli_bad_input, PlyVersionsEndAtOnceWithOneLine) {
+  for (const std::string version : {std::string("x"), std::string("1e999"), std::string("/1.0"),
+                                    std::string("1\0.0", 4), std::string("nan")}) {
+    TempDir dir;
+    const std::string input = dir.write("v.ply", testing::ply_version(version) + "0 0 0\n1 0 0\n0 1 0\n");
+    for (const char* command : {"curvature", "ridges"}) {
+      const std::string out = std::string(command) == "ridges" ? "OUT.vtk" : "OUT.csv";
+      const auto start = std::chrono::steady_clock::now();
+      const CliRun r = testing::run_cli(dir, std::string("--version >/dev/null && timeout 20 '") + JETRIDGE_CLI + "' " +
+                                                 command + " " + shell_quoted(input) + " -o " +
+                                                 shell_quoted(dir.path(out)));
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      EXPECT_EQ(r.status, 1) << command << " on version '" << version << "': " << r.err;
+      EXPECT_LT(seconds, 5.0) << command << " on version '" << version << "'";
+      EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+      EXPECT_NE(r.err.find("version"), std::string::npos) << r.err;
+      EXPECT_FALSE(std::filesystem::exists(dir.path(out)));
+    }
+  }
 }
 
 }  // namespace

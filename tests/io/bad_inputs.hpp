@@ -66,6 +66,25 @@ inline std::string binary_stl(const std::vector<std::vector<float>>& facets, std
   return s;
 }
 
+// A PLY header whose format line has the given version, for 3 vertices.
+inline std::string ply_version(const std::string& version, const std::string& kind = "ascii") {
+  return "ply\nformat " + kind + " " + version +
+         "\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+}
+
+// A strip of `faces` triangles whose last face has the index 2^31.
+inline std::string obj_strip_with_huge_index(int faces) {
+  std::string s;
+  for (int i = 0; i < faces / 2 + 1; ++i) s += "v " + std::to_string(i) + " 0 0\nv " + std::to_string(i) + " 1 0\n";
+  for (int f = 0; f < faces; ++f) {
+    const int a = 2 * (f / 2) + 1;  // 1-based: bottom a, top a + 1, next bottom a + 2, next top a + 3
+    s += f % 2 == 0 ? "f " + std::to_string(a) + " " + std::to_string(a + 2) + " " + std::to_string(a + 1) + "\n"
+                    : "f " + std::to_string(a + 1) + " " + std::to_string(a + 2) + " " +
+                          (f == faces - 1 ? std::string("2147483648") : std::to_string(a + 3)) + "\n";
+  }
+  return s;
+}
+
 inline const std::string one_triangle_off = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
 
 inline std::vector<BadInput> bad_inputs() {
@@ -96,6 +115,13 @@ inline std::vector<BadInput> bad_inputs() {
       {"PlyEmptyHugeElement", "huge.ply", BadInput::file,
        "ply\nformat ascii 1.0\nelement junk 1000000000000000000\n" + ply_ascii_header(3, -1).substr(20) + tri, "header"},
       {"PlyNotPly", "notply.ply", BadInput::file, "plx\nformat ascii 1.0\n", "header"},
+      // Versions OpenMesh's PLY reader loops forever on.
+      {"PlyVersionWord", "vword.ply", BadInput::file, ply_version("x") + tri, "version"},
+      {"PlyVersionOverflow", "vhuge.ply", BadInput::file, ply_version("1e999") + tri, "version"},
+      {"PlyVersionSlash", "vslash.ply", BadInput::file, ply_version("/1.0") + tri, "version"},
+      {"PlyVersionNul", "vnul.ply", BadInput::file, ply_version(std::string("1\0.0", 4)) + tri, "version"},
+      {"PlyVersionBinaryWord", "vbin.ply", BadInput::file,
+       ply_version("one", "binary_little_endian") + std::string(36, '\0'), "version"},
       {"PlyUnknownType", "type.ply", BadInput::file,
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n" + tri, "header"},
       {"PlyNoXyz", "noxyz.ply", BadInput::file,
@@ -136,6 +162,11 @@ inline std::vector<BadInput> bad_inputs() {
       {"ObjIndexTooLarge", "oor.obj", BadInput::file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "out of range"},
       {"ObjIndexZero", "zero.obj", BadInput::file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "out of range"},
       {"ObjIndexNegative", "negidx.obj", BadInput::file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9\n", "out of range"},
+      // OpenMesh drops a face with an index of 2^31 or more (the file then read as a cloud).
+      {"ObjIndex2Pow31", "big.obj", BadInput::file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2147483648\n", "out of range"},
+      {"ObjIndex2Pow32Plus3", "big3.obj", BadInput::file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967299\n",
+       "out of range"},
+      {"ObjIndexHugeAmongMany", "bigmany.obj", BadInput::file, obj_strip_with_huge_index(800), "out of range"},
       {"PlyAsciiIndexNegative", "negidx.ply", BadInput::file, ply_ascii_header(3, 1) + tri + "3 0 -2 1\n", "out of range"},
       {"PlyBinaryIndexTooLarge", "oor.ply", BadInput::file,
        ply_binary_header(3, 1) + ply_binary_vertex(0, 0, 0) + ply_binary_vertex(1, 0, 0) + ply_binary_vertex(0, 1, 0) +

@@ -245,6 +245,7 @@ void run_ridges(const RidgesArgs& a) {
   }
   std::vector<MongeForm>().swap(monge);
 
+  OutputSet outputs;  // all of -o, --png, --report appear, or none
   if (!a.output.empty()) {
     t = Clock::now();
     RidgeFileOptions fo;
@@ -269,6 +270,7 @@ void run_ridges(const RidgesArgs& a) {
     info.timings_s_after = after;
     write_ridge_report(a.report, report, info);
   }
+  outputs.commit();
   if (!a.quiet) {
     std::vector<std::pair<std::string, double>> all = before;
     all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace jetridge {
 
@@ -65,6 +66,41 @@ void write_quantities_ply(const std::string& path, std::span<const double> posit
 
 // Any bytes, atomically: the file appears only complete (std::runtime_error on failure).
 void write_file_atomic(const std::string& path, std::string_view bytes);
+
+// Removes the temporaries of every output still being written (async-signal-safe; what
+// jetridge's SIGINT/SIGTERM/SIGHUP handler does before the process dies of the signal).
+void remove_unfinished_outputs() noexcept;
+
+namespace io_detail {
+class AtomicFile;
+}
+
+// The outputs of one run, all or none: while an OutputSet is open on a thread,
+// every file that jetridge's writers complete on that thread is kept as a
+// finished (fsync'ed) temporary next to its target, and commit() renames them
+// all into place at the end. A set destroyed without commit() (an exception, a
+// later output that failed) removes them: none of the outputs appears, and files
+// they would have replaced are left as they were. A set opened inside another
+// joins it on commit(). The renames come last, in the order the files were written.
+class OutputSet {
+ public:
+  OutputSet();
+  ~OutputSet();
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  // Throws std::runtime_error if a rename fails (the files not yet renamed are removed).
+  void commit();
+
+ private:
+  friend class io_detail::AtomicFile;
+  struct Pending {
+    std::string temp, target, path;
+    int slot;
+  };
+  void add(std::string temp, std::string target, std::string path, int slot);
+  OutputSet* outer_;
+  std::vector<Pending> pending_;
+};
 
 // The CSV/PLY column names, in order.
 std::span<const char* const> quantity_columns();

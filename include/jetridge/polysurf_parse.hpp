@@ -65,6 +65,13 @@ Surface parse_surface(std::string_view text, const std::string& source = "<input
 // Reads and parses a file; an unreadable file throws std::runtime_error naming it.
 Surface read_surface_file(const std::string& path, const ParseOptions& options = {});
 
+// Doubts about a parametrization that the parser accepts: points of the closed domain where it
+// is singular (Phi_u x Phi_v = 0, no tangent plane: `x u^2` at u = 0). Each warning is certain
+// (an exact zero at a rational point, or a sign change of a common factor of the normal's
+// components, which then vanishes on a curve through the domain); a singular point that is
+// isolated and off the 17 x 17 grid of rational sample points is not seen. Empty when none found.
+std::vector<std::string> parametrization_warnings(const Surface& surface);
+
 // Programmatic construction (no degree cap).
 Surface height_surface(const QPoly& h, const Domain& domain = {});
 Surface parametric_surface(const QPoly& x, const QPoly& y, const QPoly& z, const Domain& domain = {});

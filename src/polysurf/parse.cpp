@@ -29,6 +29,12 @@ namespace {
 constexpr std::size_t max_number_length = 1000;  // characters of one numeric literal
 constexpr int max_nesting = 200;                 // parentheses and unary signs, against stack exhaustion
 constexpr long max_coefficient_bits = 10000;     // about 3000 digits, numerator and denominator
+// Domain ends enter every Taylor shift and pixel boundary of the exact layer raised to the
+// degree of P: 64 bits each keeps those sizes moderate and is more than any domain needs.
+constexpr unsigned long max_domain_bits = 64;
+
+// A number's decimal text, shortened for a message.
+std::string excerpt(const std::string& s) { return s.size() <= 40 ? s : s.substr(0, 20) + "..." + s.substr(s.size() - 8); }
 
 // Bits of the largest numerator or denominator among the coefficients of p.
 long coefficient_bits(const QPoly& p) {
@@ -161,6 +167,11 @@ class ExprParser {
     if (p.total_degree() > max_degree_)
       fail(column, "degree " + std::to_string(p.total_degree()) + " exceeds the maximum total degree " +
                        std::to_string(max_degree_) + " of a surface component");
+    check_bits(p, column);
+  }
+  // Every operator's result is checked, so no intermediate value exceeds the limit
+  // by more than one operation: the parse stays linear in the length of the text.
+  void check_bits(const QPoly& p, int column) const {
     if (coefficient_bits(p) > max_coefficient_bits)
       fail(column, "coefficients too large (more than " + std::to_string(max_coefficient_bits) + " bits)");
   }
@@ -177,9 +188,12 @@ class ExprParser {
     QPoly p = term();
     while (is_op("+") || is_op("-")) {
       const bool plus = peek().text == "+";
+      const int column = peek().column;
       ++i_;
       QPoly q = term();
       p = plus ? p + q : p - q;
+      // Sums of fractions grow their denominators (1/3 + 1/7 + 1/11 ...).
+      check_bits(p, column);
     }
     return p;
   }
@@ -206,6 +220,7 @@ class ExprParser {
         const Rational c = q.constant();
         if (c.is_zero()) fail(operand_column, "division by zero");
         p = (Rational(1) / c) * p;
+        check_bits(p, column);
       }
     }
     return p;
@@ -427,6 +442,11 @@ class SurfaceParser {
     }
     if (toks[i].kind != Tok::end)
       fail(n, toks[i].column, "'domain u0 u1 v0 v1' takes four numbers; unexpected '" + toks[i].text + "'");
+    for (int k = 0; k < 4; ++k)
+      if (fmpz_bits(out[k]->num()) > max_domain_bits || fmpz_bits(out[k]->den()) > max_domain_bits)
+        fail(n, columns[k], std::string("domain end ") + names[k] + " = " + excerpt(out[k]->str()) +
+                                " too large: numerator and denominator must have at most " +
+                                std::to_string(max_domain_bits) + " bits (about 19 digits)");
     const Domain& d = surface_.domain;
     if (!(d.u0 < d.u1))
       fail(n, columns[1], "empty domain: u1 = " + d.u1.str() + " must be greater than u0 = " + d.u0.str());
@@ -494,7 +514,18 @@ class SurfaceParser {
       surface_.control_points.push_back({values[3 * p], values[3 * p + 1], values[3 * p + 2]});
   }
 
-  Surface finish() {
+  // The components as built (a Bézier's from its control points and domain) within the coefficient limit.
+  Surface checked(Surface s) const {
+    for (const auto& [p, name] : {std::pair{&s.x, "x"}, std::pair{&s.y, "y"}, std::pair{&s.z, "z"}})
+      if (coefficient_bits(*p) > max_coefficient_bits)
+        fail_end(std::string("the surface's ") + name + " has coefficients too large (more than " +
+                 std::to_string(max_coefficient_bits) + " bits)");
+    return s;
+  }
+
+  Surface finish() { return checked(build()); }
+
+  Surface build() {
     if (points_missing() > 0)
       fail_end(std::to_string(points_missing()) + " of the " + std::to_string(points_expected_) +
                " control points of 'bezier' (" + where(bezier_) + ") are missing");
@@ -583,6 +614,56 @@ Surface bezier_surface(int m, int n, const std::vector<std::array<Rational, 3>>&
       s.z = s.z + p[2] * basis;
     }
   return s;
+}
+
+
+namespace {
+
+std::string point_text(const Rational& u, const Rational& v) {
+  return "(u, v) = (" + u.str() + ", " + v.str() + ")";
+}
+
+}  // namespace
+
+std::vector<std::string> parametrization_warnings(const Surface& s) {
+  const QPoly xu = s.x.derivative(var_u), yu = s.y.derivative(var_u), zu = s.z.derivative(var_u);
+  const QPoly xv = s.x.derivative(var_v), yv = s.y.derivative(var_v), zv = s.z.derivative(var_v);
+  // The normal Phi_u x Phi_v.
+  const QPoly n[3] = {yu * zv - zu * yv, zu * xv - xu * zv, xu * yv - yu * xv};
+  if (n[0].is_zero() && n[1].is_zero() && n[2].is_zero())
+    return {"the parametrization is singular everywhere (Phi_u x Phi_v = 0: no tangent plane)"};
+  // A common factor g of the components: the parametrization is singular along g = 0.
+  QPoly g;
+  for (const QPoly& c : n) {
+    if (c.is_zero()) continue;
+    if (g.is_zero()) {
+      g = c;
+    } else {
+      QPoly r;
+      if (!fmpq_mpoly_gcd(r.get(), g.get(), c.get(), qctx())) return {};
+      g = r;
+    }
+  }
+  const Domain& d = s.domain;
+  constexpr int steps = 16;
+  std::optional<std::pair<Rational, Rational>> positive, negative;
+  const QPoly w = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];  // |Phi_u x Phi_v|^2
+  const Rational du = (d.u1 - d.u0) / Rational(steps), dv = (d.v1 - d.v0) / Rational(steps);
+  for (int i = 0; i <= steps; ++i)
+    for (int j = 0; j <= steps; ++j) {
+      const Rational u = d.u0 + du * Rational(i), v = d.v0 + dv * Rational(j);
+      if (w.evaluate(u, v).is_zero())
+        return {"the parametrization is singular at " + point_text(u, v) + " (Phi_u x Phi_v = 0: no tangent plane)"};
+      if (!g.is_constant()) {
+        const int sign = g.evaluate(u, v).sign();
+        if (sign > 0 && !positive) positive.emplace(u, v);
+        if (sign < 0 && !negative) negative.emplace(u, v);
+      }
+    }
+  if (positive && negative)
+    return {"the parametrization is singular along the curve " + g.str() + " = 0, which crosses the domain between " +
+            point_text(positive->first, positive->second) + " and " + point_text(negative->first, negative->second)};
+  return {};
 }
 
 }  // namespace jetridge::polysurf

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace jetridge::polysurf {
 namespace {
@@ -133,6 +134,14 @@ const BadCase bad_cases[] = {
     {"HugeCoefficient", "domain 0 1 0 1\nheight (10^999)^20*u\n", 2, 16, "coefficients too large"},
     {"HugeCoefficientProduct", "domain 0 1 0 1\nheight 1e999*1e999*1e999*1e999*u\n", 2, 25, "coefficients too large"},
     {"ExponentRange", "domain 0 1 0 1\nheight 1e5000*u\n", 2, 8, "out of range"},
+    // Division by a constant grows the denominators as much as a product grows numerators.
+    {"HugeQuotient", "domain 0 1 0 1\nheight u/1e999/1e999/1e999/1e999\n", 2, 27, "coefficients too large"},
+    {"HugeQuotientOfParentheses", "domain 0 1 0 1\nheight (u+1)/1e999/1e999/1e999/1e999*v\n", 2, 31,
+     "coefficients too large"},
+    {"DomainHuge", "domain 0 1e999 0 1\nheight u\n", 1, 10, "domain end u1"},
+    {"DomainHugeQuotient", "domain 0 1 0 1e999/1e-999\nheight u\n", 1, 14, "domain end v1"},
+    {"DomainTiny", "domain -1e-999 1 0 1\nheight u\n", 1, 8, "domain end u0"},
+    {"Domain65Bits", "domain 0 36893488147419103232 0 1\nheight u\n", 1, 10, "at most 64 bits"},
     {"UnknownStatement", "domain 0 1 0 1\nheigth u\n", 2, 1, "unknown statement 'heigth'"},
     {"NotAStatement", "domain 0 1 0 1\n3*u\n", 2, 1, "expected a statement"},
     {"EmptyDomainU", "domain 1 0 0 1\nheight u\n", 1, 10, "empty domain"},
@@ -209,6 +218,75 @@ TEST(polysurf_parse, DegreeCapIsAnOption) {
   o.max_degree = 4;
   EXPECT_THROW(parse_surface("domain 0 1 0 1\nheight u^5\n", "s", o), ParseError);
   EXPECT_NO_THROW(parse_surface("domain 0 1 0 1\nheight u^4\n", "s", o));
+}
+
+}  // namespace
+}  // namespace jetridge::polysurf
+
+namespace jetridge::polysurf {
+namespace {
+
+// 10^999 + k as a literal (1000 digits).
+std::string big_literal(int k) { return "1" + std::string(998, '0') + std::to_string(k); }
+
+// Sums of fractions multiply coprime denominators: the limit holds for + and - too, and the
+// error names the operator that crossed it.
+TEST(polysurf_parse, CoefficientLimitHoldsForSumsAndDifferences) {
+  for (const char* op : {" + ", " - "}) {
+    // 1/a1 + 1/a2 + 1/a3 has a 9957-bit denominator; the fourth term crosses 10^4 bits.
+    std::string line = "height 1/" + big_literal(1);
+    std::vector<std::size_t> columns;
+    for (int k : {3, 7, 9}) {
+      columns.push_back(line.size() + 2);  // 1-based column of the operator
+      line += op + ("1/" + big_literal(k));
+    }
+    try {
+      parse_surface("domain 0 1 0 1\n" + line + "\n", "s");
+      FAIL() << "accepted four coprime 3319-bit denominators with '" << op << "'";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line, 2);
+      EXPECT_EQ(e.column, static_cast<int>(columns[2])) << e.what();
+      EXPECT_NE(e.message.find("coefficients too large"), std::string::npos) << e.what();
+    }
+    // Three of them stay within the limit.
+    line = "height 1/" + big_literal(1);
+    for (int k : {3, 7}) line += op + ("1/" + big_literal(k));
+    EXPECT_NO_THROW(parse_surface("domain 0 1 0 1\n" + line + "\n"));
+  }
+}
+
+TEST(polysurf_parse, DomainEndsUpTo64Bits) {
+  const Surface s = parse_surface("domain -18446744073709551615 1/18446744073709551615 0 1e19\nheight u\n");
+  EXPECT_EQ(s.domain.u0, -*Rational::parse("18446744073709551615"));
+  EXPECT_EQ(s.domain.v1, *Rational::parse("10000000000000000000"));
+  EXPECT_THROW(parse_surface("domain 0 1e20 0 1\nheight u\n"), ParseError);
+}
+
+}  // namespace
+}  // namespace jetridge::polysurf
+
+namespace jetridge::polysurf {
+namespace {
+
+// Singular parametrizations are accepted with a certain warning; regular ones get none.
+TEST(polysurf_parse, SingularParametrizationsAreWarned) {
+  // Phi_u = (2u, 0, 2u) vanishes on u = 0: a curve of singular points through the domain.
+  auto w = parametrization_warnings(parse_surface("domain -1 1 -1 1\nx u^2\ny v\nz u^2 + v^2\n"));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("singular"), std::string::npos) << w[0];
+  // The same with the singular line off the sample grid (u = 1/3 in [0, 1]): the common factor
+  // of the normal's components changes sign across the domain.
+  w = parametrization_warnings(parse_surface("domain 0 1 0 1\nx (u-1/3)^2\ny v\nz (u-1/3)^2 + v^2\n"));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("along the curve"), std::string::npos) << w[0];
+  // A constant parametrization has no tangent plane anywhere.
+  w = parametrization_warnings(parse_surface("domain 0 1 0 1\nx 1\ny 2\nz 3\n"));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("everywhere"), std::string::npos) << w[0];
+  // Outside the domain the singular line does not matter.
+  EXPECT_TRUE(parametrization_warnings(parse_surface("domain 1 2 -1 1\nx u^2\ny v\nz u^2 + v^2\n")).empty());
+  EXPECT_TRUE(parametrization_warnings(parse_surface("domain 0 1 0 1\nheight u^3 - 3*u*v^2\n")).empty());
+  EXPECT_TRUE(parametrization_warnings(read_surface_file(std::string(JETRIDGE_SOURCE_DIR) + "/examples/bezier44.surf")).empty());
 }
 
 }  // namespace

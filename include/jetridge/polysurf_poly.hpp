@@ -222,4 +222,14 @@ class Integer {
   fmpz_t z_;
 };
 
+// FLINT keeps caches per thread (its mpz pool, prime tables) that are lost, not freed, when
+// a thread exits: every thread that does exact arithmetic and then ends (std::thread,
+// std::async) holds one of these until its end, which frees them (flint_cleanup()).
+struct ThreadCacheRelease {
+  ThreadCacheRelease() = default;
+  ~ThreadCacheRelease();
+  ThreadCacheRelease(const ThreadCacheRelease&) = delete;
+  ThreadCacheRelease& operator=(const ThreadCacheRelease&) = delete;
+};
+
 }  // namespace jetridge::polysurf

@@ -374,6 +374,7 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
+        const ThreadCacheRelease release;
         for (std::size_t k = static_cast<std::size_t>(t); k < np; k += static_cast<std::size_t>(threads)) {
           {
             std::lock_guard<std::mutex> lock(failure_mutex);
@@ -422,7 +423,11 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     run_crt(0);
   } else {
     std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(run_crt, t);
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&run_crt, t] {
+        const ThreadCacheRelease release;
+        run_crt(t);
+      });
     for (std::thread& th : pool) th.join();
   }
   for (Job& jb : jobs) {

@@ -12,6 +12,8 @@
 
 namespace jetridge::polysurf {
 
+ThreadCacheRelease::~ThreadCacheRelease() { flint_cleanup(); }
+
 namespace {
 
 struct Contexts {

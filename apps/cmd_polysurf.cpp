@@ -15,7 +15,7 @@ namespace ps = jetridge::polysurf;
 using Clock = std::chrono::steady_clock;
 
 struct CurveArgs {
-  std::string surface, output, stats, check = "exact";
+  std::string surface, output, stats, check = "exact", time_limit;
 };
 
 // The surface file, with SurfaceError messages prefixed by its path.
@@ -42,6 +42,9 @@ void add_common_options(CLI::App* cmd, CurveArgs& a, const char* what) {
                   "Self-check of the identities: exact (as polynomials), modular (random points mod a prime), none")
       ->check(CLI::IsMember({"exact", "modular", "none"}))
       ->capture_default_str();
+  cmd->add_option("--time-limit", a.time_limit,
+                  "Stop with an error after this many seconds, greater than 0 and at most 1e7, wherever the "
+                  "computation is; nothing is written. Default none");
 }
 
 void summary(const std::string& name, const ps::ZPoly& p, double seconds, const std::string& output) {
@@ -57,13 +60,15 @@ nlohmann::json base_stats(const ps::Surface& s, const std::string& path, const s
 }
 
 void run_curve(const CurveArgs& a) {
+  const auto start = Clock::now();
+  const auto deadline = polysurf_cli::parse_time_limit(a.time_limit, start);
   polysurf_cli::StepTicker ticker;
+  if (deadline) ticker.set_deadline(*deadline, a.time_limit);
   ps::ComputeOptions options;
   options.check = polysurf_cli::parse_check(a.check);
   options.progress = ticker.callback();
-  const auto start = Clock::now();
   ticker.step("reading " + a.surface);
-  const ps::Surface surface = ps::read_surface_file(a.surface);
+  const ps::Surface surface = polysurf_cli::read_surface(a.surface);
   const ps::RidgeCurve r = with_surface_path(a.surface, [&] { return ps::ridge_curve(surface, options); });
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   ticker.step("writing " + a.output);
@@ -81,13 +86,15 @@ void run_curve(const CurveArgs& a) {
 }
 
 void run_turning(const CurveArgs& a) {
+  const auto start = Clock::now();
+  const auto deadline = polysurf_cli::parse_time_limit(a.time_limit, start);
   polysurf_cli::StepTicker ticker;
+  if (deadline) ticker.set_deadline(*deadline, a.time_limit);
   ps::ComputeOptions options;
   options.check = polysurf_cli::parse_check(a.check);
   options.progress = ticker.callback();
-  const auto start = Clock::now();
   ticker.step("reading " + a.surface);
-  const ps::Surface surface = ps::read_surface_file(a.surface);
+  const ps::Surface surface = polysurf_cli::read_surface(a.surface);
   const ps::RidgeCurve r = with_surface_path(a.surface, [&] { return ps::ridge_curve(surface, options); });
   const ps::TurningCurve t = with_surface_path(a.surface, [&] { return ps::turning_curve(r, options); });
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -179,7 +179,7 @@ void run_plot(const PlotArgs& a) {
     options.check = polysurf_cli::parse_check(a.check);
     options.progress = ticker.callback();
     ticker.step("reading " + a.surface);
-    surface = ps::read_surface_file(a.surface);
+    surface = polysurf_cli::read_surface(a.surface);
     try {
       r = ps::ridge_curve(surface, options);
     } catch (const ps::SurfaceError& e) {
@@ -200,6 +200,7 @@ void run_plot(const PlotArgs& a) {
   if (a.umbilics) {
     umbilic_ticker = std::make_unique<polysurf_cli::StepTicker>();
     pending = std::async(std::launch::async, [&surface, ticker = umbilic_ticker.get()] {
+      const ps::ThreadCacheRelease release;  // the thread ends with the task
       UmbilicResult u;
       ps::UmbilicOptions uo;
       uo.progress = ticker->callback();

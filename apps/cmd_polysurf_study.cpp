@@ -53,7 +53,7 @@ void run_study(const StudyArgs& a) {
   options.threads = a.threads;
   options.progress = ticker.callback();
   ticker.step("reading " + a.surface);
-  const ps::Surface surface = ps::read_surface_file(a.surface);
+  const ps::Surface surface = polysurf_cli::read_surface(a.surface);
   ps::StudyPoints st;
   try {
     st = ps::study_points(surface, options);

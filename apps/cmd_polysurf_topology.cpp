@@ -23,7 +23,7 @@ using Clock = std::chrono::steady_clock;
 
 struct TopologyArgs {
   std::string surface, json, svg, obj;
-  double time_limit = 0;  // 0: none
+  std::string time_limit;  // empty: none
   int threads = 1;
 };
 
@@ -116,14 +116,11 @@ std::string lifted_obj(const ps::RidgeGraph& g, const ps::Surface& surface) {
 
 void run_topology(const TopologyArgs& a) {
   if (a.threads < 1) throw std::invalid_argument("--threads must be at least 1");
-  if (a.time_limit < 0) throw std::invalid_argument("--time-limit must be positive");
   const Clock::time_point start = Clock::now();
-  std::optional<Clock::time_point> deadline;
-  if (a.time_limit > 0)
-    deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(a.time_limit));
+  const std::optional<Clock::time_point> deadline = polysurf_cli::parse_time_limit(a.time_limit, start);
   polysurf_cli::StepTicker ticker;
   ticker.step("reading " + a.surface);
-  const ps::Surface surface = ps::read_surface_file(a.surface);
+  const ps::Surface surface = polysurf_cli::read_surface(a.surface);
   const ps::Domain& d = surface.domain;
   nlohmann::json out = {{"surface", a.surface},
                         {"kind", polysurf_cli::kind_name(surface.kind)},
@@ -137,7 +134,7 @@ void run_topology(const TopologyArgs& a) {
     out["seconds"] = seconds;
     polysurf_cli::write_json(a.json, out);
     ticker.step("");
-    throw std::runtime_error("time limit of " + std::to_string(a.time_limit) + " s reached before " + before + "; " +
+    throw std::runtime_error("time limit of " + a.time_limit + " s reached before " + before + "; " +
                              a.json + " has what was certified (\"complete\": false)");
   };
 
@@ -228,7 +225,9 @@ void register_polysurf_topology_command(CLI::App* polysurf) {
   c->add_option("--svg", a->svg, "Output SVG: G over the domain (blue/red edges; 3-ridge umbilics green, 1-ridge "
                                  "yellow, purple points pink, critical points black)");
   c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)");
-  c->add_option("--time-limit", a->time_limit, "Stop cleanly after this many seconds (checked between stages)");
+  c->add_option("--time-limit", a->time_limit,
+                "Stop cleanly after this many seconds, greater than 0 and at most 1e7 (checked between stages); "
+                "default none");
   c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants")->capture_default_str();
   c->callback([a] { run_topology(*a); });
 }

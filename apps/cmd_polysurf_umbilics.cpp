@@ -36,7 +36,7 @@ void run_umbilics(const UmbilicArgs& a) {
   options.width = *width;
   options.progress = ticker.callback();
   ticker.step("reading " + a.surface);
-  const ps::Surface surface = ps::read_surface_file(a.surface);
+  const ps::Surface surface = polysurf_cli::read_surface(a.surface);
   ps::UmbilicSet u;
   try {
     u = ps::umbilics(surface, options);

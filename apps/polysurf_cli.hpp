@@ -8,6 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -34,6 +39,14 @@ class StepTicker {
   StepTicker(const StepTicker&) = delete;
   StepTicker& operator=(const StepTicker&) = delete;
 
+  // A hard time limit (--time-limit of curve, turning): once `deadline` passes while a step
+  // runs, the watcher prints one line, removes unfinished outputs and ends the process (exit 1).
+  void set_deadline(std::chrono::steady_clock::time_point deadline, std::string limit_text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    deadline_ = deadline;
+    limit_text_ = std::move(limit_text);
+  }
+
   void step(std::string_view name) {
     std::lock_guard<std::mutex> lock(mutex_);
     name_ = name;
@@ -52,6 +65,13 @@ class StepTicker {
     while (!done_) {
       wake_.wait_for(lock, std::chrono::milliseconds(100));
       if (done_ || name_.empty()) continue;
+      if (deadline_ && Clock::now() >= *deadline_) {
+        std::fprintf(stderr, "jetridge: time limit of %s s reached during %s; nothing written\n", limit_text_.c_str(),
+                     name_.c_str());
+        std::fflush(stderr);
+        jetridge::remove_unfinished_outputs();
+        std::_Exit(1);
+      }
       const double s = std::chrono::duration<double>(Clock::now() - started_).count();
       const double next = reported_ == 0 ? after_ : 10.0 * reported_;
       if (s >= next) {
@@ -71,8 +91,33 @@ class StepTicker {
   Clock::time_point started_;
   int reported_ = 0;
   bool done_ = false;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  std::string limit_text_;
   std::thread watcher_;  // last: starts after the members it reads
 };
+
+// --time-limit SECONDS: empty for none; otherwise a finite number of seconds in (0, 1e7]
+// (1e7 s is about 116 days), refused with a one-line message. The deadline is `start` + SECONDS.
+inline std::optional<std::chrono::steady_clock::time_point> parse_time_limit(
+    const std::string& text, std::chrono::steady_clock::time_point start) {
+  if (text.empty()) return std::nullopt;
+  constexpr double max_seconds = 1e7;
+  char* end = nullptr;
+  errno = 0;
+  const double seconds = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(seconds) || !(seconds > 0) || seconds > max_seconds)
+    throw std::invalid_argument("--time-limit must be a number of seconds greater than 0 and at most 1e7, not '" +
+                                text + "'");
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// The surface file, its parametrization's doubts printed as warnings on stderr.
+inline jetridge::polysurf::Surface read_surface(const std::string& path) {
+  jetridge::polysurf::Surface s = jetridge::polysurf::read_surface_file(path);
+  for (const std::string& w : jetridge::polysurf::parametrization_warnings(s))
+    std::fprintf(stderr, "jetridge polysurf: warning: %s: %s\n", path.c_str(), w.c_str());
+  return s;
+}
 
 inline jetridge::polysurf::SelfCheck parse_check(const std::string& s) {
   using jetridge::polysurf::SelfCheck;

@@ -5,6 +5,7 @@
 
 #include "fitting_frame.hpp"
 #include "least_squares.hpp"
+#include "scaled_jet.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +17,13 @@ namespace jetridge {
 
 struct JetFitter::Impl {
   JetOptions options;
-  std::vector<double> M;  // [M' | z], n x padded_width(m) row-major, overwritten by [R | Q^T z]
+  std::vector<double> M;      // [M' | z], n x padded_width(m) row-major, overwritten by [R | Q^T z]
+  std::vector<double> local;  // the neighbourhood minus p, scaled by a power of 2
   explicit Impl(const JetOptions& o) : options(o) {}
+  bool fit_scaled(std::span<const double> points, int degree, Jet& jet, int& e);
   void reserve(std::size_t n, int ld) {
     if (M.size() < n * ld) M.resize(n * ld);  // grows only: no allocation once warm
+    if (local.size() < 3 * n) local.resize(3 * n);
   }
 };
 
@@ -66,29 +70,52 @@ void fill_monomials(double* M, std::size_t n, int degree, double inv_h) {
 }  // namespace
 
 
-bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
-  Impl& w = *impl_;
+// The fit in units of the neighbourhood (§4.3.3 normalizes the Vandermonde columns by h; this
+// also normalizes the points): p_i - p scaled by 2^-e, 2^e <= max |p_i - p| < 2^(e+1), so that
+// nothing over- or underflows whatever the model's units (a mesh scaled by 1e300 or 1e-300 fits
+// as the same mesh at scale 1: powers of 2 scale every rounding exactly). `jet` holds the
+// coefficients and h in those units (A'_{a,b} = A_{a,b} 2^(e (a + b - 1))).
+bool JetFitter::Impl::fit_scaled(std::span<const double> points, int degree, Jet& jet, int& e) {
+  Impl& w = *this;
   const std::size_t n = points.size() / 3;
   const int m = jet_size(degree);
+  e = 0;
   jet.degree = degree;
   jet.condition = std::numeric_limits<double>::infinity();
   jet.sigma_min = 0;
+  jet.h = 0;
   for (double& a : jet.coefficients) a = 0;
   for (int k = 0; k < 3; ++k) jet.origin[k] = points[k];
   if (degree < 1 || degree > max_jet_degree || n < static_cast<std::size_t>(m)) return false;
-
-  detail::fitting_frame(points, w.options.frame, jet.frame);
   const int ld = detail::padded_width(m);
   w.reserve(n, ld);
+
+  const double* p = points.data();
+  double extent = 0;
+  bool finite = true;
+  for (std::size_t i = 0; i < 3 * n; ++i) {
+    const double d = std::abs(p[i] - p[i % 3]);
+    finite &= std::isfinite(d);
+    extent = std::max(extent, d);
+  }
+  if (!finite || !(extent > 0)) return false;
+  e = std::ilogb(extent);
+  double* q = w.local.data();
+  if (e > -1000 && e < 1000) {
+    const double scale = std::ldexp(1.0, -e);
+    for (std::size_t i = 0; i < 3 * n; ++i) q[i] = (p[i] - p[i % 3]) * scale;
+  } else {  // 2^-e itself would not be a normal double
+    for (std::size_t i = 0; i < 3 * n; ++i) q[i] = std::ldexp(p[i] - p[i % 3], -e);
+  }
+  detail::fitting_frame(std::span<const double>(q, 3 * n), w.options.frame, jet.frame);
   double* M = w.M.data();
 
   // Local coordinates (x, y, z) in rows 0, 1 and m of the system, and the
   // pre-conditioning scale h = mean ||(x_i, y_i)||.
   const double* E = jet.frame;
-  const double* p = points.data();
   double h = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double d[3] = {p[3 * i] - p[0], p[3 * i + 1] - p[1], p[3 * i + 2] - p[2]};
+    const double* d = q + 3 * i;
     double* row = M + i * ld;
     row[1] = E[0] * d[0] + E[1] * d[1] + E[2] * d[2];
     row[2] = E[3] * d[0] + E[4] * d[1] + E[5] * d[2];
@@ -113,12 +140,27 @@ bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
   return jet.condition <= w.options.max_condition;
 }
 
+bool JetFitter::fit_jet(std::span<const double> points, int degree, Jet& jet) {
+  int e = 0;
+  const bool ok = impl_->fit_scaled(points, degree, jet, e);
+  // Back to world units, where a coefficient may not be representable (then the fit fails).
+  jet.h = std::ldexp(jet.h, e);
+  bool finite = true;
+  for (int d = 0, col = 0; d <= jet.degree && d <= max_jet_degree; ++d)
+    for (int j = 0; j <= d; ++j, ++col) {
+      jet.coefficients[col] = std::ldexp(jet.coefficients[col], e * (1 - d));
+      finite &= std::isfinite(jet.coefficients[col]);
+    }
+  return ok && finite;
+}
+
 void JetFitter::fit(std::span<const double> points, const double* reference_normal, MongeForm& out) {
   const JetOptions& o = impl_->options;
   const std::size_t n = points.size() / 3;
   const bool interpolate = o.scheme == FitScheme::interpolation;
   std::uint32_t flags = 0;
   Jet jet;
+  int e = 0;  // the jet is in units of 2^e (fit_scaled)
   int degree = std::clamp(o.degree, 1, max_jet_degree);
   // Largest degree the number of points allows.
   while (degree > 0 && static_cast<std::size_t>(jet_size(degree)) > n) --degree, flags |= monge_flag::degree_lowered;
@@ -126,7 +168,7 @@ void JetFitter::fit(std::span<const double> points, const double* reference_norm
   for (; degree >= 1; --degree) {
     // Interpolation keeps exactly N_d points: the nearest ones, which come first.
     const std::size_t use = interpolate ? static_cast<std::size_t>(jet_size(degree)) : n;
-    if (fit_jet(points.first(3 * use), degree, jet)) {
+    if (impl_->fit_scaled(points.first(3 * use), degree, jet, e)) {
       ok = true;
       break;
     }
@@ -139,7 +181,7 @@ void JetFitter::fit(std::span<const double> points, const double* reference_norm
     out.sigma_min = jet.sigma_min;
     return;
   }
-  monge_from_jet(jet, o.monge_degree, reference_normal, out);
+  detail::monge_from_scaled_jet(jet, e, o.monge_degree, reference_normal, out);
   out.degree = degree;
   out.condition = jet.condition;
   out.sigma_min = jet.sigma_min;

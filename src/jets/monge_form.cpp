@@ -15,6 +15,7 @@
 // frame, so the frame (D1, D2) is fixed first and the orders computed in it.
 #include <jetridge/jet_fitting.hpp>
 
+#include "scaled_jet.hpp"
 #include "truncated_poly.hpp"
 
 #include <algorithm>
@@ -62,6 +63,13 @@ Form quadratic_height(const double* A, const double T1[3], const double T2[3], d
 }  // namespace
 
 void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_normal, MongeForm& out) {
+  detail::monge_from_scaled_jet(jet, 0, monge_degree, reference_normal, out);
+}
+
+namespace {
+
+// The Monge form in the jet's own units (origin excepted, which is in world units).
+void monge_in_jet_units(const Jet& jet, int e, int monge_degree, const double* reference_normal, MongeForm& out) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double* A = jet.coefficients;  // by degree: A[0]; A[1..2]; A[3..5]; A[6..9]; A[10..14]
   const int deg = std::clamp(std::min(monge_degree, jet.degree), 1, 4);
@@ -76,7 +84,7 @@ void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_no
     for (int k = 0; k < 3; ++k) N[k] = -N[k], nw[k] = -nw[k];
   for (int k = 0; k < 3; ++k) {
     out.n[k] = nw[k];
-    out.origin[k] = jet.origin[k] + jet.frame[6 + k] * A[0];
+    out.origin[k] = jet.origin[k] + jet.frame[6 + k] * std::ldexp(A[0], e);
   }
   out.k1 = out.k2 = out.P1 = out.P2 = nan;
   for (double& x : out.b) x = nan;
@@ -168,6 +176,21 @@ void monge_from_jet(const Jet& jet, int monge_degree, const double* reference_no
   out.c[4] = 24 * g4.c[4];
   out.P1 = monge_P1(out);
   out.P2 = monge_P2(out);
+}
+
+}  // namespace
+
+void detail::monge_from_scaled_jet(const Jet& jet, int e, int monge_degree, const double* reference_normal,
+                                   MongeForm& out) {
+  monge_in_jet_units(jet, e, monge_degree, reference_normal, out);
+  if (e == 0) return;
+  // A length L in jet units is L 2^e in the world: curvatures scale by 2^-e, b by 2^-2e, c by 2^-3e.
+  out.k1 = std::ldexp(out.k1, -e);
+  out.k2 = std::ldexp(out.k2, -e);
+  for (double& x : out.b) x = std::ldexp(x, -2 * e);
+  for (double& x : out.c) x = std::ldexp(x, -3 * e);
+  out.P1 = std::ldexp(out.P1, -4 * e);
+  out.P2 = std::ldexp(out.P2, -4 * e);
 }
 
 }  // namespace jetridge

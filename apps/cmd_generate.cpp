@@ -5,6 +5,10 @@
 #include <jetridge/surfaces.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <stdexcept>
+
+#include <sys/resource.h>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -66,6 +70,11 @@ const CLI::Validator kPositive(
     },
     "POSITIVE");
 
+// Peak memory per vertex of each generator (maximum resident size over vertices, measured with
+// /usr/bin/time at 1e6 vertices, rounded up).
+constexpr double grid_bytes_per_vertex = 200, ellipsoid_bytes_per_vertex = 300, torus_bytes_per_vertex = 200,
+                 blend_bytes_per_vertex = 2000;
+
 // Only OFF holds a mesh among jetridge's writers; refuse other extensions
 // rather than writing OFF under a misleading name.
 void check_output(const std::string& path) {
@@ -77,6 +86,35 @@ void check_output(const std::string& path) {
 void write(const std::string& output, const jetridge::TriMesh& mesh, double seconds) {
   jetridge::write_off(output, jetridge::view(mesh));
   std::printf("%s: %zu vertices, %zu faces (%.2f s)\n", output.c_str(), mesh.num_vertices(), mesh.num_faces(), seconds);
+}
+
+// Memory a run may use: the available memory (MemAvailable), or less under a limit of the
+// address space (ulimit -v). 0 when unknown.
+double available_bytes() {
+  double bytes = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;) {
+    double kb = 0;
+    meminfo >> kb;
+    if (key == "MemAvailable:") bytes = kb * 1024;
+    meminfo.ignore(256, '\n');
+  }
+  struct rlimit as {};
+  if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
+    bytes = bytes > 0 ? std::min(bytes, static_cast<double>(as.rlim_cur)) : static_cast<double>(as.rlim_cur);
+  return bytes;
+}
+
+// Refuses, before any work, a mesh whose estimated peak memory (measured bytes per vertex of
+// each generator) exceeds what is available, instead of failing later in an allocation.
+void check_memory(const std::string& what, double vertices, double bytes_per_vertex) {
+  const double need = vertices * bytes_per_vertex, have = available_bytes();
+  if (have > 0 && need > have) {
+    char text[256];
+    std::snprintf(text, sizeof text, "%s: %.3g vertices need about %.3g GB of memory, more than the %.3g GB available",
+                  what.c_str(), vertices, need / 1e9, have / 1e9);
+    throw std::runtime_error(text);
+  }
 }
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -104,6 +142,7 @@ void add_grid_command(CLI::App* generate, const std::string& name, const std::st
   cmd->add_option("--seed", args->seed, "Random seed of the perturbation")->capture_default_str();
   cmd->callback([args, output, name] {
     check_output(*output);
+    check_memory("generate " + name, (args->n + 1.0) * (args->n + 1.0), grid_bytes_per_vertex);
     const auto t0 = std::chrono::steady_clock::now();
     const jetridge::TriMesh mesh = generate_height_field(name, args->n, args->perturbation, args->seed);
     write(*output, mesh, since(t0));  // mesh made before the time is read
@@ -138,6 +177,7 @@ void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string
     const auto t0 = std::chrono::steady_clock::now();
     const jetridge::Ellipsoid e(args->axes[0], args->axes[1], args->axes[2]);
     const int n = args->frequency > 0 ? args->frequency : jetridge::ellipsoid_frequency(args->vertices);
+    check_memory("generate ellipsoid", 10.0 * n * n + 2, ellipsoid_bytes_per_vertex);
     const jetridge::TriMesh mesh = jetridge::ellipsoid_mesh(e, n, args->relax);
     write(*output, mesh, since(t0));
   });
@@ -173,6 +213,7 @@ void add_torus_command(CLI::App* generate, const std::shared_ptr<std::string>& o
     const jetridge::Torus torus(args->R, args->r);
     std::array<int, 2> res = {args->around, args->tube};
     if (args->around == 0) res = jetridge::torus_resolution(torus, args->vertices);
+    check_memory("generate torus", static_cast<double>(res[0]) * res[1], torus_bytes_per_vertex);
     const jetridge::TriMesh mesh = jetridge::torus_mesh(torus, res[0], res[1]);
     write(*output, mesh, since(t0));
   });
@@ -211,6 +252,7 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
   cmd->callback([args, output] {
     check_output(*output);
     const auto t0 = std::chrono::steady_clock::now();
+    check_memory("generate blend", static_cast<double>(args->vertices), blend_bytes_per_vertex);
     jetridge::SurfaceMesherCriteria c = jetridge::blend_criteria(args->vertices);
     c.angle = args->angle;
     if (args->radius > 0) {

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 int main(int argc, char** argv) {
   reexec_with_huge_pages(argv);
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const jetridge::InputError& e) {
     std::fprintf(stderr, "jetridge: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "jetridge: out of memory: the input or the options ask for more memory than is available\n");
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jetridge: %s\n", e.what());

@@ -70,10 +70,11 @@ const CLI::Validator kPositive(
     },
     "POSITIVE");
 
-// Peak memory per vertex of each generator (maximum resident size over vertices, measured with
-// /usr/bin/time at 1e6 vertices, rounded up).
-constexpr double grid_bytes_per_vertex = 200, ellipsoid_bytes_per_vertex = 300, torus_bytes_per_vertex = 200,
-                 blend_bytes_per_vertex = 2000;
+// Peak memory per vertex of each generator: maximum resident size over vertices measured with
+// /usr/bin/time (torus, grid 58 MB and ellipsoid 146 MB at 1e6 vertices, blend 104 MB at 4e4),
+// rounded up.
+constexpr double grid_bytes_per_vertex = 100, ellipsoid_bytes_per_vertex = 200, torus_bytes_per_vertex = 100,
+                 blend_bytes_per_vertex = 3000;
 
 // Only OFF holds a mesh among jetridge's writers; refuse other extensions
 // rather than writing OFF under a misleading name.

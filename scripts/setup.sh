@@ -9,6 +9,7 @@ PKGS=(
   libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)
   libcgal-dev libcgal-demo
   singular  # benchmarks only (polysurf_bench, study_singular.sh): Singular, for comparison
+  clang-14 libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes (scripts/fuzz.sh)
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -4,3 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+# A short fuzz run of every reader and of the surface parser (docs/robustness.md).
+bash scripts/fuzz.sh 20

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# libFuzzer runs of the readers and the surface parser (tests/fuzz): builds build-fuzz with
+# clang (ASan + UBSan + coverage), replays every kept regression input, then fuzzes each harness
+# for SECONDS (default 20) from its seed corpus and dictionary. A crash, a broken invariant, a
+# timeout (> 10 s per input) or an out-of-memory (> 2 GB) fails the run, the input in build-fuzz/crashes/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS_EACH=${1:-20}
+CXX_FUZZ=${CXX_FUZZ:-clang++-14}
+if ! command -v "$CXX_FUZZ" >/dev/null; then
+  echo "fuzz.sh: $CXX_FUZZ not found (apt-get install clang-14 libclang-rt-14-dev)" >&2
+  exit 1
+fi
+LAUNCHER=()
+command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER="$CXX_FUZZ" "${LAUNCHER[@]}" >/dev/null
+cmake --build build-fuzz --parallel "$(nproc)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p build-fuzz/crashes
+export FUZZ_TMPDIR="$work"
+# OpenMesh's reader registry is a process-lifetime singleton: leaks are checked in the test suite.
+export ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+for target in off obj ply stl xyz surface; do
+  bin=build-fuzz/fuzz_read_$target
+  [ "$target" = surface ] && bin=build-fuzz/fuzz_surface
+  regressions=tests/fuzz/regressions/$target
+  if [ -d "$regressions" ] && [ -n "$(ls -A "$regressions")" ]; then
+    "$bin" -rss_limit_mb=2048 -timeout=10 "$regressions"/* >"$work/replay.log" 2>&1 ||
+      { cat "$work/replay.log" >&2; echo "fuzz.sh: a kept regression input of $target fails again" >&2; exit 1; }
+  fi
+  mkdir -p "$work/corpus_$target"
+  cp tests/fuzz/corpus/$target/* "$work/corpus_$target/"
+  "$bin" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
+    -dict=tests/fuzz/$target.dict -artifact_prefix=build-fuzz/crashes/"$target"- -print_final_stats=1 \
+    "$work/corpus_$target" >"$work/$target.log" 2>&1 ||
+    { tail -40 "$work/$target.log" >&2; echo "fuzz.sh: $target: see build-fuzz/crashes/" >&2; exit 1; }
+  echo "fuzz $target: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$target.log" | grep -o '[0-9]*$') executions in ${SECONDS_EACH} s, no failure"
+done

@@ -69,7 +69,8 @@ Surface read_surface_file(const std::string& path, const ParseOptions& options =
 // is singular (Phi_u x Phi_v = 0, no tangent plane: `x u^2` at u = 0). Each warning is certain
 // (an exact zero at a rational point, or a sign change of a common factor of the normal's
 // components, which then vanishes on a curve through the domain); a singular point that is
-// isolated and off the 17 x 17 grid of rational sample points is not seen. Empty when none found.
+// isolated and off the 17 x 17 grid of rational sample points is not seen. Empty when none found,
+// and for a parametrization singular everywhere, which the computations refuse (det I = 0).
 std::vector<std::string> parametrization_warnings(const Surface& surface);
 
 // Programmatic construction (no degree cap).

@@ -630,8 +630,8 @@ std::vector<std::string> parametrization_warnings(const Surface& s) {
   const QPoly xv = s.x.derivative(var_v), yv = s.y.derivative(var_v), zv = s.z.derivative(var_v);
   // The normal Phi_u x Phi_v.
   const QPoly n[3] = {yu * zv - zu * yv, zu * xv - xu * zv, xu * yv - yu * xv};
-  if (n[0].is_zero() && n[1].is_zero() && n[2].is_zero())
-    return {"the parametrization is singular everywhere (Phi_u x Phi_v = 0: no tangent plane)"};
+  // Singular everywhere: the computations refuse it themselves (det I = 0), no warning needed.
+  if (n[0].is_zero() && n[1].is_zero() && n[2].is_zero()) return {};
   // A common factor g of the components: the parametrization is singular along g = 0.
   QPoly g;
   for (const QPoly& c : n) {

@@ -279,10 +279,8 @@ TEST(polysurf_parse, SingularParametrizationsAreWarned) {
   w = parametrization_warnings(parse_surface("domain 0 1 0 1\nx (u-1/3)^2\ny v\nz (u-1/3)^2 + v^2\n"));
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("along the curve"), std::string::npos) << w[0];
-  // A constant parametrization has no tangent plane anywhere.
-  w = parametrization_warnings(parse_surface("domain 0 1 0 1\nx 1\ny 2\nz 3\n"));
-  ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find("everywhere"), std::string::npos) << w[0];
+  // A constant parametrization is refused by the computations themselves (det I = 0): no warning.
+  EXPECT_TRUE(parametrization_warnings(parse_surface("domain 0 1 0 1\nx 1\ny 2\nz 3\n")).empty());
   // Outside the domain the singular line does not matter.
   EXPECT_TRUE(parametrization_warnings(parse_surface("domain 1 2 -1 1\nx u^2\ny v\nz u^2 + v^2\n")).empty());
   EXPECT_TRUE(parametrization_warnings(parse_surface("domain 0 1 0 1\nheight u^3 - 3*u*v^2\n")).empty());

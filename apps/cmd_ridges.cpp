@@ -267,18 +267,8 @@ void run_ridges(const RidgesArgs& a) {
     fit.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
     if (sample.is_mesh) {
       const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), fit.threads);
-      if (fit.automatic_scale) {
-        fit = resolve_scale(view(mesh), adjacency, fit, &scale);
-      } else {
-        // Measured all the same, to warn when the noise needs a larger neighbourhood.
-        ScaleOptions so = fit.scale;
-        so.threads = fit.threads;
-        so.samples = 400;
-        scale = choose_scale(view(mesh), adjacency, fit.jet, so);
-        fit = resolve_scale(view(mesh), adjacency, fit);
-      }
       monge.resize(mesh.num_vertices());
-      estimate_mesh(view(mesh), adjacency, {}, fit, monge);
+      fit = estimate_mesh_at_scale(view(mesh), adjacency, fit, monge, &scale);
     } else {
       monge = estimate_point_cloud(sample.cloud, fit);
     }
@@ -310,6 +300,7 @@ void run_ridges(const RidgesArgs& a) {
   const std::vector<float> colour_values = a.picture.values(monge);  // --color
   std::vector<MongeForm>().swap(monge);
 
+  OutputSet outputs;  // all of -o, --png, --report appear, or none
   if (!a.output.empty()) {
     t = Clock::now();
     RidgeFileOptions fo;
@@ -344,6 +335,7 @@ void run_ridges(const RidgesArgs& a) {
                                   {"normals_flipped", cloud.normals_flipped}, {"seconds", cloud.seconds}};
     write_ridge_report(a.report, report, info);
   }
+  outputs.commit();
   if (!a.quiet) {
     std::vector<std::pair<std::string, double>> all = before;
     all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());

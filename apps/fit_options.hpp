@@ -81,27 +81,8 @@ struct FitCliOptions {
     // The automatic scale is the default, unless a rule of its own is asked for.
     const bool own_rule = rings > 0 || neighbors > 0 || fit == "interp";
     if (!radius.empty() && (radius_given() || !own_rule)) {
-      const std::string what =
-          "--radius " + radius + ": expected a positive length R, Rx (R mean edge lengths, e.g. 3x), auto or off";
-      if (radius == "auto") {
-        o.automatic_scale = true;
-      } else if (radius == "off") {
-      } else {
-        const bool relative = radius.back() == 'x' || radius.back() == 'X';
-        const std::string num = relative ? radius.substr(0, radius.size() - 1) : radius;
-        std::size_t used = 0;
-        double value = 0;
-        try {
-          value = std::stod(num, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != num.size() || !std::isfinite(value) || !(value > 0)) throw std::invalid_argument(what);
-        if (relative && value > 64) throw std::invalid_argument("--radius " + radius + ": at most 64x mean edge lengths");
-        if (relative) o.relative_radius = value;
-        else o.neighborhood = {jetridge::NeighborhoodRule::Kind::radius, 0, 0, value};
-      }
-      if (scheme_is_interp() && radius_given())
+      jetridge::apply_radius_option(radius, o);
+      if (scheme_is_interp() && radius_given() && radius != "off")
         throw std::invalid_argument("--radius needs --fit approx: interpolation uses exactly N_n points");
     }
     o.threads = threads;

@@ -4,5 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+# A short fuzz run of every reader and of the surface parser (docs/robustness.md).
+bash scripts/fuzz.sh 20
 # The Python package's tests (python/tests), on the build tree's package, with Debian's Python.
 /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests

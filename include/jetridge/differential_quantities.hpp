@@ -46,6 +46,18 @@ NeighborhoodRule resolved_neighborhood(const EstimateOptions& options);
 // in model units for this mesh; `choice` (optional) says what was measured.
 EstimateOptions resolve_scale(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
                               ScaleChoice* choice = nullptr);
+// The radius option of the CLI and of Python, in one place: "auto" (automatic_scale),
+// "off" (the default rule), "R" (a radius rule in model units) or "Rx" (R mean edge
+// lengths, at most 64). Throws std::invalid_argument with a one-line message.
+void apply_radius_option(const std::string& text, EstimateOptions& options);
+
+// What `jetridge curvature|ridges MESH` fit, shared with the Python package: the
+// options resolved against the mesh (resolve_scale); without the automatic scale
+// the noise is measured all the same, on fewer samples, for fit_warnings; then
+// estimate_mesh into `out` (one per vertex). Returns the options used.
+EstimateOptions estimate_mesh_at_scale(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
+                                       std::span<MongeForm> out, ScaleChoice* scale = nullptr);
+
 // Warnings on a finished fit, in words: failed, lowered, ill-conditioned and
 // unoriented vertices; noise (from `scale`, when measured) that the
 // neighbourhood `used` is too small for.

@@ -103,7 +103,7 @@ def _callable(progress):
     return progress
 
 
-def _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition):
+def _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition, radius=None):
     degree = _integer(degree, "degree", 1, MAX_DEGREE, " (the degree n of the fitted jet)")
     if monge_degree is None:
         monge_degree = min(degree, 4)
@@ -121,7 +121,18 @@ def _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_c
     neighbors = 0 if neighbors is None else _integer(neighbors, "neighbors", 3, 100000)
     threads = _integer(threads, "threads", 0, 1024, " (0: all cores)")
     max_condition = _number(max_condition, "max_condition", lo=1)
-    return (degree, monge_degree, fit == "interp", frame == "axis", rings, neighbors, threads, max_condition)
+    # radius: None is "auto" unless rings, neighbors or interpolation ask for a rule of their own.
+    if radius is None:
+        radius = "off" if (rings or neighbors or fit == "interp") else "auto"
+    elif isinstance(radius, (int, float)) and not isinstance(radius, bool):
+        radius = repr(float(radius))
+    elif not isinstance(radius, str):
+        raise TypeError(f"radius must be a number, 'Rx', 'auto' or 'off', not {type(radius).__name__}")
+    if radius != "off" and (rings or neighbors):
+        raise ValueError("radius excludes rings and neighbors")
+    if radius not in ("off", "auto") and fit == "interp":
+        raise ValueError("radius needs fit='approx': interpolation uses exactly N_n points")
+    return (degree, monge_degree, fit == "interp", frame == "axis", rings, neighbors, radius, threads, max_condition)
 
 
 # ---------------------------------------------------------------- files
@@ -270,7 +281,8 @@ class Curvature:
 
 
 def curvature(V, F=None, *, degree=4, monge_degree=None, fit="approx", frame="pca", rings=None,
-              neighbors=None, threads=0, max_condition=1e8, normals=None, lenient=False, progress=None):
+              neighbors=None, radius=None, threads=0, max_condition=1e8, normals=None, lenient=False,
+              progress=None):
     """Local differential quantities at every vertex by fitting osculating jets (thesis ch. 4).
 
     Parameters
@@ -295,6 +307,11 @@ def curvature(V, F=None, *, degree=4, monge_degree=None, fit="approx", frame="pc
     neighbors : int, optional
         Exactly K points (3..100000): whole rings then the nearest of the next ring (mesh),
         the K nearest neighbours (cloud; default 2 N_n approx, N_n interp).
+    radius : float, str or None, default None
+        Mesh only: a metric neighbourhood, the points within this distance (model units), or
+        "Rx" (R mean edge lengths), "auto" (the noise is measured and, when there is any, the
+        largest radius still at noise level is used; docs/noise.md) or "off" (the default
+        rings). None: "auto", unless rings, neighbors or fit="interp" are given.
     threads : int, default 0
         Threads; 0: all cores. Results do not depend on it.
     max_condition : float, default 1e8
@@ -314,7 +331,7 @@ def curvature(V, F=None, *, degree=4, monge_degree=None, fit="approx", frame="pc
         Per-vertex arrays aligned with V (see :class:`Curvature`). The same numbers as
         ``jetridge curvature`` on the same input, bit for bit.
     """
-    fit_args = _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition)
+    fit_args = _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition, radius)
     data, seconds = _jetridge._curvature(V, F, normals, *fit_args, bool(lenient), _callable(progress))
     return Curvature(data, seconds)
 
@@ -436,15 +453,16 @@ class Ridges:
 
 
 def ridges(V, F, *, degree=4, monge_degree=None, fit="approx", frame="pca", rings=None, neighbors=None,
-           tag=3, umbilic_patch=3.0, filter=None, threshold=None, crest=False, threads=0,
-           max_condition=1e8, curvature=None, lenient=False, progress=None):
+           radius=None, tag=3, umbilic_patch=3.0, filter=None, threshold=None, crest=False,
+           umbilic_method="auto", threads=0, max_condition=1e8, curvature=None, lenient=False,
+           progress=None):
     """Ridges and umbilics of a triangle mesh (thesis ch. 5), from degree-4 jets by default.
 
     Parameters
     ----------
     V : array_like, float64 or float32, shape (n, 3)
     F : array_like, int32 or int64, shape (m, 3)
-    degree, monge_degree, fit, frame, rings, neighbors, max_condition :
+    degree, monge_degree, fit, frame, rings, neighbors, radius, max_condition :
         The jets, as in :func:`curvature`; ridges need degree and monge_degree >= 3.
     tag : {3, 4}, default 3
         Elliptic/hyperbolic tag: 3, the third-order rule on each triangle (§5.4.4); 4, the sign
@@ -458,6 +476,10 @@ def ridges(V, F, *, degree=4, monge_degree=None, fit="approx", frame="pca", ring
         Required with ``filter``; non-negative, scale independent.
     crest : bool, default False
         Keep crest lines only (elliptic ridges of max(abs(k1), abs(k2))).
+    umbilic_method : {"auto", "thesis", "regions"}, default "auto"
+        Umbilics by the thesis's patches (§5.4.2) or by regions (triangle indices summing to
+        the Euler characteristic, pairs made by noise cancelled); auto: regions, with the line
+        significance test, when the automatic scale found noise (docs/noise.md).
     threads : int, default 0
         0: all cores.
     curvature : Curvature, optional
@@ -472,7 +494,8 @@ def ridges(V, F, *, degree=4, monge_degree=None, fit="approx", frame="pca", ring
     Ridges
         The same umbilics and lines as ``jetridge ridges`` on the same input, bit for bit.
     """
-    fit_args = _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition)
+    fit_args = _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_condition, radius)
+    _choice(umbilic_method, "umbilic_method", ("auto", "thesis", "regions"))
     mdeg = fit_args[1]
     if mdeg < 3:
         raise ValueError("ridges need the third-order Monge coefficients b0, b3: degree and monge_degree >= 3")
@@ -499,7 +522,7 @@ def ridges(V, F, *, degree=4, monge_degree=None, fit="approx", frame="pca", ring
             raise TypeError("curvature must be a jetridge.Curvature (from jetridge.curvature)")
         curvature = curvature.data
     result = _jetridge._ridges(V, F, curvature, *fit_args, tag, umbilic_patch, filter, threshold, bool(crest),
-                               bool(lenient), _callable(progress))
+                               umbilic_method, bool(lenient), _callable(progress))
     return Ridges(result)
 
 

@@ -78,7 +78,7 @@ std::span<const MongeForm> monge_span(const py::array& a) {
 
 // ---------------------------------------------------------------- options
 EstimateOptions fit_options(int degree, int monge_degree, bool interpolate, bool axis_frame, int rings,
-                            int neighbors, int threads, double max_condition) {
+                            int neighbors, const std::string& radius, int threads, double max_condition) {
   EstimateOptions o;
   o.jet.degree = degree;
   o.jet.monge_degree = monge_degree;
@@ -87,16 +87,23 @@ EstimateOptions fit_options(int degree, int monge_degree, bool interpolate, bool
   o.jet.max_condition = max_condition;
   if (rings > 0) o.neighborhood = {NeighborhoodRule::Kind::rings, 0, rings};
   if (neighbors > 0) o.neighborhood = {NeighborhoodRule::Kind::exactly, neighbors, 0};
+  try {
+    apply_radius_option(radius, o);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string(e.what()).replace(0, 8, "radius"));
+  }
   o.threads = threads;
   return o;
 }
 
-// Jets at every vertex of a mesh: what estimate_mesh(TriMesh, options) does, on views.
-std::vector<MongeForm> mesh_jets(const MeshView& mesh, EstimateOptions& options, Watch& watch) {
+// Jets at every vertex of a mesh, as the CLI fits them (estimate_mesh_at_scale): the
+// options become those used, `scale` what the automatic scale measured.
+std::vector<MongeForm> mesh_jets(const MeshView& mesh, EstimateOptions& options, Watch& watch,
+                                 ScaleChoice* scale = nullptr) {
   const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), options.threads);
   std::vector<MongeForm> out(mesh.num_vertices());
   options.progress = [&watch](std::size_t done, std::size_t total) { watch.poll(done == total, done, total); };
-  estimate_mesh(mesh, adjacency, {}, options, out);
+  options = estimate_mesh_at_scale(mesh, adjacency, options, out, scale);
   options.progress = nullptr;
   return out;
 }
@@ -151,16 +158,16 @@ void write_curvature_arrays(const std::string& path, const py::object& V, const 
   if (!F.is_none()) f = triangles(F, "F", v.rows());
   py::gil_scoped_release release;
   if (ext == ".csv") write_quantities_csv(path, v.values, q);
-  else write_quantities_ply(path, v.values, f.values, q);
+  else write_quantities_ply(path, v.values, f.values, q, PlyColors{});  // the CLI's colours: mean curvature
 }
 
 // ---------------------------------------------------------------- curvature
 py::tuple curvature_arrays(const py::object& V, const py::object& F, const py::object& N, int degree, int monge_degree,
-                           bool interpolate, bool axis_frame, int rings, int neighbors, int threads,
-                           double max_condition, bool lenient, const py::object& progress) {
+                           bool interpolate, bool axis_frame, int rings, int neighbors, const std::string& radius,
+                           int threads, double max_condition, bool lenient, const py::object& progress) {
   const Coordinates v = coordinates(V, "V");
   EstimateOptions options =
-      fit_options(degree, monge_degree, interpolate, axis_frame, rings, neighbors, threads, max_condition);
+      fit_options(degree, monge_degree, interpolate, axis_frame, rings, neighbors, radius, threads, max_condition);
   Watch watch(progress, 0, "curvature");
   std::vector<MongeForm> q;
   double seconds = 0;  // the library's work alone (adjacency and jets), for Curvature.seconds
@@ -175,6 +182,8 @@ py::tuple curvature_arrays(const py::object& V, const py::object& F, const py::o
     seconds = seconds_since(t);
   } else {
     if (rings > 0) throw py::value_error("rings needs a mesh; these points are a cloud (F=None): use neighbors=K");
+    if (radius != "auto" && radius != "off")
+      throw py::value_error("radius needs a mesh; these points are a cloud (F=None): use neighbors=K");
     PointCloud cloud;
     cloud.positions.assign(v.values.begin(), v.values.end());
     if (!N.is_none()) {
@@ -206,15 +215,18 @@ struct RidgeResult {
 
 std::shared_ptr<RidgeResult> ridges_arrays(const py::object& V, const py::object& F, const py::object& curvature,
                                            int degree, int monge_degree, bool interpolate, bool axis_frame, int rings,
-                                           int neighbors, int threads, double max_condition, int tag,
-                                           double umbilic_patch, const std::string& filter, double threshold,
-                                           bool crest, bool lenient, const py::object& progress) {
+                                           int neighbors, const std::string& radius, int threads,
+                                           double max_condition, int tag, double umbilic_patch,
+                                           const std::string& filter, double threshold, bool crest,
+                                           const std::string& umbilic_method, bool lenient,
+                                           const py::object& progress) {
   auto r = std::make_shared<RidgeResult>();
   r->v = coordinates(V, "V");
   r->f = triangles(F, "F", r->v.rows());
   const MeshView mesh{r->v.values, r->f.values};
   check_manifold(mesh, lenient);
-  EstimateOptions fit = fit_options(degree, monge_degree, interpolate, axis_frame, rings, neighbors, threads, max_condition);
+  EstimateOptions fit =
+      fit_options(degree, monge_degree, interpolate, axis_frame, rings, neighbors, radius, threads, max_condition);
   RidgeOptions ro;
   ro.tag = tag;
   ro.umbilic_patch = umbilic_patch;
@@ -235,10 +247,14 @@ std::shared_ptr<RidgeResult> ridges_arrays(const py::object& V, const py::object
     std::vector<MongeForm> monge;
     if (given.empty()) {
       const auto t = Clock::now();
-      monge = mesh_jets(mesh, fit, watch);
+      monge = mesh_jets(mesh, fit, watch, &r->info.scale);
       r->info.timings_s_before.emplace_back("jets", seconds_since(t));
       given = monge;
+      r->info.warnings = fit_warnings(given, fit, r->info.scale);
     }
+    // As the CLI's --umbilic-method.
+    if (umbilic_method == "auto") ro = noise_aware(ro, r->info.scale, fit);
+    else if (umbilic_method == "regions") ro.umbilics = UmbilicMethod::regions;
     if (!watch.interrupted()) r->report = extract_ridges(mesh, given, ro);
   }
   watch.finish();
@@ -406,7 +422,7 @@ void register_mesh(py::module_& m) {
   m.def("_write_curvature", &write_curvature_arrays, py::arg("path"), py::arg("V"), py::arg("data"), py::arg("F"));
   m.def("_curvature", &curvature_arrays, py::arg("V"), py::arg("F"), py::arg("N"), py::arg("degree"),
         py::arg("monge_degree"), py::arg("interpolate"), py::arg("axis_frame"), py::arg("rings"), py::arg("neighbors"),
-        py::arg("threads"), py::arg("max_condition"), py::arg("lenient"), py::arg("progress"));
+        py::arg("radius"), py::arg("threads"), py::arg("max_condition"), py::arg("lenient"), py::arg("progress"));
 
   py::class_<RidgeResult, std::shared_ptr<RidgeResult>>(m, "_RidgeResult")
       .def("arrays", &ridge_arrays)
@@ -442,8 +458,9 @@ void register_mesh(py::module_& m) {
       });
   m.def("_ridges", &ridges_arrays, py::arg("V"), py::arg("F"), py::arg("curvature"), py::arg("degree"),
         py::arg("monge_degree"), py::arg("interpolate"), py::arg("axis_frame"), py::arg("rings"), py::arg("neighbors"),
-        py::arg("threads"), py::arg("max_condition"), py::arg("tag"), py::arg("umbilic_patch"), py::arg("filter"),
-        py::arg("threshold"), py::arg("crest"), py::arg("lenient"), py::arg("progress"));
+        py::arg("radius"), py::arg("threads"), py::arg("max_condition"), py::arg("tag"), py::arg("umbilic_patch"),
+        py::arg("filter"), py::arg("threshold"), py::arg("crest"), py::arg("umbilic_method"), py::arg("lenient"),
+        py::arg("progress"));
 }
 
 }  // namespace jetridge_py

@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace jetridge {
 
@@ -183,6 +185,48 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
     }
   }
   if (options.progress) options.progress(count, count);
+}
+
+void apply_radius_option(const std::string& text, EstimateOptions& o) {
+  const std::string what = "--radius " + text + ": expected a positive length R, Rx (R mean edge lengths, e.g. 3x), auto or off";
+  if (text == "auto") {
+    o.automatic_scale = true;
+    return;
+  }
+  if (text == "off") return;
+  const bool relative = !text.empty() && (text.back() == 'x' || text.back() == 'X');
+  const std::string num = relative ? text.substr(0, text.size() - 1) : text;
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(num, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != num.size() || !std::isfinite(value) || !(value > 0)) throw std::invalid_argument(what);
+  if (relative && value > 64) throw std::invalid_argument("--radius " + text + ": at most 64x mean edge lengths");
+  if (relative) o.relative_radius = value;
+  else o.neighborhood = {NeighborhoodRule::Kind::radius, 0, 0, value};
+}
+
+EstimateOptions estimate_mesh_at_scale(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
+                                       std::span<MongeForm> out, ScaleChoice* scale) {
+  ScaleChoice c;
+  EstimateOptions used;
+  if (options.automatic_scale) {
+    used = resolve_scale(mesh, adjacency, options, &c);
+  } else {
+    ScaleOptions so = options.scale;
+    so.threads = options.threads;
+    so.samples = 400;
+    c = choose_scale(mesh, adjacency, options.jet, so);
+    used = resolve_scale(mesh, adjacency, options);
+  }
+  used.progress = options.progress;
+  estimate_mesh(mesh, adjacency, {}, used, out);
+  used.progress = nullptr;
+  if (scale) *scale = c;
+  return used;
 }
 
 std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions& options) {

@@ -288,3 +288,42 @@ TEST(PointCloudRidges, NoisyEllipsoidSampleAtTheAutomaticScale) {
     EXPECT_GT(on / total, 0.9) << what;
   }
 }
+
+// The Bézier patch and the blend as noisy clouds (2 % of the spacing along the
+// exact normal): their eight umbilics with the exact indices at the automatic scale.
+TEST(PointCloudRidges, NoisyBezierAndBlendSamplesAtTheAutomaticScale) {
+  auto noisy = [](PointCloud cloud, double spacing) {
+    std::mt19937_64 rng(9);
+    std::normal_distribution<double> normal(0.0, 0.02 * spacing);
+    for (std::size_t i = 0; i < cloud.num_points(); ++i) {
+      const double s = normal(rng);
+      for (int k = 0; k < 3; ++k) cloud.positions[3 * i + k] += s * cloud.normals[3 * i + k];
+    }
+    cloud.normals.clear();  // as a scan without normals
+    return cloud;
+  };
+  EstimateOptions fit;
+  fit.automatic_scale = true;
+  {
+    const HeightField f = HeightField::from_name("bezier");
+    Expected exact;
+    for (const ExactUmbilic& u : height_field_umbilics(f)) exact.positions.push_back(u.position), exact.indices.push_back(u.index);
+    const double spacing = std::sqrt(1.0 / 50000);
+    const PointCloudRidges r = extract_ridges_point_cloud(noisy(sample_height_field(f, 0, 1, 0, 1, 50000, 1, true), spacing), fit, RidgeOptions{});
+    EXPECT_FALSE(r.scale.negligible);
+    expect_umbilics(r.report, exact, 0.03, "noisy bezier cloud");
+    EXPECT_EQ(index_sum(r.report), -2.0);
+    EXPECT_LE(r.report.lines.size(), 40u);
+  }
+  {
+    const EllipsoidBlend blend;
+    const TriMesh mesh = blend_mesh(blend, blend_criteria(20000));
+    Expected exact;
+    for (const ImplicitUmbilic& u : find_umbilics(blend, mesh)) exact.positions.push_back(u.position), exact.indices.push_back(u.index);
+    const PointCloudRidges r = extract_ridges_point_cloud(noisy(sample_implicit(blend, mesh, 30000, 1, true), 0.004), fit, RidgeOptions{});
+    EXPECT_FALSE(r.scale.negligible);
+    expect_umbilics(r.report, exact, 0.04, "noisy blend cloud");
+    EXPECT_EQ(index_sum(r.report), 2.0);
+    EXPECT_LE(r.report.lines.size(), 25u);
+  }
+}

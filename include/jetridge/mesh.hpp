@@ -86,11 +86,18 @@ Csr permuted_adjacency(const Csr& adjacency, std::span<const index_t> order, std
 double mean_index_gap(const Csr& adjacency, std::size_t samples = 4096);
 
 // Area-weighted vertex normals (unnormalized sums of face cross products),
-// 3 per vertex. Used to orient jet normals consistently with the mesh.
-std::vector<double> vertex_normals(const MeshView& mesh);
+// 3 per vertex, of the mesh scaled by `scale` (the normals scale by its square).
+// Used to orient jet normals consistently with the mesh.
+std::vector<double> vertex_normals(const MeshView& mesh, double scale = 1);
 
-// Signed volume of the mesh (positive when a closed mesh is oriented outward).
-double signed_volume(const MeshView& mesh);
+// Signed volume of the mesh scaled by `scale` (positive when a closed mesh is
+// oriented outward; the volume scales by its cube).
+double signed_volume(const MeshView& mesh, double scale = 1);
+
+// The power of 2 that brings the largest coordinate into [1, 2): products of
+// coordinates times it neither overflow nor underflow, whatever the units, and
+// lose nothing (a power of 2 is exact).
+double unit_scale(std::span<const double> positions);
 
 // Length of the bounding-box diagonal, the "model size".
 double bounding_box_diagonal(std::span<const double> positions);

@@ -58,7 +58,9 @@ namespace {
 // a vertex of a closed manifold fan has as many faces as neighbours.
 void orientation_references(const MeshView& mesh, const Csr& adjacency, std::vector<double>& normals,
                             std::vector<unsigned char>& boundary) {
-  normals = vertex_normals(mesh);
+  // In units of the model (a power of 2): edge products neither overflow at 1e300 nor underflow at 1e-300.
+  const double unit = unit_scale(mesh.positions);
+  normals = vertex_normals(mesh, unit);
   const std::size_t nv = mesh.num_vertices();
   std::vector<index_t> faces_at(nv, 0);
   for (index_t t : mesh.triangles) ++faces_at[t];
@@ -68,7 +70,7 @@ void orientation_references(const MeshView& mesh, const Csr& adjacency, std::vec
     const index_t deg = adjacency.offsets[v + 1] - adjacency.offsets[v];
     if (deg > 0 && faces_at[v] < deg) boundary[v] = 1, closed = false;
   }
-  if (closed && signed_volume(mesh) < 0)
+  if (closed && signed_volume(mesh, unit) < 0)
     for (double& x : normals) x = -x;
 }
 

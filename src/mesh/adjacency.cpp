@@ -67,16 +67,17 @@ Csr vertex_adjacency(std::span<const index_t> triangles, std::size_t num_vertice
   return csr;
 }
 
-std::vector<double> vertex_normals(const MeshView& mesh) {
+std::vector<double> vertex_normals(const MeshView& mesh, double scale) {
   std::vector<double> normals(3 * mesh.num_vertices(), 0.0);
   const double* p = mesh.positions.data();
+  const double s = scale;
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const index_t* t = &mesh.triangles[3 * f];
     const double* a = p + 3 * t[0];
     const double* b = p + 3 * t[1];
     const double* c = p + 3 * t[2];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double u[3] = {s * (b[0] - a[0]), s * (b[1] - a[1]), s * (b[2] - a[2])};
+    const double w[3] = {s * (c[0] - a[0]), s * (c[1] - a[1]), s * (c[2] - a[2])};
     const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
     for (int c2 = 0; c2 < 3; ++c2)
       for (int k = 0; k < 3; ++k) normals[3 * t[c2] + k] += n[k];
@@ -84,17 +85,24 @@ std::vector<double> vertex_normals(const MeshView& mesh) {
   return normals;
 }
 
-double signed_volume(const MeshView& mesh) {
+double signed_volume(const MeshView& mesh, double scale) {
   const double* p = mesh.positions.data();
   double vol = 0;
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const index_t* t = &mesh.triangles[3 * f];
-    const double* a = p + 3 * t[0];
-    const double* b = p + 3 * t[1];
-    const double* c = p + 3 * t[2];
+    const double a[3] = {scale * p[3 * t[0]], scale * p[3 * t[0] + 1], scale * p[3 * t[0] + 2]};
+    const double b[3] = {scale * p[3 * t[1]], scale * p[3 * t[1] + 1], scale * p[3 * t[1] + 2]};
+    const double c[3] = {scale * p[3 * t[2]], scale * p[3 * t[2] + 1], scale * p[3 * t[2] + 2]};
     vol += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return vol / 6.0;
+}
+
+double unit_scale(std::span<const double> positions) {
+  double m = 0;
+  for (const double x : positions)
+    if (std::isfinite(x)) m = std::max(m, std::abs(x));
+  return m > 0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;
 }
 
 double bounding_box_diagonal(std::span<const double> positions) {

@@ -53,8 +53,9 @@ TEST(ScaleInvariance, CurvaturesScaleWithTheMesh) {
       lowered += (got[v].flags & monge_flag::degree_lowered) != (ref[v].flags & monge_flag::degree_lowered);
       if (got[v].flags & monge_flag::failed) continue;
       EXPECT_EQ(got[v].degree, ref[v].degree) << "vertex " << v;
-      // The orientation comes from the mesh's vertex normals (cross products of edges, outside the
-      // fit), which overflow at 1e300: compare the fit up to the normal's sign, which flips k1, k2.
+      // The orientation comes from the mesh's vertex normals, computed in the model's units
+      // (unit_scale): no flips at any scale (checked below); the comparison is written up to the
+      // normal's sign so that a flip shows as a count, not as hundreds of failures.
       const double dot = got[v].n[0] * ref[v].n[0] + got[v].n[1] * ref[v].n[1] + got[v].n[2] * ref[v].n[2];
       const double o = dot < 0 ? -1.0 : 1.0;
       flipped += dot < 0;
@@ -66,13 +67,14 @@ TEST(ScaleInvariance, CurvaturesScaleWithTheMesh) {
         EXPECT_NEAR(got[v].origin[k] / s, ref[v].origin[k], 1e-8) << "vertex " << v;
       }
       // Third order: b scales by 1/s^2, representable down to 1e-150 and up to 1e150 here.
-      if (std::abs(std::log10(s)) <= 150 && dot > 0)
+      if (std::abs(std::log10(s)) <= 150)
         for (int k = 0; k < 4; ++k) EXPECT_NEAR(got[v].b[k] * s * s, ref[v].b[k], 1e-6 * kmax) << "vertex " << v;
     }
     EXPECT_EQ(failed, 0u);
     EXPECT_EQ(lowered, 0u);
-    // Up to 1e+-150 the vertex normals are representable and the orientation is the same.
-    if (std::abs(std::log10(s)) <= 150) EXPECT_EQ(flipped, 0u);
+    // The same orientation at every scale (before the normals were computed in the model's units,
+    // about half flipped at 1e+-300, where the edges' cross products overflowed or vanished).
+    EXPECT_EQ(flipped, 0u);
     std::printf("scale 1e%+.0f: %zu of %zu normals flipped by the orientation\n", std::log10(s), flipped, ref.size());
   }
 }

@@ -19,8 +19,6 @@
 #include "ridges/umbilic_detail.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -196,7 +194,7 @@ TriangleIndices triangle_indices(const MeshView& mesh, const EdgeTopology& topo,
     double total = -pi;
     bool ok = true;
     for (int i = 0; i < 3; ++i) {
-      const index_t p = tri[3 * f + i], q = tri[3 * f + (i + 1) % 3];
+      const index_t p = tri[3 * f + i];  // side i runs from p to the next corner
       const index_t e = topo.face_edges[3 * f + i];
       if (!edge_ok[e]) {
         ok = false;
@@ -205,7 +203,6 @@ TriangleIndices triangle_indices(const MeshView& mesh, const EdgeTopology& topo,
       // The edge's delta runs from its smaller vertex to its larger one.
       total += topo.edge_vertices[2 * e] == p ? delta[e] : -delta[e];
       total += scale[p] * alpha[3 * f + i];
-      (void)q;
     }
     if (!ok) {
       ++unresolved;
@@ -331,13 +328,6 @@ std::vector<Umbilic> find_umbilic_regions(const MeshView& mesh, const EdgeTopolo
     index_t group;
   };
   std::vector<Pick> picks;
-  if (std::getenv("JETRIDGE_DEBUG_REGIONS"))
-    for (std::size_t i = 0; i < ns; ++i) {
-      const double* c = &data.centroid[3 * static_cast<std::size_t>(singular[i])];
-      std::fprintf(stderr, "singular %d twice %d group %d total %ld at %.4f %.4f %.4f gap %.4g\n", singular[i],
-                   ti.twice_index[singular[i]], groups.find(static_cast<index_t>(i)), total[groups.find(static_cast<index_t>(i))],
-                   c[0], c[1], c[2], data.gap[singular[i]]);
-    }
   for (std::size_t g = 0; g < ns; ++g) {
     if (members[g].empty()) continue;
     ++stats.groups;

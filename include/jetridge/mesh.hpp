@@ -99,6 +99,11 @@ double signed_volume(const MeshView& mesh, double scale = 1);
 // lose nothing (a power of 2 is exact).
 double unit_scale(std::span<const double> positions);
 
+// Mean length of the edges, each counted once: of an adjacency (0 without
+// edges), or of a mesh's triangles (std::invalid_argument without edges).
+double mean_edge_length(const Csr& adjacency, std::span<const double> positions);
+double mean_edge_length(const MeshView& mesh);
+
 // Length of the bounding-box diagonal, the "model size".
 double bounding_box_diagonal(std::span<const double> positions);
 

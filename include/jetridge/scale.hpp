@@ -59,9 +59,6 @@ struct ScaleChoice {
   int samples = 0;
 };
 
-// Mean length of the edges of the adjacency.
-double mean_edge_length(const Csr& adjacency, std::span<const double> positions);
-
 // The automatic scale of a mesh (see above) for jets of `jet.degree`.
 ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet,
                          const ScaleOptions& options = {});

@@ -181,8 +181,6 @@ TriMesh blend_mesh(const EllipsoidBlend& blend, const SurfaceMesherCriteria& cri
 // ---------------------------------------------------------------------------
 // Imperfect meshes: irregular vertices and noise, as scans have them.
 
-// Mean length of the mesh's edges, each edge counted once.
-double mean_edge_length(const MeshView& mesh);
 
 // Exact unit normals at the vertices of a mesh of the surface, 3 per vertex:
 // for a height field at the vertex's (x, y) (upward, as exact_quantities);

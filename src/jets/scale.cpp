@@ -13,22 +13,6 @@
 
 namespace jetridge {
 
-double mean_edge_length(const Csr& adjacency, std::span<const double> positions) {
-  double sum = 0;
-  std::size_t count = 0;
-  const std::size_t nv = adjacency.size();
-  for (std::size_t v = 0; v < nv; ++v)
-    for (index_t e = adjacency.offsets[v]; e < adjacency.offsets[v + 1]; ++e) {
-      const std::size_t w = static_cast<std::size_t>(adjacency.indices[e]);
-      if (w <= v) continue;
-      const double dx = positions[3 * w] - positions[3 * v], dy = positions[3 * w + 1] - positions[3 * v + 1],
-                   dz = positions[3 * w + 2] - positions[3 * v + 2];
-      sum += std::sqrt(dx * dx + dy * dy + dz * dz);
-      ++count;
-    }
-  return count ? sum / static_cast<double>(count) : 0.0;
-}
-
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();

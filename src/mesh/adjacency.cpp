@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 
 namespace jetridge {
@@ -96,6 +97,27 @@ double signed_volume(const MeshView& mesh, double scale) {
     vol += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return vol / 6.0;
+}
+
+double mean_edge_length(const Csr& adjacency, std::span<const double> positions) {
+  double sum = 0;
+  std::size_t count = 0;
+  const std::size_t nv = adjacency.size();
+  for (std::size_t v = 0; v < nv; ++v)
+    for (const index_t w : adjacency.row(static_cast<index_t>(v))) {
+      if (static_cast<std::size_t>(w) <= v) continue;  // each edge once
+      const double* p = &positions[3 * v];
+      const double* q = &positions[3 * static_cast<std::size_t>(w)];
+      sum += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      ++count;
+    }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+double mean_edge_length(const MeshView& mesh) {
+  const double e = mean_edge_length(vertex_adjacency(mesh.triangles, mesh.num_vertices(), 1), mesh.positions);
+  if (!(e > 0)) throw std::invalid_argument("mean_edge_length: the mesh has no edge");
+  return e;
 }
 
 double unit_scale(std::span<const double> positions) {

@@ -269,12 +269,10 @@ std::vector<Umbilic> find_umbilic_regions(const MeshView& mesh, const EdgeTopolo
   // Singular triangles closer than the resolution: swept in order of x.
   double resolution = options.resolution;
   if (!(resolution > 0)) {
-    double sum = 0;
-    for (std::size_t e = 0; e < topo.num_edges(); ++e) {
-      const double* p = &mesh.positions[3 * static_cast<std::size_t>(topo.edge_vertices[2 * e])];
-      const double* q = &mesh.positions[3 * static_cast<std::size_t>(topo.edge_vertices[2 * e + 1])];
-      sum += std::sqrt(squared_distance(p, q));
-    }
+    double sum = 0;  // 2 mean edge lengths, over the edges of the topology
+    for (std::size_t e = 0; e < topo.num_edges(); ++e)
+      sum += std::sqrt(squared_distance(&mesh.positions[3 * static_cast<std::size_t>(topo.edge_vertices[2 * e])],
+                                        &mesh.positions[3 * static_cast<std::size_t>(topo.edge_vertices[2 * e + 1])]));
     resolution = topo.num_edges() ? 2 * sum / static_cast<double>(topo.num_edges()) : 0;
   }
   stats.resolution = resolution;

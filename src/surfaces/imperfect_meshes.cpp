@@ -55,23 +55,6 @@ TriMesh surface_mesher_near_count(const ImplicitSurface& surface, const double c
 
 }  // namespace
 
-double mean_edge_length(const MeshView& mesh) {
-  const std::size_t V = mesh.num_vertices();
-  const Csr adjacency = vertex_adjacency(mesh.triangles, V, 1);
-  double sum = 0;
-  std::size_t edges = 0;
-  for (std::size_t v = 0; v < V; ++v)
-    for (const index_t w : adjacency.row(static_cast<index_t>(v))) {
-      if (static_cast<std::size_t>(w) <= v) continue;  // each edge once
-      const double* p = &mesh.positions[3 * v];
-      const double* q = &mesh.positions[3 * static_cast<std::size_t>(w)];
-      sum += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-      ++edges;
-    }
-  if (edges == 0) throw std::invalid_argument("mean_edge_length: the mesh has no edge");
-  return sum / static_cast<double>(edges);
-}
-
 std::vector<double> exact_normals(const HeightField& f, const MeshView& mesh) {
   const std::size_t V = mesh.num_vertices();
   std::vector<double> n(3 * V);

@@ -1,9 +1,13 @@
 #!/usr/bin/python3
 """The viewer on a large mesh: the Bezier grid with N x N cells (default 999: 1M vertices) and its
 ridges; the HTML file's size and the time from opening the page to its first frame in headless
-Chromium (SwiftShader, software WebGL), median of --runs loads.
+Chromium (SwiftShader, software WebGL), median of --runs loads, with the browser's CPU time.
 
-  /usr/bin/python3 bench/viewer_bench.py --cli build/bin/jetridge [--cells 999] [--runs 3] [--work DIR]
+  /usr/bin/python3 bench/viewer_bench.py --cli build/bin/jetridge [--cli OTHER/jetridge ...] [--cells 999] [--runs 3] [--work DIR]
+
+With several --cli, each writes its page from the same mesh and ridges, and the pages are loaded
+in turn (A, B, A, B, ...), so that they share the machine's load; the first is the reference of
+the ratios.
 """
 import argparse
 import os
@@ -16,6 +20,8 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "viewer"))
 import test_viewer  # noqa: E402  (the browser set-up of the test)
 
+TICK = os.sysconf("SC_CLK_TCK")
+
 
 def timed(cmd):
     t = time.time()
@@ -23,9 +29,48 @@ def timed(cmd):
     return time.time() - t
 
 
+def browser_cpu(root):
+    """CPU seconds (user + system) of the process tree under `root` (chromedriver: the browser,
+    its renderer and GPU processes), children that ended and were waited for included."""
+    children, stat = {}, {}
+    for p in os.listdir("/proc"):
+        if not p.isdigit():
+            continue
+        try:
+            with open(f"/proc/{p}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        pid, ppid = int(p), int(fields[1])
+        children.setdefault(ppid, []).append(pid)
+        stat[pid] = sum(int(x) for x in fields[11:15])  # utime stime cutime cstime
+    total, todo = 0, [root]
+    while todo:
+        pid = todo.pop()
+        total += stat.get(pid, 0)
+        todo.extend(children.get(pid, []))
+    return total / TICK
+
+
+def load(driver, page):
+    driver.get("about:blank")
+    root = driver.service.process.pid
+    c0, t = browser_cpu(root), time.time()
+    driver.get("file://" + os.path.abspath(page))
+    # Poll for the first frame (the deferred arrays are read after it), then for ready.
+    while not driver.execute_script("return window.jetridge && window.jetridge.firstFrameMs"):
+        time.sleep(0.05)
+    c1 = browser_cpu(root)
+    test_viewer.wait_ready(driver, timeout=300)
+    wall = time.time() - t
+    c2 = browser_cpu(root)
+    r = driver.execute_script("return [window.jetridge.firstFrameMs, window.jetridge.timings]")
+    return {"frame": r[0] / 1000, "stages": r[1], "wall": wall, "cpu_frame": c1 - c0, "cpu_ready": c2 - c0}
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--cli", required=True)
+    ap.add_argument("--cli", action="append", required=True)
     ap.add_argument("--cells", type=int, default=999)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--work")
@@ -33,38 +78,45 @@ def main():
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix="jetridge-viewer-bench-")
     os.makedirs(work, exist_ok=True)
-    mesh, report, page = (os.path.join(work, f) for f in ("bezier.off", "bezier.json", "bezier.html"))
-    subprocess.run([a.cli, "generate", "bezier", "-n", str(a.cells), "-o", mesh], check=True, stdout=subprocess.DEVNULL)
-    t_ridges = timed([a.cli, "ridges", mesh, "--report", report, "-q"])
-    t_view = timed([a.cli, "view", mesh, "--ridges", report, "-o", page, "-q", *a.view_args])
-    size = os.path.getsize(page)
+    mesh, report = (os.path.join(work, f) for f in ("bezier.off", "bezier.json"))
+    cli = a.cli[0]
+    subprocess.run([cli, "generate", "bezier", "-n", str(a.cells), "-o", mesh], check=True, stdout=subprocess.DEVNULL)
+    t_ridges = timed([cli, "ridges", mesh, "--report", report, "-q"])
+    pages, t_view = [], []
+    for i, c in enumerate(a.cli):
+        pages.append(os.path.join(work, f"bezier-{i}.html"))
+        t_view.append(timed([c, "view", mesh, "--ridges", report, "-o", pages[-1], "-q", *a.view_args]))
     driver, profile = test_viewer.browser()
-    frames, walls, stages = [], [], []
+    results = [[] for _ in pages]
     try:
         for _ in range(a.runs):
-            driver.get("about:blank")
-            t = time.time()
-            driver.get("file://" + os.path.abspath(page))
-            test_viewer.wait_ready(driver, timeout=300)
-            walls.append(time.time() - t)
-            frames.append(driver.execute_script("return window.jetridge.firstFrameMs") / 1000)
-            stages.append(driver.execute_script("return window.jetridge.timings"))
-        info = driver.execute_script("return [window.jetridge.visibleSegments, navigator.userAgent]")
+            for i, page in enumerate(pages):
+                results[i].append(load(driver, page))
+        agent = driver.execute_script("return navigator.userAgent")
     finally:
         driver.quit()
     vertices = (a.cells + 1) ** 2
+    med = lambda rs, k: statistics.median(r[k] for r in rs)
     print(f"mesh          Bezier grid {a.cells}x{a.cells} cells: {vertices} vertices, {2 * a.cells * a.cells} triangles")
-    print(f"ridges        {t_ridges:.1f} s (jetridge ridges --report), {info[0]} ridge segments in the page")
-    print(f"view          {t_view:.1f} s (jetridge view: reading, jets, writing)")
-    print(f"html          {size / 1e6:.1f} MB")
-    print(f"first frame   {statistics.median(frames):.2f} s median of {a.runs} ({', '.join('%.2f' % f for f in frames)})")
-    m = sorted(range(a.runs), key=lambda i: frames[i])[a.runs // 2]
-    st = stages[m]
-    print(f"  of which     script starts {st['start'] / 1000:.2f} s (HTML parsed), arrays decoded {(st['decoded'] - st['start']) / 1000:.2f} s "
-          f"(base64 {st['base64'] / 1000:.2f} s), scene built {(st['built'] - st['decoded']) / 1000:.2f} s, "
-          f"drawn {(st['rendered'] - st['built']) / 1000:.2f} s")
-    print(f"wall          {statistics.median(walls):.2f} s median from driver.get to the page reporting ready")
-    print(f"browser       {info[1]}")
+    print(f"ridges        {t_ridges:.1f} s (jetridge ridges --report)")
+    for i, (c, page, rs) in enumerate(zip(a.cli, pages, results)):
+        print(f"[{i}] {c}")
+        print(f"  view        {t_view[i]:.1f} s (jetridge view: reading, jets, writing)")
+        print(f"  html        {os.path.getsize(page) / 1e6:.1f} MB")
+        print(f"  first frame {med(rs, 'frame'):.2f} s median of {a.runs} ({', '.join('%.2f' % r['frame'] for r in rs)}); "
+              f"browser CPU {med(rs, 'cpu_frame'):.2f} s to it, {med(rs, 'cpu_ready'):.2f} s to ready")
+        st = sorted(rs, key=lambda r: r["frame"])[a.runs // 2]["stages"]
+        parts = [f"script starts {st['start'] / 1000:.2f} s (HTML parsed)",
+                 f"arrays decoded {(st['decoded'] - st['start']) / 1000:.2f} s (base64 {st.get('base64', 0) / 1000:.2f} s"
+                 + (f", inflate {st['inflate'] / 1000:.2f} s, filters {st['filters'] / 1000:.2f} s" if 'inflate' in st else "") + ")",
+                 f"scene built {(st['built'] - st['decoded']) / 1000:.2f} s", f"drawn {(st['rendered'] - st['built']) / 1000:.2f} s"]
+        print("    of which  " + ", ".join(parts))
+        print(f"  wall        {med(rs, 'wall'):.2f} s median from driver.get to the page reporting ready")
+        if i > 0:
+            r0 = results[0]
+            print(f"  vs [0]      first frame x{med(rs, 'frame') / med(r0, 'frame'):.2f}, browser CPU to first frame "
+                  f"x{med(rs, 'cpu_frame') / med(r0, 'cpu_frame'):.2f}, file x{os.path.getsize(page) / os.path.getsize(pages[0]):.2f}")
+    print(f"browser       {agent}")
     print(f"load average  {os.getloadavg()[0]:.1f} ({os.cpu_count()} cores)")
 
 

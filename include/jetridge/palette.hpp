@@ -31,6 +31,9 @@ inline constexpr Rgb8 lemon = {{255, 140, 0}}, monstar = {{200, 0, 220}}, star =
 inline constexpr Rgb8 turning = {{255, 255, 255}}, purple = {{140, 26, 217}};
 inline constexpr Rgb8 missing = {{150, 150, 150}};  // NaN values
 inline constexpr Rgb8 surface = {{204, 204, 199}};  // the plain shaded mesh
+// Vertices of the certified graph (polysurf topology) that are not regular; its edges take the
+// ridge classes' blue and red.
+inline constexpr Rgb8 umbilic3 = {{0, 190, 40}}, umbilic1 = {{255, 215, 0}}, critical = {{30, 30, 30}};
 }  // namespace palette
 
 // ---------------------------------------------------------------- per-vertex quantities

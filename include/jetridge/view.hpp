@@ -7,7 +7,9 @@
 // mean, Gaussian, shape index, curvedness, k1 - k2, condition number or flags (palette.hpp,
 // with a colour bar); ridge lines by colour class with per-class toggles and strength /
 // sharpness sliders, crest lines; umbilics by type, turning and purple points; principal
-// directions on demand; click a vertex for its values; screenshot.
+// directions on demand; click a vertex for its values; screenshot. For a parametric surface,
+// the certified graph of `polysurf topology` over the domain (as thesis Fig. 7.4) and lifted
+// onto the surface, with a switch between the two.
 #pragma once
 
 #include <jetridge/mesh.hpp>
@@ -15,16 +17,51 @@
 #include <jetridge/render.hpp>
 #include <jetridge/ridges.hpp>
 
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
 namespace jetridge {
 
+// The certified graph G of the ridge curve (`polysurf topology --json`), as the page draws it:
+// vertices at their boxes' centres, edges straight in (u, v) (G is a topological graph).
+enum class GraphVertexKind : std::uint8_t { regular, border, critical, purple, umbilic1, umbilic3 };
+struct ViewGraph {
+  std::array<double, 4> domain{0, 1, 0, 1};  // u0, u1, v0, v1
+  std::vector<double> uv;                    // (u, v) per vertex
+  std::vector<GraphVertexKind> kind;         // per vertex
+  std::vector<std::uint32_t> edges;          // vertex pairs
+  std::vector<std::uint8_t> edge_color;      // per edge: 0 uncoloured, 1 blue, 2 red (Sign_ridge)
+  bool complete = true;                      // false: a partial graph (time limit)
+  // Lifted onto the surface (lift_graph): Phi at every vertex, and per edge `samples` points of
+  // Phi along the segment in (u, v), ends included.
+  int samples = 0;
+  std::vector<double> xyz, edge_xyz;
+  std::size_t num_vertices() const { return kind.size(); }
+  std::size_t num_edges() const { return edge_color.size(); }
+};
+using SurfaceMap = std::function<std::array<double, 3>(double u, double v)>;  // Phi
+
+// The graph of a `polysurf topology --json` document (InputError, one line, on anything else or
+// when it holds no graph).
+ViewGraph read_topology_graph(const std::string& path);
+// Fills xyz and edge_xyz (samples >= 2 per edge).
+void lift_graph(ViewGraph& graph, const SurfaceMap& phi, int samples = 12);
+// Phi on an n x n grid of the domain [u0, u1] x [v0, v1] (n >= 2 points a side), two triangles
+// per cell; `uv` receives (u, v) per vertex.
+TriMesh parametric_grid(const SurfaceMap& phi, const std::array<double, 4>& domain, int n, std::vector<double>& uv);
+
 struct ViewOptions {
   std::string title = "jetridge";  // the page's title (e.g. the input's name)
   UpAxis up;                       // drawn upward at first
-  bool deflate = true;             // deflate the arrays (about half the size); false: raw base64
+  bool deflate = true;             // deflate the arrays (about a third of the size); false: raw base64
+  // A parametric surface's graph (or nullptr), with `mesh_uv` the mesh's (u, v) per vertex (as
+  // parametric_grid gives them) for the domain view.
+  const ViewGraph* graph = nullptr;
+  std::span<const double> mesh_uv;
 };
 
 // The page. `forms` (one per vertex, or empty: shading only) and `ridges` (or nullptr) are

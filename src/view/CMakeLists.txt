@@ -5,6 +5,7 @@
 target_sources(jetridge PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/viewer_html.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_inputs.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/graph.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/viewer_bundle.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(jetridge PRIVATE ZLIB::ZLIB)

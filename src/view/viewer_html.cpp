@@ -13,6 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 
 // The bundle (viewer/src, three.js), embedded by viewer_bundle.cpp.
 extern "C" const char jetridge_viewer_js[];
@@ -51,23 +52,58 @@ std::string deflate_bytes(const void* data, std::size_t n) {
   return out;
 }
 
+// Before deflating, an array of w-byte elements is filtered, as the page undoes it
+// (viewer/src/arrays.js): `delta` s replaces each element's bits by the zigzag of their
+// difference (mod 2^8w) with the element s before (triangles and positions come in mesh order,
+// so neighbours are close: small differences), and `shuffle` writes byte 0 of every element,
+// then byte 1, ... (the high bytes, alike over the array, then deflate to almost nothing).
+template <class U>
+std::vector<unsigned char> filter_bytes(const U* in, std::size_t n, std::size_t stride, bool shuffle) {
+  static_assert(std::is_unsigned_v<U>);
+  constexpr std::size_t w = sizeof(U);
+  std::vector<U> d(in, in + n);
+  if (stride > 0)
+    for (std::size_t i = n; i-- > 0;) {
+      const U diff = static_cast<U>(d[i] - (i >= stride ? d[i - stride] : U(0)));
+      // zigzag: 0, -1, 1, -2, ... -> 0, 1, 2, 3, ...
+      d[i] = static_cast<U>(static_cast<U>(diff << 1) ^ static_cast<U>(-(diff >> (8 * w - 1))));
+    }
+  std::vector<unsigned char> out(n * w);
+  const auto* b = reinterpret_cast<const unsigned char*>(d.data());
+  if (shuffle && w > 1) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < w; ++k) out[k * n + i] = b[i * w + k];
+  } else {
+    std::memcpy(out.data(), b, n * w);
+  }
+  return out;
+}
+
+template <std::size_t W> struct UnsignedOf;
+template <> struct UnsignedOf<1> { using type = std::uint8_t; };
+template <> struct UnsignedOf<2> { using type = std::uint16_t; };
+template <> struct UnsignedOf<4> { using type = std::uint32_t; };
+
 struct Page {
   bool deflate = true;
   nlohmann::json arrays = nlohmann::json::object();
   std::string body;  // the array elements
 
+  // `stride`: the delta filter's (0: none); the byte shuffle goes with deflate.
   template <class T>
-  void add(const std::string& name, const char* type, const std::vector<T>& v) {
+  void add(const std::string& name, const char* type, const std::vector<T>& v, std::size_t stride = 0) {
     const std::string id = "jr-" + name;
-    arrays[name] = {{"id", id}, {"type", type}, {"count", v.size()}, {"deflate", deflate}};
+    if (!deflate) stride = 0;
+    arrays[name] = {{"id", id}, {"type", type}, {"count", v.size()}, {"deflate", deflate}, {"delta", stride},
+                    {"shuffle", deflate && sizeof(T) > 1}};
     body += "<script type=\"text/plain\" id=\"" + id + "\">";
-    const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());
-    const std::size_t n = v.size() * sizeof(T);
     if (deflate) {
-      const std::string z = deflate_bytes(bytes, n);
+      using U = typename UnsignedOf<sizeof(T)>::type;
+      const std::vector<unsigned char> f = filter_bytes(reinterpret_cast<const U*>(v.data()), v.size(), stride, true);
+      const std::string z = deflate_bytes(f.data(), f.size());
       append_base64(body, reinterpret_cast<const unsigned char*>(z.data()), z.size());
     } else {
-      append_base64(body, bytes, n);
+      append_base64(body, reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(T));
     }
     body += "</script>\n";
   }
@@ -151,9 +187,9 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
   {
     std::vector<float> p(3 * nv);
     for (std::size_t i = 0; i < 3 * nv; ++i) p[i] = static_cast<float>(mesh.positions[i] - centre[i % 3]);
-    page.add("positions", "f32", p);
+    page.add("positions", "f32", p, 3);
     std::vector<std::uint32_t> t(mesh.triangles.begin(), mesh.triangles.end());
-    page.add("indices", "u32", t);
+    page.add("indices", "u32", t, 1);
   }
 
   // The palette (palette.hpp), so that the page draws the same colours as the other outputs.
@@ -187,11 +223,11 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
       for (int k = 0; k < 3; ++k) n[3 * i + k] = unit16(m.n[k]), d1[3 * i + k] = unit16(m.d1[k]);
       flags[i] = static_cast<std::uint8_t>(m.flags & 0xff);
     }
-    page.add("k1", "f32", k1);
-    page.add("k2", "f32", k2);
-    page.add("log10_condition", "f32", cond);
-    page.add("normal", "i16", n);
-    page.add("d1", "i16", d1);
+    page.add("k1", "f32", k1, 1);
+    page.add("k2", "f32", k2, 1);
+    page.add("log10_condition", "f32", cond, 1);
+    page.add("normal", "i16", n, 3);
+    page.add("d1", "i16", d1, 3);
     page.add("flags", "u8", flags);
     nlohmann::json qs = nlohmann::json::array();
     for (int q = 0; q < quantity_count; ++q) {
@@ -227,9 +263,9 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
       sharpness.push_back(static_cast<float>(line.sharpness));
       crest.push_back(line.crest);
     }
-    page.add("segments", "f32", seg);
+    page.add("segments", "f32", seg, 3);
     page.add("segment_class", "u8", cls);
-    page.add("segment_line", "u32", line_of);
+    page.add("segment_line", "u32", line_of, 1);
     page.add("line_strength", "f32", strength);
     page.add("line_sharpness", "f32", sharpness);
     page.add("line_crest", "u8", crest);
@@ -237,7 +273,7 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
       std::vector<float> p;
       for (const auto& q : *pts)
         for (int k = 0; k < 3; ++k) p.push_back(static_cast<float>(q[k] - centre[k]));
-      page.add(pts == &ridges->turning_points ? "turning" : "purple", "f32", p);
+      page.add(pts == &ridges->turning_points ? "turning" : "purple", "f32", p, 3);
     }
     std::vector<char> on_line(ridges->umbilics.size(), 0);
     for (const RidgeLine& line : ridges->lines)
@@ -252,6 +288,38 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
                     {"on_line", on_line[&u - ridges->umbilics.data()] != 0}});
     meta["umbilics"] = um;
     meta["lines"] = ridges->lines.size();
+  }
+  if (options.graph) {
+    // The certified graph over the domain and lifted: positions relative to the mesh's centre.
+    const ViewGraph& g = *options.graph;
+    if (options.mesh_uv.size() != 2 * nv) throw std::invalid_argument("viewer: the graph needs (u, v) at every mesh vertex");
+    if (g.uv.size() != 2 * g.num_vertices() || g.edges.size() != 2 * g.num_edges() || g.samples < 2 ||
+        g.xyz.size() != 3 * g.num_vertices() || g.edge_xyz.size() != 3 * std::size_t(g.samples) * g.num_edges())
+      throw std::invalid_argument("viewer: the graph is not lifted onto the surface (lift_graph)");
+    for (std::uint32_t v : g.edges)
+      if (v >= g.num_vertices()) throw std::invalid_argument("viewer: a graph edge's vertex is out of range");
+    const auto f32 = [](std::span<const double> v, const double* shift, int dim) {
+      std::vector<float> out(v.size());
+      for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<float>(v[i] - (shift ? shift[i % dim] : 0.0));
+      return out;
+    };
+    page.add("mesh_uv", "f32", f32(options.mesh_uv, nullptr, 2), 2);
+    page.add("graph_uv", "f32", f32(g.uv, nullptr, 2));
+    page.add("graph_xyz", "f32", f32(g.xyz, centre, 3));
+    page.add("graph_edge_xyz", "f32", f32(g.edge_xyz, centre, 3), 3);
+    std::vector<std::uint8_t> kind(g.kind.size());
+    for (std::size_t i = 0; i < kind.size(); ++i) kind[i] = static_cast<std::uint8_t>(g.kind[i]);
+    page.add("graph_kind", "u8", kind);
+    page.add("graph_edges", "u32", g.edges, 2);
+    page.add("graph_edge_color", "u8", g.edge_color);
+    meta["graph"] = {{"domain", g.domain}, {"samples", g.samples}, {"complete", g.complete},
+                     {"kinds", {"regular", "border", "critical", "purple", "umbilic-1", "umbilic-3"}}};
+    pal["graph"] = {{"edge", {rgb_json(palette::missing), rgb_json(ridge_class_rgb(0)), rgb_json(ridge_class_rgb(2))}},
+                    {"critical", rgb_json(palette::critical)},
+                    {"purple", rgb_json(palette::purple)},
+                    {"umbilic-1", rgb_json(palette::umbilic1)},
+                    {"umbilic-3", rgb_json(palette::umbilic3)}};
+    meta["palette"] = pal;
   }
   meta["arrays"] = page.arrays;
 

@@ -2,6 +2,8 @@
 // the mesh, quantities and ridges; jetridge's own outputs read back; refusals.
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
+#include <jetridge/polysurf_parse.hpp>
+#include <jetridge/polysurf_sample.hpp>
 #include <jetridge/ridge_io.hpp>
 #include <jetridge/surfaces.hpp>
 #include <jetridge/view.hpp>
@@ -47,6 +49,24 @@ std::string page_array(const std::string& html, const nlohmann::json& meta, cons
   uLongf size = bytes;
   EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(data.data()), data.size()), Z_OK);
   EXPECT_EQ(size, bytes);
+  // Undo the filters: byte planes back to elements, then the zigzag deltas.
+  const std::size_t w = std::string(a.at("type")) == "u8" ? 1 : std::string(a.at("type")) == "i16" ? 2 : 4;
+  const std::size_t n = bytes / w, stride = a.at("delta").get<std::size_t>();
+  if (a.at("shuffle").get<bool>()) {
+    std::string planes = out;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < w; ++k) out[i * w + k] = planes[k * n + i];
+  }
+  if (stride > 0) {
+    auto* b = reinterpret_cast<unsigned char*>(out.data());
+    const std::uint64_t mask = w == 4 ? 0xffffffffu : (std::uint64_t(1) << (8 * w)) - 1;
+    auto get = [&](std::size_t i) { std::uint64_t x = 0; std::memcpy(&x, b + i * w, w); return x; };
+    auto put = [&](std::size_t i, std::uint64_t x) { std::memcpy(b + i * w, &x, w); };
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t z = get(i), d = (z >> 1) ^ (0 - (z & 1));
+      put(i, ((i >= stride ? get(i - stride) : 0) + d) & mask);
+    }
+  }
   return out;
 }
 
@@ -199,6 +219,79 @@ TEST(ViewerHtml, ColouredPlyHasScalarsAndColours) {
   // OpenMesh (MeshLab's kind of reader) still reads the mesh.
   const TriMesh back = read_mesh(dir.path("c.ply"));
   EXPECT_EQ(back.num_faces(), f.mesh.num_faces());
+}
+
+// A parametric surface's page: Phi on a grid of the domain, and a certified graph read back from
+// the topology JSON, lifted onto the surface.
+TEST(ViewerHtml, ParametricSurfaceWithItsCertifiedGraph) {
+  if (!viewer_available()) GTEST_SKIP() << "built without the viewer's script";
+  const polysurf::Surface surface = polysurf::parse_surface("domain -1 1 0 2\nx u + v\ny v^2 - u/3\nz u*v^2 + 1/4\n");
+  const polysurf::SurfaceSampler phi(surface);
+  // The sampler is Phi (to rounding) at rational points.
+  for (auto [u, v] : {std::pair{-0.75, 1.5}, std::pair{0.5, 0.25}, std::pair{1.0, 2.0}}) {
+    const auto p = phi(u, v);
+    const polysurf::Rational ru = *polysurf::Rational::parse(std::to_string(u)), rv = *polysurf::Rational::parse(std::to_string(v));
+    EXPECT_NEAR(p[0], surface.x.evaluate(ru, rv).to_double(), 1e-14);
+    EXPECT_NEAR(p[1], surface.y.evaluate(ru, rv).to_double(), 1e-14);
+    EXPECT_NEAR(p[2], surface.z.evaluate(ru, rv).to_double(), 1e-14);
+  }
+  std::vector<double> uv;
+  const TriMesh mesh = parametric_grid(phi, {-1, 1, 0, 2}, 9, uv);
+  ASSERT_EQ(mesh.num_vertices(), 81u);
+  EXPECT_EQ(mesh.num_faces(), 2u * 8 * 8);
+  ASSERT_EQ(uv.size(), 2 * 81u);
+  EXPECT_EQ(uv[2 * 80], 1.0);
+  EXPECT_EQ(uv[2 * 80 + 1], 2.0);
+  EXPECT_EQ(mesh.positions[3 * 80 + 2], phi(1, 2)[2]);
+  // The first triangle turns counterclockwise in (u, v).
+  const auto* t = mesh.triangles.data();
+  const double cross = (uv[2 * t[1]] - uv[2 * t[0]]) * (uv[2 * t[2] + 1] - uv[2 * t[0] + 1]) -
+                       (uv[2 * t[1] + 1] - uv[2 * t[0] + 1]) * (uv[2 * t[2]] - uv[2 * t[0]]);
+  EXPECT_GT(cross, 0);
+
+  testing::TempDir dir;
+  const std::string json = dir.write("g.json", R"({"domain": ["-1", "1", "0", "2"], "complete": true,
+    "vertices": [{"u": -0.5, "v": 0.5, "kind": "umbilic-3"}, {"u": 0.5, "v": 1.5, "kind": "regular"},
+                 {"u": 0.0, "v": 2.0, "kind": "border"}],
+    "edges": [{"a": 0, "b": 1, "color": "blue"}, {"a": 1, "b": 2, "color": "red"}]})");
+  ViewGraph g = read_topology_graph(json);
+  ASSERT_EQ(g.num_vertices(), 3u);
+  ASSERT_EQ(g.num_edges(), 2u);
+  EXPECT_EQ(g.kind[0], GraphVertexKind::umbilic3);
+  EXPECT_EQ(g.edge_color[1], 2);
+  EXPECT_EQ(g.domain[0], -1.0);
+  lift_graph(g, phi, 5);
+  ASSERT_EQ(g.edge_xyz.size(), 3u * 5 * 2);
+  // The middle sample of edge 0 is Phi at the middle of its (u, v) segment.
+  EXPECT_EQ(g.edge_xyz[3 * 2 + 2], phi(0, 1)[2]);
+
+  ViewOptions o;
+  o.graph = &g;
+  o.mesh_uv = uv;
+  const std::vector<MongeForm> forms = estimate_mesh(mesh, EstimateOptions{});
+  const std::string html = viewer_html(view(mesh), forms, nullptr, o);
+  const nlohmann::json meta = nlohmann::json::parse(between(html, "<script type=\"application/json\" id=\"jr-meta\">", "</script>"));
+  const auto centre = meta["centre"].get<std::vector<double>>();
+  EXPECT_EQ(meta["graph"]["samples"], 5);
+  EXPECT_EQ(meta["graph"]["domain"][3], 2.0);
+  const auto xyz = as<float>(page_array(html, meta, "graph_xyz", 4 * 9));
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(xyz[3 + k], static_cast<float>(phi(0.5, 1.5)[k] - centre[k]));
+  const auto e = as<std::uint32_t>(page_array(html, meta, "graph_edges", 4 * 4));
+  EXPECT_EQ(e, (std::vector<std::uint32_t>{0, 1, 1, 2}));
+  const auto muv = as<float>(page_array(html, meta, "mesh_uv", 4 * uv.size()));
+  EXPECT_EQ(muv[2 * 80], 1.0f);
+  EXPECT_EQ(meta["palette"]["graph"]["umbilic-3"], (std::vector<int>{0, 190, 40}));
+  // Refusals: no (u, v) for the mesh; a graph not lifted; not a topology document.
+  o.mesh_uv = {};
+  EXPECT_THROW(viewer_html(view(mesh), forms, nullptr, o), std::invalid_argument);
+  o.mesh_uv = uv;
+  ViewGraph flat = read_topology_graph(json);
+  o.graph = &flat;
+  EXPECT_THROW(viewer_html(view(mesh), forms, nullptr, o), std::invalid_argument);
+  EXPECT_THROW(read_topology_graph(dir.write("bad.json", R"({"vertices": []})")), InputError);
+  EXPECT_THROW(read_topology_graph(dir.write("bad2.json", R"({"domain": ["0", "1", "0", "1"], "vertices": [{"u": 0, "v": 0, "kind": "regular"}],
+    "edges": [{"a": 0, "b": 3, "color": "blue"}]})")), InputError);
+  EXPECT_THROW(read_topology_graph(dir.path("missing.json")), InputError);
 }
 
 }  // namespace

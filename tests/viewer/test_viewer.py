@@ -4,7 +4,10 @@
 For the Bezier grid and for CGAL's fandisk, `jetridge view` writes a page that must load with no
 console error; its screenshot has ridge-coloured pixels and colour-map pixels; turning a ridge
 class off and moving the strength slider change the pixel counts; clicking a known vertex shows
-its values (those of the CSV given to the page).
+its values (those of the CSV given to the page). For a polynomial surface with its certified ridge
+graph (`polysurf topology`), the page shows the graph's edges and vertices as the JSON has them,
+hiding the graph removes its pixels, and the domain view draws it over (u, v): u to the right and
+v upward on the screen.
 
   /usr/bin/python3 tests/viewer/test_viewer.py --cli build/bin/jetridge [--keep DIR] [--figure PNG]
 Exits 77 (skipped) when Chromium, chromedriver or Selenium are missing.
@@ -71,7 +74,7 @@ def page_for(cli, mesh, work, name, ridge_args=()):
 
 
 SHOTS = []
-FIGURE = None
+FIGURE = FIGURE_GRAPH = None
 
 
 def pixels(driver):
@@ -227,14 +230,84 @@ def exercise(driver, page, rows, name):
     check("normal" in fields and "condition" in fields and "flags" in fields, "normal, condition and flags shown")
 
 
+GRAPH_SURFACE = "domain -1 1 -1 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n"
+
+
+def exercise_graph(driver, cli, work):
+    print("parametric surface with its certified graph")
+    surf, graph, page = (os.path.join(work, f) for f in ("cubic.surf", "cubic-graph.json", "cubic.html"))
+    with open(surf, "w") as f:
+        f.write(GRAPH_SURFACE)
+    run([cli, "polysurf", "topology", surf, "--json", graph])
+    run([cli, "view", surf, "--topology", graph, "--grid", "120", "-o", page, "-q"])
+    with open(graph) as f:
+        g = json.load(f)
+    driver.get("file://" + os.path.abspath(page))
+    wait_ready(driver)
+    settle(driver)
+    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    check(not errors, "no console errors (%s)" % "; ".join(e["message"] for e in errors))
+    shown = driver.execute_script("return window.jetridge.graph")
+    check(shown["vertices"] == len(g["vertices"]) and shown["edges"] == len(g["edges"]),
+          "the page holds the graph's %d vertices and %d edges" % (len(g["vertices"]), len(g["edges"])))
+    for kind in ("umbilic-3", "umbilic-1", "purple", "critical"):
+        check(shown["counts"][kind] == g["counts"][kind], "%s vertices: %d as in the JSON" % (kind, g["counts"][kind]))
+    blue = sum(1 for e in g["edges"] if e["color"] == "blue")
+    red = sum(1 for e in g["edges"] if e["color"] == "red")
+    _, data = pixels(driver)
+    on = ridge_counts(data)
+    print("  edge pixels (blue, red)", on[0], on[2], "of", blue, "blue and", red, "red edges")
+    check(on[0] > 100 and on[2] > 100, "blue and red edge pixels on the surface")
+    driver.find_element("id", "jr-graph").click()
+    settle(driver)
+    _, data = pixels(driver)
+    off = ridge_counts(data)
+    check(off[0] + off[2] < 0.1 * (on[0] + on[2]), "graph hidden: its pixels go (%d -> %d)" % (on[0] + on[2], off[0] + off[2]))
+    driver.find_element("id", "jr-graph").click()
+    settle(driver)
+
+    vertex0 = driver.execute_script("return window.jetridge.vertexToScreen(0)")
+    driver.find_element("id", "jr-domain").click()
+    settle(driver)
+    _, flat = pixels(driver)
+    changed = sum(1 for p, q in zip(data, flat) if p != q)
+    check(changed > 20000, "the domain view changes the picture (%d pixels)" % changed)
+    dom = ridge_counts(flat)
+    check(dom[0] > 100 and dom[2] > 100, "blue and red edges over the domain")
+    # Over the domain, u to the right and v upward: the marked vertices' screen order is their (u, v) order.
+    marked = [i for i, v in enumerate(g["vertices"]) if v["kind"] in ("umbilic-3", "umbilic-1", "purple")]
+    pos = {i: driver.execute_script("return window.jetridge.graphVertexToScreen(arguments[0])", i) for i in marked}
+    pairs = bad = 0
+    for i in marked:
+        for j in marked:
+            du = g["vertices"][j]["u"] - g["vertices"][i]["u"]
+            dv = g["vertices"][j]["v"] - g["vertices"][i]["v"]
+            if du > 0.05:
+                pairs += 1
+                bad += pos[j]["x"] <= pos[i]["x"]
+            if dv > 0.05:
+                pairs += 1
+                bad += pos[j]["y"] >= pos[i]["y"]
+    check(pairs > 10 and bad == 0, "the domain view keeps the (u, v) order of %d vertex pairs" % pairs)
+    driver.find_element("id", "jr-domain").click()
+    settle(driver)
+    back = driver.execute_script("return window.jetridge.vertexToScreen(0)")
+    check(abs(back["x"] - vertex0["x"]) < 1 and abs(back["y"] - vertex0["y"]) < 1, "back on the surface, the view is restored")
+    if FIGURE_GRAPH:
+        driver.find_element("id", "jr-domain").click()
+        settle(driver)
+        driver.save_screenshot(FIGURE_GRAPH)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cli", required=True)
     ap.add_argument("--keep", help="keep the pages and screenshots in this directory")
     ap.add_argument("--figure", help="save the Bezier page as it opens to this PNG")
+    ap.add_argument("--figure-graph", help="save the certified graph's page over the domain to this PNG")
     args = ap.parse_args()
-    global FIGURE
-    FIGURE = args.figure
+    global FIGURE, FIGURE_GRAPH
+    FIGURE, FIGURE_GRAPH = args.figure, args.figure_graph
     driver, profile = browser()
     work = args.keep or tempfile.mkdtemp(prefix="jetridge-view-test-")
     os.makedirs(work, exist_ok=True)
@@ -251,6 +324,7 @@ def main():
             exercise(driver, *page_for(args.cli, os.path.join(work, "fandisk.off"), work, "fandisk", ["--rings", "3"]), "fandisk")
         else:
             print("fandisk: skipped (no %s)" % tarball)
+        exercise_graph(driver, args.cli, work)
     finally:
         if args.keep:
             for i, img in enumerate(SHOTS):

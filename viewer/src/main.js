@@ -7,6 +7,8 @@ import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeome
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { colorInto, rangeLabel } from './colors.js';
 import { buildPanel } from './panel.js';
+import { arrayTimings, readArray } from './arrays.js';
+import { buildGraph } from './graph.js';
 
 // Colours are used as given (sRGB, as in the PNG and PLY outputs), not converted.
 THREE.ColorManagement.enabled = false;
@@ -15,52 +17,21 @@ THREE.ColorManagement.enabled = false;
 const api = (window.jetridge = { ready: false, errors: [] });
 window.addEventListener('error', (e) => api.errors.push(String(e.message)));
 
-const TYPES = { f32: Float32Array, u32: Uint32Array, i16: Int16Array, u8: Uint8Array };
-
-// Base64 to bytes: the browser's own decoder where there is one, else a table lookup per character.
-const B64 = new Uint8Array(128);
-'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/'.split('').forEach((c, i) => (B64[c.charCodeAt(0)] = i));
-function decodeBase64(text) {
-  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(text);
-  let n = text.length;
-  while (n > 0 && text.charCodeAt(n - 1) === 61) --n;  // '='
-  const out = new Uint8Array((n * 3) >> 2);
-  let o = 0, i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const v = (B64[text.charCodeAt(i)] << 18) | (B64[text.charCodeAt(i + 1)] << 12) | (B64[text.charCodeAt(i + 2)] << 6) | B64[text.charCodeAt(i + 3)];
-    out[o++] = v >> 16; out[o++] = (v >> 8) & 255; out[o++] = v & 255;
-  }
-  if (n - i >= 2) {
-    const v = (B64[text.charCodeAt(i)] << 18) | (B64[text.charCodeAt(i + 1)] << 12) | (n - i > 2 ? B64[text.charCodeAt(i + 2)] << 6 : 0);
-    out[o++] = v >> 16;
-    if (n - i > 2) out[o++] = (v >> 8) & 255;
-  }
-  return out;
-}
-
-// One array of the page: base64 (deflated) in its own script element.
-async function readArray(meta, name) {
-  const a = meta.arrays[name];
-  if (!a) return null;
-  const text = document.getElementById(a.id).textContent;
-  const t0 = performance.now();
-  const raw = decodeBase64(text);
-  api.base64Ms = (api.base64Ms || 0) + performance.now() - t0;
-  const buffer = a.deflate
-    ? await new Response(new Blob([raw]).stream().pipeThrough(new DecompressionStream('deflate'))).arrayBuffer()
-    : raw.buffer;
-  return new TYPES[a.type](buffer, 0, a.count);
-}
+// Arrays the first frame does not need, read just after it.
+const DEFERRED = ['log10_condition', 'flags', 'd1'];
 
 async function main() {
   // Milliseconds since navigation start at each stage (for the benchmark).
   const timings = (api.timings = { start: performance.now() });
   const meta = JSON.parse(document.getElementById('jr-meta').textContent);
-  const names = Object.keys(meta.arrays);
-  const arrays = Object.fromEntries(await Promise.all(names.map(async (n) => [n, await readArray(meta, n)])));
+  const arrays = {};
+  for (const n of Object.keys(meta.arrays)) if (!DEFERRED.includes(n)) arrays[n] = await readArray(meta, n);
   timings.decoded = performance.now();
-  timings.base64 = api.base64Ms;
+  Object.assign(timings, arrayTimings);
   timings.fromBase64 = typeof Uint8Array.fromBase64 === 'function';
+  // The rest, once the first frame is drawn (what needs it waits for it).
+  let restLoaded;
+  const rest = new Promise((resolve) => (restLoaded = resolve));
   const nv = meta.vertices;
   const size = meta.size || 1;
 
@@ -93,6 +64,7 @@ async function main() {
   // Shading normals: the fitted ones (unit int16) when the page has them, else from the triangles.
   if (arrays.normal) geometry.setAttribute('normal', new THREE.BufferAttribute(arrays.normal, 3, true));
   else geometry.computeVertexNormals();
+  const surfaceNormals = geometry.getAttribute('normal');
   const colors = new Uint8Array(3 * nv);
   const colorAttr = new THREE.BufferAttribute(colors, 3, true);
   geometry.setAttribute('color', colorAttr);
@@ -128,7 +100,7 @@ async function main() {
     }
     return cache[name];
   }
-  const view = { quantity: quantities.length ? 'mean' : 'shaded', range: null };
+  const view = { quantity: quantities.length ? 'mean' : 'shaded', range: null, domain: false };
   function colorMesh() {
     const q = quantities.find((x) => x.name === view.quantity);
     if (!q) {
@@ -174,7 +146,7 @@ async function main() {
       g.setColors(col.subarray(0, 6 * k));
     }
     lines.geometry = g;
-    lines.visible = k > 0;
+    lines.visible = k > 0 && !view.domain;
     ridge.visible = k;
     api.visibleSegments = k;
     requestRender();
@@ -234,14 +206,15 @@ async function main() {
   }
   function updateMarkers() {
     for (const im of umbilicMeshes)
-      im.visible = markers[im.userData.type] && markers['r' + im.userData.ridges] && (im.userData.onLine || !markers.onLines);
-    for (const [name, pts] of Object.entries(pointSets)) pts.visible = markers[name];
+      im.visible = !view.domain && markers[im.userData.type] && markers['r' + im.userData.ridges] && (im.userData.onLine || !markers.onLines);
+    for (const [name, pts] of Object.entries(pointSets)) pts.visible = !view.domain && markers[name];
     requestRender();
   }
 
   // ---------------------------------------------------------------- principal directions
-  let glyphs = null;
-  function showDirections(on) {
+  let glyphs = null, directionsOn = false;
+  async function showDirections(on) {
+    await rest;
     if (on && !glyphs && arrays.d1) {
       const pos = arrays.positions, d1 = arrays.d1, nn = arrays.normal, idx = arrays.indices;
       // Glyph length: 0.4 of the mean edge length (on a sample of triangles), longer when subsampled.
@@ -271,7 +244,8 @@ async function main() {
       glyphs = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
       scene.add(glyphs);
     }
-    if (glyphs) glyphs.visible = on;
+    if (glyphs) glyphs.visible = on && !view.domain;
+    directionsOn = on;
     requestRender();
   }
 
@@ -290,6 +264,42 @@ async function main() {
   }
   controls.addEventListener('change', requestRender);
 
+  // ---------------------------------------------------------------- certified graph (parametric surfaces)
+  let graph = null;
+  const frameOf = meta.frame || { a: [1, 0, 0], b: [0, 1, 0], u: meta.up };
+  // The domain view faces the viewer from -b with v up: u runs along U x D.
+  const D = frameOf.b.map((x) => -x), U = frameOf.u;
+  const R = [U[1] * D[2] - U[2] * D[1], U[2] * D[0] - U[0] * D[2], U[0] * D[1] - U[1] * D[0]];
+  if (arrays.graph_kind) {
+    graph = buildGraph(meta, arrays, size, R, U);
+    graph.material.resolution.set(window.innerWidth, window.innerHeight);
+    scene.add(graph.group);
+  }
+  function setDomainView(on) {
+    if (!graph) return;
+    view.domain = on;
+    geometry.setAttribute('position', new THREE.BufferAttribute(on ? graph.flatMesh : arrays.positions, 3));
+    geometry.setAttribute('normal', on ? new THREE.BufferAttribute(graph.flatNormals, 3) : surfaceNormals);
+    geometry.computeBoundingSphere();
+    graph.place(on);
+    updateRidges();
+    updateMarkers();
+    if (glyphs) glyphs.visible = directionsOn && !on;
+    if (on) {
+      const dist = (0.5 * size * 1.15) / Math.sin((camera.fov * Math.PI) / 360);
+      camera.position.set(D[0] * dist, D[1] * dist, D[2] * dist);
+      controls.target.set(0, 0, 0);
+      controls.update();
+    } else {
+      controls.reset();
+    }
+    requestRender();
+  }
+  function showGraph(on) {
+    if (graph) graph.group.visible = on;
+    requestRender();
+  }
+
   // ---------------------------------------------------------------- picking
   const raycaster = new THREE.Raycaster();
   function pick(clientX, clientY) {
@@ -299,7 +309,7 @@ async function main() {
     const hit = raycaster.intersectObject(mesh, false)[0];
     if (!hit) return -1;
     // The nearest corner of the triangle hit.
-    const p = arrays.positions;
+    const p = geometry.getAttribute('position').array;
     let best = -1, bd = Infinity;
     for (const v of [hit.face.a, hit.face.b, hit.face.c]) {
       const d = Math.hypot(p[3 * v] - hit.point.x, p[3 * v + 1] - hit.point.y, p[3 * v + 2] - hit.point.z);
@@ -325,9 +335,10 @@ async function main() {
   }
   let down = null;
   renderer.domElement.addEventListener('pointerdown', (e) => (down = [e.clientX, e.clientY]));
-  renderer.domElement.addEventListener('pointerup', (e) => {
+  renderer.domElement.addEventListener('pointerup', async (e) => {
     if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
     const v = pick(e.clientX, e.clientY);
+    await rest;
     panel.showInfo(v >= 0 ? vertexInfo(v) : 'no vertex here');
     api.picked = v;
   });
@@ -356,6 +367,7 @@ async function main() {
     frameCamera();
     renderer.setSize(window.innerWidth, window.innerHeight);
     lineMaterial.resolution.set(window.innerWidth, window.innerHeight);
+    if (graph) graph.material.resolution.set(window.innerWidth, window.innerHeight);
     requestRender();
   });
   lineMaterial.resolution.set(window.innerWidth, window.innerHeight);
@@ -373,9 +385,9 @@ async function main() {
 
   const panel = buildPanel({
     meta, quantities, view, ridge, markers, umbilics, arrays,
-    setQuantity(name) { view.quantity = name; view.range = null; const q = quantities.find((x) => x.name === name); if (q) view.range = q.range.slice(); colorMesh(); panel.updateBar(); },
+    async setQuantity(name) { if (name === 'condition' || name === 'flags') await rest; view.quantity = name; view.range = null; const q = quantities.find((x) => x.name === name); if (q) view.range = q.range.slice(); colorMesh(); panel.updateBar(); },
     setRange(lo, hi) { view.range = [lo, hi]; colorMesh(); panel.updateBar(); },
-    updateRidges, updateMarkers, showDirections,
+    updateRidges, updateMarkers, showDirections, setDomainView, showGraph, graph,
     reset() { controls.reset(); requestRender(); },
     screenshot,
     rangeLabel,
@@ -390,10 +402,18 @@ async function main() {
 
   // For scripts and tests: where a vertex is on the screen, and picking there.
   api.vertexToScreen = (v) => {
-    const p = new THREE.Vector3(arrays.positions[3 * v], arrays.positions[3 * v + 1], arrays.positions[3 * v + 2]).project(camera);
+    const q = geometry.getAttribute('position').array;
+    return toScreen([q[3 * v], q[3 * v + 1], q[3 * v + 2]]);
+  };
+  function toScreen(x) {
+    const p = new THREE.Vector3(...x).project(camera);
     const r = renderer.domElement.getBoundingClientRect();
     return { x: r.left + ((p.x + 1) / 2) * r.width, y: r.top + ((1 - p.y) / 2) * r.height };
-  };
+  }
+  if (graph) {
+    api.graph = { vertices: graph.vertices, edges: graph.edges, counts: graph.counts };
+    api.graphVertexToScreen = (i) => toScreen(graph.position(i, view.domain));
+  }
   api.pick = pick;
   api.vertexInfo = vertexInfo;
 
@@ -401,9 +421,12 @@ async function main() {
   renderer.render(scene, camera);
   renderer.getContext().finish();
   timings.rendered = performance.now();
-  // The first frame is on the screen at the next animation frame.
-  requestAnimationFrame(() => {
+  // The first frame is on the screen at the next animation frame; then the deferred arrays.
+  requestAnimationFrame(async () => {
     api.firstFrameMs = performance.now();
+    for (const n of DEFERRED) arrays[n] = await readArray(meta, n);
+    timings.deferred = performance.now();
+    restLoaded();
     api.ready = true;
   });
 }

@@ -95,6 +95,22 @@ export function buildPanel(ctx) {
     panel.append(percentileSlider('jr-sharpness', 'sharpness', arrays.line_sharpness, (t) => { ridge.sharpness = t; ctx.updateRidges(); }));
   }
 
+  // The certified graph of a parametric surface
+  if (ctx.graph) {
+    const g = ctx.graph, c = g.counts;
+    const dot = (name) => el('span', { class: 'dot', style: `background: ${rgbCss(meta.palette.graph[name])}` });
+    const show = el('input', { type: 'checkbox', id: 'jr-graph' });
+    show.checked = true;
+    show.addEventListener('change', () => ctx.showGraph(show.checked));
+    const domain = el('input', { type: 'checkbox', id: 'jr-domain' });
+    domain.addEventListener('change', () => ctx.setDomainView(domain.checked));
+    panel.append(el('h2', {}, 'Certified ridge graph'),
+      el('div', {}, `${g.vertices} vertices, ${g.edges} edges${meta.graph.complete ? '' : ' (partial: time limit)'}`),
+      el('label', {}, show, 'show the graph (edges blue / red by Sign_ridge)'),
+      el('label', {}, domain, 'over the domain (u, v), as thesis Fig. 7.4'),
+      ...['umbilic-3', 'umbilic-1', 'purple', 'critical'].filter((k) => c[k]).map((k) => el('div', {}, dot(k), `${k} ${c[k]}`)));
+  }
+
   // Markers
   const markerBoxes = [];
   const addMarker = (key, text, color) => {
@@ -119,7 +135,7 @@ export function buildPanel(ctx) {
 
   // View
   panel.append(el('h2', {}, 'View'));
-  if (arrays.d1) {
+  if (meta.arrays.d1) {
     const dirs = el('input', { type: 'checkbox', id: 'jr-directions' });
     dirs.addEventListener('change', () => ctx.showDirections(dirs.checked));
     panel.append(el('label', {}, dirs, 'principal directions (d1 blue, d2 red)'));

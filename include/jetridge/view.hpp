@@ -22,6 +22,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace jetridge {
@@ -48,6 +49,8 @@ using SurfaceMap = std::function<std::array<double, 3>(double u, double v)>;  //
 // The graph of a `polysurf topology --json` document (InputError, one line, on anything else or
 // when it holds no graph).
 ViewGraph read_topology_graph(const std::string& path);
+// The same from the document's text; `source` names it in errors.
+ViewGraph topology_graph(std::string_view json, const std::string& source = "<topology>");
 // Fills xyz and edge_xyz (samples >= 2 per edge).
 void lift_graph(ViewGraph& graph, const SurfaceMap& phi, int samples = 12);
 // Phi on an n x n grid of the domain [u0, u1] x [v0, v1] (n >= 2 points a side), two triangles

@@ -7,6 +7,7 @@ NumPy in, NumPy out; per-vertex results are aligned with the input vertices.
 - :func:`curvature`: normals, principal curvatures and directions and the Monge coefficients
   (thesis ch. 4) at every vertex of a mesh, or every point of a cloud (``F=None``).
 - :func:`ridges`: umbilics and ridge lines of a triangle mesh (thesis ch. 5).
+- :func:`view`: the interactive viewer of ``jetridge view``, one self-contained HTML file.
 - :mod:`jetridge.polysurf`: exact ridges, umbilics, certified plot and topology of polynomial
   surfaces (thesis ch. 6-7).
 
@@ -42,6 +43,7 @@ __all__ = [
     "Curvature",
     "ridges",
     "Ridges",
+    "view",
     "FLAGS",
     "polysurf",
 ]
@@ -527,3 +529,41 @@ def ridges(V, F, *, degree=4, monge_degree=None, fit="approx", frame="pca", ring
 
 
 from . import polysurf  # noqa: E402  (after the mesh side: it uses _path and _callable)
+
+
+def view(path, V, F, *, curvature=None, ridges=None, up="z", title="jetridge", deflate=True):
+    """Write the interactive viewer of ``jetridge view``: one self-contained HTML file (WebGL,
+    no network, no server) with the mesh coloured by any curvature quantity, the ridges by class
+    with strength and sharpness filters, umbilics, turning and purple points, principal
+    directions and the values of a clicked vertex (docs/viewer.md).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The page, ending in .html (written atomically).
+    V, F : array_like
+        The mesh, as for :func:`ridges`.
+    curvature : Curvature, optional
+        Per-vertex quantities of (V, F) (:func:`curvature`); default: fitted here with
+        :func:`curvature`'s defaults. ``False``: none (shading and ridges only).
+    ridges : Ridges, optional
+        Ridge lines and umbilics of (V, F) (:func:`ridges`).
+    up : {"x", "y", "z", "-x", "-y", "-z"}, default "z"
+        The world axis drawn upward at first.
+    title : str
+        The page's title.
+    deflate : bool, default True
+        False: plain base64 arrays (a larger file).
+    """
+    path = _path(path)
+    if not path.lower().endswith((".html", ".htm")):
+        raise ValueError(f"{path}: the viewer's page must end in .html")
+    _choice(up, "up", ("x", "y", "z", "-x", "-y", "-z"))
+    if curvature is None:
+        curvature = globals()["curvature"](V, F)
+    if curvature is not False and not isinstance(curvature, Curvature):
+        raise TypeError(f"curvature must be a jetridge.Curvature (from jetridge.curvature), not {type(curvature).__name__}")
+    if ridges is not None and not isinstance(ridges, Ridges):
+        raise TypeError(f"ridges must be a jetridge.Ridges (from jetridge.ridges), not {type(ridges).__name__}")
+    _jetridge._view(path, V, F, None if curvature is False else curvature.data,
+                    None if ridges is None else ridges._result, str(title), up, bool(deflate))

@@ -157,3 +157,15 @@ def ridges(
     lenient: bool = ...,
     progress: _Progress = ...,
 ) -> Ridges: ...
+
+def view(
+    path: Union[str, os.PathLike],
+    V: _Float3,
+    F: _Index3,
+    *,
+    curvature: Union[Curvature, None, Literal[False]] = ...,
+    ridges: Optional[Ridges] = ...,
+    up: str = ...,
+    title: str = ...,
+    deflate: bool = ...,
+) -> None: ...

@@ -43,6 +43,7 @@ __all__ = [
     "umbilics",
     "plot",
     "topology",
+    "view",
 ]
 
 #: Pixel colours of :attr:`Plot.lit` (third column).
@@ -373,3 +374,27 @@ def topology(surface, *, width=Fraction(1, 10**6), threads=1, time_limit=None, p
     if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 1024:
         raise ValueError(f"threads {threads!r}: must be an integer 0..1024 (0: all cores)")
     return Topology(*_jetridge._topology(s._s, _width(width), threads, _time_limit(time_limit), _progress(progress)))
+
+
+def view(surface, path, *, topology=None, grid=200, up="z", title=None, deflate=True):
+    """Write the interactive viewer of ``jetridge view SURFACE.surf [--topology G.json]``: Phi
+    on a ``grid`` x ``grid`` grid of the domain, coloured by the jets fitted there (the
+    defaults of :func:`jetridge.curvature`), and the certified graph of :func:`topology` (a
+    :class:`Topology`, optional) on the surface and, with a switch, over the domain (u, v) as
+    thesis Fig. 7.4 draws it. One self-contained HTML file (docs/viewer.md)."""
+    import jetridge
+
+    s = _surface(surface)
+    path = _fspath(path)
+    if not path.lower().endswith((".html", ".htm")):
+        raise ValueError(f"{path}: the viewer's page must end in .html")
+    if isinstance(grid, bool) or not isinstance(grid, int) or not 2 <= grid <= 4096:
+        raise ValueError(f"grid {grid!r}: must be an integer 2..4096")
+    if up not in ("x", "y", "z", "-x", "-y", "-z"):
+        raise ValueError(f"up {up!r}: expected one of x, y, z, -x, -y, -z")
+    if topology is not None and not isinstance(topology, Topology):
+        raise TypeError(f"topology must be a jetridge.polysurf.Topology (from topology()), not {type(topology).__name__}")
+    V, F, uv = _jetridge._surface_grid(s._s, grid)
+    c = jetridge.curvature(V, F)
+    _jetridge._view_surface(path, s._s, V, F, uv, c.data, None if topology is None else topology.json(),
+                            "surface" if title is None else str(title), up, bool(deflate))

@@ -132,3 +132,14 @@ def topology(
     time_limit: Optional[float] = ...,
     progress: _StepProgress = ...,
 ) -> Topology: ...
+
+def view(
+    surface: _SurfaceArg,
+    path: Union[str, os.PathLike],
+    *,
+    topology: Optional[Topology] = ...,
+    grid: int = ...,
+    up: str = ...,
+    title: Optional[str] = ...,
+    deflate: bool = ...,
+) -> None: ...

@@ -9,6 +9,7 @@
 #include <jetridge/render.hpp>
 #include <jetridge/ridge_io.hpp>
 #include <jetridge/ridges.hpp>
+#include <jetridge/view.hpp>
 
 #include <pybind11/stl.h>
 
@@ -456,6 +457,34 @@ void register_mesh(py::module_& m) {
         py::gil_scoped_release release;
         write_png(path, image);
       });
+  // The page of `jetridge view` (view.hpp); the mesh's quantities and ridges as given.
+  m.def("_view", [](const std::string& path, const py::object& V, const py::object& F, const py::object& curvature,
+                    const py::object& ridges, const std::string& title, const std::string& up, bool deflate) {
+    if (!viewer_available()) throw std::runtime_error("this jetridge was built without the viewer's script (npm ci in viewer/, then rebuild)");
+    const Coordinates v = coordinates(V, "V");
+    const Triangles f = triangles(F, "F", v.rows());
+    std::span<const MongeForm> q;
+    if (!curvature.is_none()) {
+      q = monge_span(py::reinterpret_borrow<py::array>(curvature));
+      if (q.size() != v.rows())
+        throw py::value_error("curvature has " + std::to_string(q.size()) + " vertices, V " + std::to_string(v.rows()));
+    }
+    const RidgeReport* report = nullptr;
+    if (!ridges.is_none()) {
+      const auto& r = ridges.cast<const RidgeResult&>();
+      if (r.v.rows() != v.rows() || r.f.values.size() != f.values.size())
+        throw py::value_error("ridges were computed on another mesh (" + std::to_string(r.v.rows()) + " vertices, V has " +
+                              std::to_string(v.rows()) + ")");
+      report = &r.report;
+    }
+    ViewOptions o;
+    o.title = title;
+    o.up = parse_up_axis(up);
+    o.deflate = deflate;
+    py::gil_scoped_release release;
+    write_viewer_html(path, MeshView{v.values, f.values}, q, report, o);
+  }, py::arg("path"), py::arg("V"), py::arg("F"), py::arg("curvature"), py::arg("ridges"), py::arg("title"),
+     py::arg("up"), py::arg("deflate"));
   m.def("_ridges", &ridges_arrays, py::arg("V"), py::arg("F"), py::arg("curvature"), py::arg("degree"),
         py::arg("monge_degree"), py::arg("interpolate"), py::arg("axis_frame"), py::arg("rings"), py::arg("neighbors"),
         py::arg("radius"), py::arg("threads"), py::arg("max_condition"), py::arg("tag"), py::arg("umbilic_patch"),

@@ -12,6 +12,9 @@
 #include <jetridge/polysurf_topology.hpp>
 #include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
+#include <jetridge/polysurf_sample.hpp>
+#include <jetridge/render.hpp>
+#include <jetridge/view.hpp>
 
 #include <pybind11/stl.h>
 
@@ -336,6 +339,49 @@ void register_polysurf(py::module_& m) {
       .def("json", &PyTopology::json)
       .def("svg", [](const PyTopology& t) { return graph_svg(t.graph, t.surface->s.domain); })
       .def("obj", [](const PyTopology& t) { return graph_obj(t.graph, t.surface->s); });
+  // The viewer of a parametric surface (jetridge view SURFACE.surf [--topology G.json]): Phi on a
+  // grid of the domain, then the page with the quantities given and the graph's JSON lifted.
+  m.def("_surface_grid", [](const std::shared_ptr<PySurface>& s, int n) {
+    const Domain& d = s->s.domain;
+    std::vector<double> uv;
+    jetridge::TriMesh mesh = jetridge::parametric_grid(SurfaceSampler(s->s), {d.u0.to_double(), d.u1.to_double(), d.v0.to_double(), d.v1.to_double()}, n, uv);
+    const auto nv = static_cast<py::ssize_t>(mesh.num_vertices()), nf = static_cast<py::ssize_t>(mesh.num_faces());
+    std::vector<std::int32_t> f(mesh.triangles.begin(), mesh.triangles.end());
+    return py::make_tuple(owning_array(std::move(mesh.positions), {nv, 3}), owning_array(std::move(f), {nf, 3}),
+                          owning_array(std::move(uv), {nv, 2}));
+  });
+  m.def("_view_surface", [](const std::string& path, const std::shared_ptr<PySurface>& s, const py::array_t<double>& V,
+                            const py::array_t<std::int32_t>& F, const py::array_t<double>& uv, const py::object& curvature,
+                            const py::object& graph_json, const std::string& title, const std::string& up, bool deflate) {
+    using namespace jetridge;
+    if (!viewer_available()) throw std::runtime_error("this jetridge was built without the viewer's script (npm ci in viewer/, then rebuild)");
+    const std::size_t nv = static_cast<std::size_t>(V.shape(0));
+    std::span<const MongeForm> q;
+    if (!curvature.is_none()) {
+      // Curvature.data of jetridge.curvature on (V, F) (made by polysurf.view itself).
+      const auto a = py::reinterpret_borrow<py::array>(curvature);
+      if (a.itemsize() != static_cast<py::ssize_t>(sizeof(MongeForm)) || a.ndim() != 1 || a.shape(0) != V.shape(0) ||
+          !(a.flags() & py::array::c_style))
+        throw py::type_error("expected the per-vertex array of a curvature result of the grid (Curvature.data)");
+      q = {static_cast<const MongeForm*>(a.data()), nv};
+    }
+    const SurfaceSampler phi(s->s);
+    ViewGraph graph;
+    ViewOptions o;
+    o.title = title;
+    o.up = parse_up_axis(up);
+    o.deflate = deflate;
+    if (!graph_json.is_none()) {
+      graph = topology_graph(graph_json.cast<std::string>());
+      lift_graph(graph, phi);
+      o.graph = &graph;
+      o.mesh_uv = std::span<const double>(uv.data(), 2 * nv);
+    }
+    const MeshView mesh{std::span<const double>(V.data(), 3 * nv),
+                        std::span<const index_t>(reinterpret_cast<const index_t*>(F.data()), static_cast<std::size_t>(F.size()))};
+    py::gil_scoped_release release;
+    write_viewer_html(path, mesh, q, nullptr, o);
+  });
   m.def("_write_text", [](const std::string& path, const std::string& text) {
     py::gil_scoped_release release;
     jetridge::write_file_atomic(path, text);

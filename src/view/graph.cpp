@@ -45,9 +45,16 @@ GraphVertexKind vertex_kind(const std::string& s) {
 ViewGraph read_topology_graph(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw InputError(path + ": read error");
+  return topology_graph(text.str(), path);
+}
+
+ViewGraph topology_graph(std::string_view json, const std::string& path) {
   ViewGraph g;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(json);
     if (!j.is_object() || !j.contains("vertices") || !j.contains("edges") || !j.contains("domain"))
       throw std::invalid_argument("not a graph of jetridge polysurf topology --json (no vertices, edges or domain)");
     const auto& d = j.at("domain");

@@ -52,9 +52,14 @@ def browser_cpu(root):
     return total / TICK
 
 
+def metrics(driver):
+    return {m["name"]: m["value"] for m in driver.execute_cdp_cmd("Performance.getMetrics", {})["metrics"]}
+
+
 def load(driver, page):
     driver.get("about:blank")
     root = driver.service.process.pid
+    m0 = metrics(driver)
     c0, t = browser_cpu(root), time.time()
     driver.get("file://" + os.path.abspath(page))
     # Poll for the first frame (the deferred arrays are read after it), then for ready.
@@ -64,8 +69,11 @@ def load(driver, page):
     test_viewer.wait_ready(driver, timeout=300)
     wall = time.time() - t
     c2 = browser_cpu(root)
-    r = driver.execute_script("return [window.jetridge.firstFrameMs, window.jetridge.timings]")
-    return {"frame": r[0] / 1000, "stages": r[1], "wall": wall, "cpu_frame": c1 - c0, "cpu_ready": c2 - c0}
+    r = driver.execute_script("return [window.jetridge.firstFrameMs, window.jetridge.timings, "
+                              "performance.getEntriesByType('navigation')[0].loadEventEnd]")
+    m1 = metrics(driver)
+    return {"frame": r[0] / 1000, "stages": r[1], "wall": wall, "cpu_frame": c1 - c0, "cpu_ready": c2 - c0,
+            "loaded": r[2] / 1000, "main_cpu": m1["TaskDuration"] - m0["TaskDuration"]}
 
 
 def main():
@@ -87,6 +95,8 @@ def main():
         pages.append(os.path.join(work, f"bezier-{i}.html"))
         t_view.append(timed([c, "view", mesh, "--ridges", report, "-o", pages[-1], "-q", *a.view_args]))
     driver, profile = test_viewer.browser()
+    # Main-thread CPU time of the page (TaskDuration in thread ticks: what the load does not inflate).
+    driver.execute_cdp_cmd("Performance.enable", {"timeDomain": "threadTicks"})
     results = [[] for _ in pages]
     try:
         for _ in range(a.runs):
@@ -111,6 +121,7 @@ def main():
                  + (f", inflate {st['inflate'] / 1000:.2f} s, filters {st['filters'] / 1000:.2f} s" if 'inflate' in st else "") + ")",
                  f"scene built {(st['built'] - st['decoded']) / 1000:.2f} s", f"drawn {(st['rendered'] - st['built']) / 1000:.2f} s"]
         print("    of which  " + ", ".join(parts))
+        print(f"  main thread {med(rs, 'main_cpu'):.2f} s CPU (page's tasks, thread ticks); load event ends at {med(rs, 'loaded'):.2f} s")
         print(f"  wall        {med(rs, 'wall'):.2f} s median from driver.get to the page reporting ready")
         if i > 0:
             r0 = results[0]

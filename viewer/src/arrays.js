@@ -1,7 +1,11 @@
 // The page's binary arrays (written by src/view/viewer_html.cpp): base64 text in their own
 // script elements, deflated after two filters that this file undoes — the byte shuffle (byte 0
 // of every element, then byte 1, ...) and the delta (each element the zigzag of its difference
-// with the element `delta` places before, in the element's unsigned integers).
+// with the element `delta` places before, in the element's unsigned integers). Inflated by fflate
+// in one synchronous call into an array of the known size: the browser's DecompressionStream
+// hops through a task per chunk, which once the page has drawn (and the machine is loaded) was
+// ten times slower.
+import { unzlibSync } from 'fflate';
 
 const TYPES = { f32: Float32Array, u32: Uint32Array, i16: Int16Array, u8: Uint8Array };
 const UNSIGNED = { 1: Uint8Array, 2: Uint16Array, 4: Uint32Array };
@@ -47,7 +51,7 @@ const timing = { base64: 0, inflate: 0, filters: 0 };
 export const arrayTimings = timing;
 
 // One array of the page, by name (null when the page has none).
-export async function readArray(meta, name) {
+export function readArray(meta, name) {
   const a = meta.arrays[name];
   if (!a) return null;
   const Type = TYPES[a.type];
@@ -57,7 +61,7 @@ export async function readArray(meta, name) {
   timing.base64 += performance.now() - t;
   if (!a.deflate) return new Type(raw.buffer, 0, a.count);
   t = performance.now();
-  let bytes = new Uint8Array(await new Response(new Blob([raw]).stream().pipeThrough(new DecompressionStream('deflate'))).arrayBuffer());
+  let bytes = unzlibSync(raw, { out: new Uint8Array(a.count * w) });
   const t1 = performance.now();
   timing.inflate += t1 - t;
   if (a.shuffle && w > 1) bytes = unshuffle(bytes, a.count, w);

@@ -36,7 +36,9 @@ async function main() {
   const size = meta.size || 1;
 
   // ---------------------------------------------------------------- scene
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  // Multisampling only where triangles are not already below a pixel: on a large mesh software
+  // WebGL (SwiftShader, no GPU) spends most of the first frame's time rasterizing.
+  const renderer = new THREE.WebGLRenderer({ antialias: meta.faces <= 500000 });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setSize(window.innerWidth, window.innerHeight);
   renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
@@ -345,12 +347,14 @@ async function main() {
 
   // ---------------------------------------------------------------- rendering
   let pending = false;
+  let frames = 0;
   function requestRender() {
     if (pending) return;
     pending = true;
     requestAnimationFrame(() => {
       pending = false;
       renderer.render(scene, camera);
+      if (++frames === 1) firstFrameDrawn();
     });
   }
   // The model is centred in the part of the window right of the panel.
@@ -418,17 +422,20 @@ async function main() {
   api.vertexInfo = vertexInfo;
 
   timings.built = performance.now();
-  renderer.render(scene, camera);
-  renderer.getContext().finish();
-  timings.rendered = performance.now();
-  // The first frame is on the screen at the next animation frame; then the deferred arrays.
-  requestAnimationFrame(async () => {
-    api.firstFrameMs = performance.now();
-    for (const n of DEFERRED) arrays[n] = await readArray(meta, n);
-    timings.deferred = performance.now();
-    restLoaded();
-    api.ready = true;
-  });
+  // The first frame is the one render the set-up above asked for; it is on the screen at the next
+  // animation frame; then the deferred arrays.
+  function firstFrameDrawn() {
+    renderer.getContext().finish();
+    timings.rendered = performance.now();
+    requestAnimationFrame(async () => {
+      api.firstFrameMs = performance.now();
+      for (const n of DEFERRED) arrays[n] = await readArray(meta, n);
+      timings.deferred = performance.now();
+      restLoaded();
+      api.ready = true;
+    });
+  }
+  requestRender();
 }
 
 main().catch((e) => {

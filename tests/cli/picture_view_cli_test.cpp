@@ -67,5 +67,30 @@ TEST_F(PictureViewCli, Refusals) {
   for (const char* f : {"a.png", "a.json", "a.csv", "a.txt", "a.html"}) EXPECT_FALSE(exists(f)) << f;
 }
 
+// A polynomial surface's page with its certified graph; the graph must be of that surface.
+TEST_F(PictureViewCli, SurfaceWithItsCertifiedGraph) {
+  dir.write("s.surf", "domain -1 1 -1 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n");
+  dir.write("t.surf", "domain 0 1 0 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n");
+  CliRun r = run_cli(dir, "polysurf topology " + at("s.surf") + " --json " + at("g.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_cli(dir, "view " + at("s.surf") + " --topology " + at("g.json") + " --grid 30 -o " + at("s.html"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("900 vertices"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("certified graph of 147 vertices"), std::string::npos) << r.out;
+  const std::string html = read_file(dir.path("s.html"));
+  EXPECT_NE(html.find("\"graph_edges\""), std::string::npos);
+  for (const std::string& args : {
+           "view " + mesh + " --topology " + at("g.json") + " -o " + at("a.html"),            // not a .surf
+           "view " + at("t.surf") + " --topology " + at("g.json") + " -o " + at("a.html"),    // another domain
+           "view " + at("s.surf") + " --topology " + at("s.surf") + " -o " + at("a.html"),    // not JSON
+           "view " + at("s.surf") + " --grid 1 -o " + at("a.html"),
+       }) {
+    r = run_cli(dir, args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(exists("a.html"));
+}
+
 }  // namespace
 }  // namespace jetridge::testing

@@ -21,6 +21,7 @@ struct CurvatureArgs {
   std::string input, output, png, view, size = "1200x900";
   FitCliOptions fit;
   PictureCliOptions picture;
+  int parts = 1;
   bool lenient = false, quiet = false, white = false, no_legend = false;
 };
 
@@ -36,6 +37,7 @@ void run_curvature(const CurvatureArgs& a) {
   if (ext != ".csv" && ext != ".ply")
     throw std::invalid_argument(a.output + ": output must end in .csv or .ply");
   jetridge::EstimateOptions options = a.fit.resolve();
+  options.parts = a.parts;
   jetridge::RenderOptions render;
   a.picture.check();
   if (a.png.empty() && !a.picture.up.empty()) throw std::invalid_argument("--up needs --png");
@@ -54,6 +56,8 @@ void run_curvature(const CurvatureArgs& a) {
   const jetridge::SurfaceSample sample = jetridge::read_surface(a.input, ro);
   if (!sample.is_mesh && !a.png.empty())
     throw std::invalid_argument(a.input + ": --png needs a mesh; this file is a point cloud");
+  if (!sample.is_mesh && a.parts > 1)
+    throw std::invalid_argument(a.input + ": --parts needs a mesh; this file is a point cloud");
   if (!sample.is_mesh && a.fit.rings > 0)
     throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
   if (!sample.is_mesh && a.fit.radius_given())
@@ -123,6 +127,11 @@ void register_curvature_command(CLI::App& app) {
   cmd->add_flag("--no-legend", args->no_legend, "No colour bar in the picture")->needs(png);
   args->picture.add_to(*cmd, nullptr, false, "the PLY output's vertex colours (default mean) and the picture");
   args->fit.add_to(*cmd);
+  cmd->add_option("--parts", args->parts,
+                  "Cut the mesh into K parts (Morton order of the vertices), each fitted with the halo its "
+                  "neighbourhoods need: the same results as one part")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
   cmd->add_flag("--lenient", args->lenient,
                 "Accept isolated vertices (flagged, NaN) and non-manifold edges instead of refusing the file");
   cmd->add_flag("--quiet,-q", args->quiet, "No summary and no progress bar");

@@ -38,6 +38,7 @@ struct RidgesArgs {
   std::string filter = "none";
   double threshold = 0;
   std::string umbilics = "auto";
+  int parts = 1;
   bool crest = false, binary = false, white = false, no_legend = false, lenient = false, quiet = false;
 };
 
@@ -239,6 +240,7 @@ void run_ridges(const RidgesArgs& a) {
   ro.threshold = ro.filter == RidgeFilter::none ? 0 : a.threshold;
   ro.crest = a.crest;
   ro.threads = a.fit.threads;
+  fit.parts = ro.parts = a.parts;
 
   std::vector<std::pair<std::string, double>> before, after;
   auto t = Clock::now();
@@ -253,6 +255,8 @@ void run_ridges(const RidgesArgs& a) {
   if (sample.is_mesh) mesh = std::move(sample.mesh);
   else if (fit.neighborhood.kind == NeighborhoodRule::Kind::rings)
     throw std::invalid_argument(a.input + ": --rings needs a mesh; this file is a point cloud (use --neighbors K)");
+  else if (a.parts > 1)
+    throw std::invalid_argument(a.input + ": --parts needs a mesh; this file is a point cloud");
   else if (a.fit.radius_given() && a.fit.radius != "auto" && a.fit.radius != "off")
     throw std::invalid_argument(a.input + ": --radius R needs a mesh; this file is a point cloud (use --neighbors K, "
                                           "or --radius auto: the noise is measured on the surface through the points)");
@@ -399,6 +403,11 @@ void register_ridges_command(CLI::App& app) {
                   "characteristic; singular triangles the data cannot resolve taken together), auto (regions when the "
                   "automatic scale found noise, with the line significance test; else thesis)")
       ->check(CLI::IsMember({"auto", "thesis", "regions"}))
+      ->capture_default_str();
+  cmd->add_option("--parts", args->parts,
+                  "Cut the mesh into K parts (Morton order of the vertices), each fitted and traced with the halo it "
+                  "needs, the lines joined across the parts: the same results as one part")
+      ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   cmd->add_flag("--crest", args->crest, "Keep crest lines only (elliptic ridges of max(|k1|, |k2|))");
   cmd->add_flag("--binary", args->binary, "Binary VTK or PLY (default ASCII)");

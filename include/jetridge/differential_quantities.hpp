@@ -19,6 +19,8 @@
 
 namespace jetridge {
 
+struct PartStats;  // parts.hpp
+
 // Called now and then from the estimating threads' master with (done, total).
 using ProgressFn = std::function<void(std::size_t, std::size_t)>;
 
@@ -37,6 +39,13 @@ struct EstimateOptions {
   // Walk a breadth-first renumbered copy of the mesh (results unchanged, in
   // input order): automatic when neighbours are numbered far apart.
   enum class Renumber { automatic, never, always } renumber = Renumber::automatic;
+  // The reference normals' orientation: from the mesh given (all flipped when it
+  // is closed with negative volume), or fixed by the caller when that mesh is a
+  // part of a larger one (reference_normals_flipped of the whole).
+  enum class Orientation { from_mesh, as_faces, flipped } orientation = Orientation::from_mesh;
+  // More than 1: the mesh is cut into this many parts, fitted one after another
+  // with their halos (estimate_by_parts); the results are the same.
+  int parts = 1;
   ProgressFn progress;
 };
 
@@ -73,6 +82,18 @@ int default_point_cloud_k(const JetOptions& jet);
 void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const index_t> vertices,
                    const EstimateOptions& options, std::span<MongeForm> out);
 std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions& options);
+
+// Whether the outward reference normals of estimate_mesh are the faces' normals
+// flipped: the mesh is closed and its signed volume negative.
+bool reference_normals_flipped(const MeshView& mesh, const Csr& adjacency);
+
+// estimate_mesh of every vertex, `options.parts` parts (parts.hpp) one after
+// another: each part's vertices fitted in the part with its halo, deepened until
+// every neighbourhood lies among the part's complete vertices. `options` must be
+// resolved (resolve_scale) on the whole mesh. out[v] is bit for bit what
+// estimate_mesh gives on the whole mesh.
+void estimate_by_parts(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
+                       std::span<MongeForm> out, PartStats* stats = nullptr);
 
 // Monge forms at every point of a cloud from its K nearest neighbours
 // (options.neighborhood.count, default default_point_cloud_k). Normals are

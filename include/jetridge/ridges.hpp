@@ -103,6 +103,9 @@ struct RidgeOptions {
   double fit_radius = 0;
   double significance = 2;
   int threads = 0;            // 0: all cores
+  // More than 1: umbilics, crossings and segments computed part by part
+  // (ridges_by_parts), the lines stitched across the parts; the same report.
+  int parts = 1;
 };
 
 // ---------------------------------------------------------------- stages
@@ -124,6 +127,16 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
 
 // The whole chapter: umbilics, ridge lines, tags, turning and purple points, filters.
 RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options);
+
+// extract_ridges with the mesh cut into options.parts parts (parts.hpp), each
+// with the halo its umbilic patches and segments need: umbilic candidates per
+// part, kept disjoint over the whole (D1, so an umbilic on a part boundary is
+// reported once); crossings and segments per part; the lines chained across the
+// parts by the global edges they cross. The report is the one extract_ridges
+// gives (same umbilics, lines, points, in the same order) but for its timings.
+// With UmbilicMethod::regions the umbilics are found on the whole mesh.
+RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options,
+                            PartStats* stats = nullptr);
 
 // The options for jets fitted at the automatic scale (scale.hpp): when `used` is
 // the radius that `scale` chose for noisy data, umbilics by regions with the

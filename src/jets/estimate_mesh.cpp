@@ -53,14 +53,8 @@ int default_point_cloud_k(const JetOptions& jet) {
 
 namespace {
 
-// Outward reference normals: area-weighted vertex normals, all flipped when
-// the mesh is closed and its volume negative. Also marks boundary vertices:
-// a vertex of a closed manifold fan has as many faces as neighbours.
-void orientation_references(const MeshView& mesh, const Csr& adjacency, std::vector<double>& normals,
-                            std::vector<unsigned char>& boundary) {
-  // In units of the model (a power of 2): edge products neither overflow at 1e300 nor underflow at 1e-300.
-  const double unit = unit_scale(mesh.positions);
-  normals = vertex_normals(mesh, unit);
+// Boundary vertices: a vertex of a closed manifold fan has as many faces as neighbours.
+bool mark_boundary(const MeshView& mesh, const Csr& adjacency, std::vector<unsigned char>& boundary) {
   const std::size_t nv = mesh.num_vertices();
   std::vector<index_t> faces_at(nv, 0);
   for (index_t t : mesh.triangles) ++faces_at[t];
@@ -70,10 +64,32 @@ void orientation_references(const MeshView& mesh, const Csr& adjacency, std::vec
     const index_t deg = adjacency.offsets[v + 1] - adjacency.offsets[v];
     if (deg > 0 && faces_at[v] < deg) boundary[v] = 1, closed = false;
   }
-  if (closed && signed_volume(mesh, unit) < 0)
+  return closed;
+}
+
+// Outward reference normals: area-weighted vertex normals, all flipped when
+// the mesh is closed and its volume negative (or as the options say, for a part).
+// Also marks boundary vertices.
+void orientation_references(const MeshView& mesh, const Csr& adjacency, EstimateOptions::Orientation orientation,
+                            std::vector<double>& normals, std::vector<unsigned char>& boundary) {
+  // In units of the model (a power of 2): edge products neither overflow at 1e300 nor underflow at 1e-300.
+  const double unit = unit_scale(mesh.positions);
+  normals = vertex_normals(mesh, unit);
+  const bool closed = mark_boundary(mesh, adjacency, boundary);
+  using O = EstimateOptions::Orientation;
+  const bool flip = orientation == O::from_mesh ? closed && signed_volume(mesh, unit) < 0 : orientation == O::flipped;
+  if (flip)
     for (double& x : normals) x = -x;
 }
 
+}  // namespace
+
+bool reference_normals_flipped(const MeshView& mesh, const Csr& adjacency) {
+  std::vector<unsigned char> boundary;
+  return mark_boundary(mesh, adjacency, boundary) && signed_volume(mesh, unit_scale(mesh.positions)) < 0;
+}
+
+namespace {
 
 // A copy of the mesh renumbered in breadth-first order (see mesh.hpp): the
 // fitting loop then walks rings whose rows and positions sit close in memory.
@@ -119,7 +135,7 @@ void estimate_mesh(const MeshView& mesh, const Csr& adjacency, std::span<const i
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   std::vector<double> normals;
   std::vector<unsigned char> boundary;
-  orientation_references(mesh, adjacency, normals, boundary);
+  orientation_references(mesh, adjacency, options.orientation, normals, boundary);
 
   // The arrays the loop reads: the caller's, or a renumbered copy.
   LocalCopy copy;
@@ -225,7 +241,8 @@ EstimateOptions estimate_mesh_at_scale(const MeshView& mesh, const Csr& adjacenc
     used = resolve_scale(mesh, adjacency, options);
   }
   used.progress = options.progress;
-  estimate_mesh(mesh, adjacency, {}, used, out);
+  if (used.parts > 1) estimate_by_parts(mesh, adjacency, used, out);
+  else estimate_mesh(mesh, adjacency, {}, used, out);
   used.progress = nullptr;
   if (scale) *scale = c;
   return used;
@@ -235,7 +252,8 @@ std::vector<MongeForm> estimate_mesh(const TriMesh& mesh, const EstimateOptions&
   const Csr adjacency = vertex_adjacency(mesh.triangles, mesh.num_vertices(), options.threads);
   std::vector<MongeForm> out(mesh.num_vertices());
   const EstimateOptions resolved = resolve_scale(view(mesh), adjacency, options);
-  estimate_mesh(view(mesh), adjacency, {}, resolved, out);
+  if (resolved.parts > 1) estimate_by_parts(view(mesh), adjacency, resolved, out);
+  else estimate_mesh(view(mesh), adjacency, {}, resolved, out);
   return out;
 }
 

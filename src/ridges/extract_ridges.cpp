@@ -20,30 +20,50 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
   return buf;
 }
 
-// Poincaré–Hopf on closed meshes, and a surface whose principal directions
-// are nowhere or hardly anywhere determined (a sphere, a plane).
-void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
-                          const RidgeOptions& options, const detail::UmbilicRegionStats& regions, RidgeReport& report) {
-  std::size_t boundary = 0, non_manifold = 0;
-  for (std::size_t e = 0; e < topo.num_edges(); ++e) {
-    boundary += topo.edge_faces[2 * e + 1] < 0;
-    non_manifold += topo.non_manifold[e] != 0;
+}  // namespace
+
+void ridge_detail::count_topology(const MeshView& mesh, const EdgeTopology& topo, std::span<const index_t> edges,
+                                  MeshCounts& counts) {
+  auto count = [&](std::size_t e) {
+    counts.boundary_edges += topo.edge_faces[2 * e + 1] < 0;
+    counts.non_manifold_edges += topo.non_manifold[e] != 0;
+  };
+  if (edges.empty()) {
+    for (std::size_t e = 0; e < topo.num_edges(); ++e) count(e);
+    counts.edges += topo.num_edges();
+  } else {
+    for (const index_t e : edges) count(static_cast<std::size_t>(e));
+    counts.edges += edges.size();
   }
+}
+
+void ridge_detail::count_monge(std::span<const MongeForm> monge, const RidgeOptions& options, double model_size,
+                               MeshCounts& counts) {
+  // Umbilical almost everywhere: k1 - k2 small against the curvature itself.
+  for (const MongeForm& m : monge) {
+    if (!detail::usable_monge(m)) continue;
+    ++counts.usable;
+    const double k = std::max(std::abs(m.k1), std::abs(m.k2));
+    const double floor = std::max(options.gap_noise, 0.02 * k);
+    counts.flat_gap += m.k1 - m.k2 <= floor || k * model_size < 1e-6;
+  }
+}
+
+std::size_t ridge_detail::used_vertices(const MeshView& mesh) {
   std::vector<unsigned char> used(mesh.num_vertices(), 0);
   std::size_t nv = 0;
   for (const index_t v : mesh.triangles) nv += used[v] == 0, used[v] = 1;
-  report.closed = boundary == 0 && non_manifold == 0 && mesh.num_faces() > 0;
+  return nv;
+}
+
+// Poincaré–Hopf on closed meshes, and a surface whose principal directions
+// are nowhere or hardly anywhere determined (a sphere, a plane).
+void ridge_detail::consistency_warnings(const MeshCounts& counts, const RidgeOptions& options,
+                                        const detail::UmbilicRegionStats& regions, RidgeReport& report) {
+  report.closed = counts.boundary_edges == 0 && counts.non_manifold_edges == 0 && counts.faces > 0;
   report.euler_characteristic =
-      static_cast<long>(nv) - static_cast<long>(topo.num_edges()) + static_cast<long>(mesh.num_faces());
-  // Umbilical almost everywhere: k1 - k2 small against the curvature itself.
-  std::size_t usable = 0, flat_gap = 0;
-  for (const MongeForm& m : monge) {
-    if (!detail::usable_monge(m)) continue;
-    ++usable;
-    const double k = std::max(std::abs(m.k1), std::abs(m.k2));
-    const double floor = std::max(options.gap_noise, 0.02 * k);
-    flat_gap += m.k1 - m.k2 <= floor || k * report.model_size < 1e-6;
-  }
+      static_cast<long>(counts.used_vertices) - static_cast<long>(counts.edges) + static_cast<long>(counts.faces);
+  const std::size_t usable = counts.usable, flat_gap = counts.flat_gap;
   if (usable > 0 && flat_gap > usable / 2)
     report.warnings.push_back(format(
         "the surface is umbilic almost everywhere (k1 - k2 within 2%% of the curvature or the noise at %.0f%% of "
@@ -73,7 +93,6 @@ void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::s
                             why);
 }
 
-}  // namespace
 
 RidgeOptions noise_aware(const RidgeOptions& base, const ScaleChoice& scale, const EstimateOptions& used) {
   RidgeOptions o = base;
@@ -89,8 +108,30 @@ RidgeOptions noise_aware(const RidgeOptions& base, const ScaleChoice& scale, con
   return o;
 }
 
+void ridge_detail::lines_and_points(const Crossings (&crossings)[2], const Pieces (&pieces)[2],
+                                    const RidgeOptions& options, RidgeReport& report) {
+  for (int c = 0; c < 2; ++c)
+    assemble_lines(crossings[c], report.umbilics, pieces[c], static_cast<RidgeColor>(c), report.model_size, options,
+                   report.lines, report.turning_points);
+  const std::size_t before = report.lines.size();
+  filter_lines(report.lines, options);
+  if (report.lines.size() != before && !options.crest) {
+    // The turning points of the lines kept only.
+    report.turning_points.clear();
+    for (const RidgeLine& l : report.lines) {
+      const std::size_t ns = l.segment_types.size();
+      for (std::size_t i = 1; i < ns; ++i)
+        if (l.segment_types[i] != l.segment_types[i - 1])
+          report.turning_points.push_back({l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]});
+      if (l.closed && ns > 1 && l.segment_types.front() != l.segment_types.back())
+        report.turning_points.push_back({l.points[0], l.points[1], l.points[2]});
+    }
+  }
+}
+
 RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options) {
   using namespace ridge_detail;
+  if (options.parts > 1) return ridges_by_parts(mesh, monge, options);
   using clock = std::chrono::steady_clock;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   RidgeReport report;
@@ -122,26 +163,15 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
                     pieces[c], report.odd_triangles);
   umbilic_pieces(mesh, topo, monge, report.umbilics, patch_of_face, crossings, pieces);
   lap("segments");
-  for (int c = 0; c < 2; ++c)
-    assemble_lines(crossings[c], report.umbilics, pieces[c], static_cast<RidgeColor>(c), report.model_size, options,
-                   report.lines, report.turning_points);
-  const std::size_t before = report.lines.size();
-  filter_lines(report.lines, options);
-  if (report.lines.size() != before && !options.crest) {
-    // The turning points of the lines kept only.
-    report.turning_points.clear();
-    for (const RidgeLine& l : report.lines) {
-      const std::size_t ns = l.segment_types.size();
-      for (std::size_t i = 1; i < ns; ++i)
-        if (l.segment_types[i] != l.segment_types[i - 1])
-          report.turning_points.push_back({l.points[3 * i], l.points[3 * i + 1], l.points[3 * i + 2]});
-      if (l.closed && ns > 1 && l.segment_types.front() != l.segment_types.back())
-        report.turning_points.push_back({l.points[0], l.points[1], l.points[2]});
-    }
-  }
+  lines_and_points(crossings, pieces, options, report);
   report.purple_points = purple_points(mesh, report.lines, patch_of_face);
   lap("lines");
-  consistency_warnings(mesh, topo, monge, options, regions, report);
+  MeshCounts counts;
+  count_topology(mesh, topo, {}, counts);
+  count_monge(monge, options, report.model_size, counts);
+  counts.used_vertices = used_vertices(mesh);
+  counts.faces = mesh.num_faces();
+  consistency_warnings(counts, options, regions, report);
   return report;
 }
 

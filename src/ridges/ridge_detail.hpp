@@ -3,6 +3,8 @@
 
 #include <jetridge/ridges.hpp>
 
+#include "ridges/umbilic_detail.hpp"
+
 #include <vector>
 
 namespace jetridge::ridge_detail {
@@ -92,6 +94,24 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
 // one triangle outside the umbilic patches (at an umbilic, ridges change colour).
 std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span<const RidgeLine> lines,
                                                  std::span<const index_t> patch_of_face = {});
+
+// What the consistency warnings count, summed over the mesh or its parts.
+struct MeshCounts {
+  std::size_t boundary_edges = 0, non_manifold_edges = 0, edges = 0, used_vertices = 0, faces = 0;
+  std::size_t usable = 0, flat_gap = 0;  // vertices with a usable Monge form, of them with k1 - k2 within the noise
+};
+// Boundary and non-manifold edges among `edges` (all when empty).
+void count_topology(const MeshView& mesh, const EdgeTopology& topo, std::span<const index_t> edges, MeshCounts& counts);
+void count_monge(std::span<const MongeForm> monge, const RidgeOptions& options, double model_size, MeshCounts& counts);
+std::size_t used_vertices(const MeshView& mesh);  // referenced by a face
+// Poincaré–Hopf on a closed mesh, umbilical surfaces, regions within the noise.
+void consistency_warnings(const MeshCounts& counts, const RidgeOptions& options,
+                          const detail::UmbilicRegionStats& regions, RidgeReport& report);
+
+// The lines of both colours (assemble_lines, filter_lines), their turning points
+// and the umbilics' of report.umbilics; purple points are left to the caller.
+void lines_and_points(const Crossings (&crossings)[2], const Pieces (&pieces)[2], const RidgeOptions& options,
+                      RidgeReport& report);
 
 // Drops the lines whose strength or sharpness is below the threshold (§5.5).
 void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options);

@@ -57,6 +57,30 @@ std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& top
                                    const RidgeOptions& options, UmbilicCriterion criterion,
                                    std::vector<index_t>& patch_of_face);
 
+// A triangle whose patch passes steps 1-3 of §5.4.2, as the umbilic it would be
+// (position, index, gap, classification, patch with the centre first), and its ranking key.
+struct UmbilicCandidate {
+  Umbilic umbilic;
+  double key = 0;
+};
+// Candidates beat each other like their triangles (UmbilicFaceData::beats).
+inline bool candidate_beats(const UmbilicCandidate& a, const UmbilicCandidate& b) {
+  if (a.key != b.key) return a.key < b.key;
+  const double ga = a.umbilic.k1_minus_k2, gb = b.umbilic.k1_minus_k2;
+  return ga < gb || (ga == gb && a.umbilic.triangle < b.umbilic.triangle);
+}
+// The candidates among `faces` (every face when empty), in no particular order.
+// With `complete` (per vertex) given, `reached_outside` tells whether a patch
+// grew onto a vertex not complete (a part whose halo is too shallow, parts.hpp).
+std::vector<UmbilicCandidate> umbilic_candidates(const MeshView& mesh, const EdgeTopology& topo,
+                                                 std::span<const MongeForm> monge, const RidgeOptions& options,
+                                                 const UmbilicFaceData& data, std::span<const index_t> faces = {},
+                                                 std::span<const unsigned char> complete = {},
+                                                 bool* reached_outside = nullptr);
+// D1: the candidates by increasing rank, each kept when none of its triangles is
+// in a patch kept already; patch_of_face (sized, -1 where free) gets their ids.
+std::vector<Umbilic> disjoint_umbilics(std::vector<UmbilicCandidate>&& candidates, std::vector<index_t>& patch_of_face);
+
 // ---------------------------------------------------------------- patches
 // Grows the patch of one triangle at a time as a topological disk (§5.4.2).
 // One per thread: its visit stamps (faces, edges, vertices) and queue are

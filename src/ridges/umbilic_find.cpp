@@ -13,17 +13,6 @@
 
 namespace jetridge {
 
-namespace {
-
-struct Candidate {
-  index_t triangle;
-  double index;
-  int thread;
-  std::size_t begin, count;  // its faces in that thread's list
-};
-
-}  // namespace
-
 std::vector<Umbilic> find_umbilics(const MeshView& mesh, const EdgeTopology& topo, std::span<const MongeForm> monge,
                                    const RidgeOptions& options, std::vector<index_t>& patch_of_face) {
   return detail::find_umbilics(mesh, topo, monge, options, detail::UmbilicCriterion::mean_gap, patch_of_face);
@@ -42,66 +31,83 @@ std::vector<Umbilic> detail::find_umbilics(const MeshView& mesh, const EdgeTopol
   patch_of_face.assign(nf, -1);
   if (nf == 0) return {};
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-
   const detail::UmbilicFaceData data = detail::umbilic_face_data(mesh, monge, threads, criterion);
-  std::vector<std::vector<Candidate>> found(static_cast<std::size_t>(threads));
-  std::vector<std::vector<index_t>> faces(static_cast<std::size_t>(threads));
-  const long n = static_cast<long>(nf);
+  return disjoint_umbilics(umbilic_candidates(mesh, topo, monge, options, data), patch_of_face);
+}
 
-#pragma omp parallel num_threads(threads)
+std::vector<detail::UmbilicCandidate> detail::umbilic_candidates(const MeshView& mesh, const EdgeTopology& topo,
+                                                                 std::span<const MongeForm> monge,
+                                                                 const RidgeOptions& options,
+                                                                 const UmbilicFaceData& data,
+                                                                 std::span<const index_t> faces,
+                                                                 std::span<const unsigned char> complete,
+                                                                 bool* reached_outside) {
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const long n = static_cast<long>(faces.empty() ? mesh.num_faces() : faces.size());
+  std::vector<std::vector<UmbilicCandidate>> found(static_cast<std::size_t>(threads));
+  bool outside = false;
+#pragma omp parallel num_threads(threads) reduction(|| : outside)
   {
-    const int me = omp_get_thread_num();
     detail::PatchGrower grower(mesh, topo, data.centroid);
     std::vector<index_t> cycle;
     cycle.reserve(64);
-    auto& mine = found[static_cast<std::size_t>(me)];
-    auto& my_faces = faces[static_cast<std::size_t>(me)];
+    auto& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 512)
-    for (long t = 0; t < n; ++t) {
-      if (!(data.key(static_cast<index_t>(t)) == data.key(static_cast<index_t>(t)))) continue;
+    for (long i = 0; i < n; ++i) {
+      const index_t t = faces.empty() ? static_cast<index_t>(i) : faces[static_cast<std::size_t>(i)];
+      if (!(data.key(t) == data.key(t))) continue;
       // Step 1-2: the patch, abandoned as soon as a triangle of smaller k1 - k2 joins.
-      if (!grower.grow(static_cast<index_t>(t), options.umbilic_patch, &data)) continue;
+      const bool grown = grower.grow(t, options.umbilic_patch, &data);
+      if (!complete.empty()) {
+        // What the growth read (the patch's faces and the faces around them) is the
+        // whole mesh's when the patch's vertices are complete.
+        for (const index_t f : grower.faces())
+          for (int c = 0; c < 3; ++c) outside = outside || !complete[mesh.triangles[3 * static_cast<std::size_t>(f) + c]];
+      }
+      if (!grown) continue;
       // Step 3: the index along the contour, on the tangent plane of the centre.
       if (!grower.contour(cycle)) continue;
       double nrm[3], e1[3], e2[3];
-      detail::face_frame(mesh, monge, static_cast<index_t>(t), nrm, e1, e2);
+      detail::face_frame(mesh, monge, t, nrm, e1, e2);
       const double index = detail::contour_index(mesh.positions, monge, cycle, nrm);
       if (!std::isfinite(index)) continue;
       const double half = std::round(2 * index) / 2;
       if (std::abs(half) != 0.5) continue;
-      const auto& pf = grower.faces();
-      mine.push_back({static_cast<index_t>(t), half, me, my_faces.size(), pf.size()});
-      my_faces.insert(my_faces.end(), pf.begin(), pf.end());
+      UmbilicCandidate c;
+      Umbilic& u = c.umbilic;
+      u.triangle = t;
+      u.index = half;
+      u.k1_minus_k2 = data.gap[static_cast<std::size_t>(t)];
+      for (int k = 0; k < 3; ++k) u.position[k] = data.centroid[3 * static_cast<std::size_t>(t) + k];
+      u.patch = grower.faces();
+      const detail::UmbilicClass cls = detail::classify_umbilic(detail::mean_cubic(mesh, monge, t, e1, e2), half);
+      u.kind = cls.kind;
+      u.ridges = cls.ridges;
+      u.symmetric = cls.symmetric;
+      c.key = data.key(t);
+      mine.push_back(std::move(c));
     }
   }
+  if (reached_outside) *reached_outside = outside;
+  std::vector<UmbilicCandidate> all;
+  for (auto& v : found)
+    for (auto& c : v) all.push_back(std::move(c));
+  return all;
+}
 
+std::vector<Umbilic> detail::disjoint_umbilics(std::vector<UmbilicCandidate>&& all, std::vector<index_t>& patch_of_face) {
   // D1: patches disjoint. Candidates by increasing k1 - k2 (the ranking of
   // the criterion, then the triangle): one is kept when none of its triangles
   // belongs to a patch already kept, so of overlapping patches the one of
   // smaller k1 - k2 wins. The umbilics come in that order.
-  std::vector<Candidate> all;
-  for (const auto& v : found) all.insert(all.end(), v.begin(), v.end());
-  std::sort(all.begin(), all.end(),
-            [&](const Candidate& a, const Candidate& b) { return data.beats(a.triangle, b.triangle); });
+  std::sort(all.begin(), all.end(), candidate_beats);
   std::vector<Umbilic> out;
-  for (const Candidate& c : all) {
-    const index_t* pf = faces[static_cast<std::size_t>(c.thread)].data() + c.begin;
-    if (std::any_of(pf, pf + c.count, [&](index_t f) { return patch_of_face[f] >= 0; })) continue;
+  for (UmbilicCandidate& c : all) {
+    const std::vector<index_t>& pf = c.umbilic.patch;
+    if (std::any_of(pf.begin(), pf.end(), [&](index_t f) { return patch_of_face[f] >= 0; })) continue;
     const index_t id = static_cast<index_t>(out.size());
-    for (std::size_t i = 0; i < c.count; ++i) patch_of_face[pf[i]] = id;
-    Umbilic u;
-    u.triangle = c.triangle;
-    u.index = c.index;
-    u.k1_minus_k2 = data.gap[static_cast<std::size_t>(c.triangle)];
-    for (int k = 0; k < 3; ++k) u.position[k] = data.centroid[3 * static_cast<std::size_t>(c.triangle) + k];
-    u.patch.assign(pf, pf + c.count);
-    double nrm[3], e1[3], e2[3];
-    detail::face_frame(mesh, monge, c.triangle, nrm, e1, e2);
-    const detail::UmbilicClass cls = detail::classify_umbilic(detail::mean_cubic(mesh, monge, c.triangle, e1, e2), c.index);
-    u.kind = cls.kind;
-    u.ridges = cls.ridges;
-    u.symmetric = cls.symmetric;
-    out.push_back(std::move(u));
+    for (const index_t f : pf) patch_of_face[f] = id;
+    out.push_back(std::move(c.umbilic));
   }
   return out;
 }

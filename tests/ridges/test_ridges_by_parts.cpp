@@ -1,0 +1,202 @@
+// The mesh cut into 1, 7 and 64 parts with halos gives what the whole mesh gives:
+// the same Monge forms bit for bit, and the same umbilics, ridge lines, turning
+// and purple points in the same order, on the Bézier grid, an ellipsoid (exact and
+// noisy: the automatic scale and the regions), CGAL's fandisk and armadillo.
+#include <jetridge/differential_quantities.hpp>
+#include <jetridge/io.hpp>
+#include <jetridge/parts.hpp>
+#include <jetridge/ridges.hpp>
+#include <jetridge/surfaces.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <string>
+
+using namespace jetridge;
+
+namespace {
+
+// The CLI's pipeline (jetridge ridges MESH): the automatic scale, the noise-aware umbilics.
+struct Run {
+  std::vector<MongeForm> monge;
+  RidgeOptions ridges;
+  RidgeReport report;
+  PartStats lines;
+};
+
+// parts = 0: the whole mesh (extract_ridges); else ridges_by_parts with that many parts.
+Run run(const TriMesh& m, int parts) {
+  Run r;
+  EstimateOptions o;
+  apply_radius_option("auto", o);
+  o.parts = std::max(parts, 1);
+  const Csr adjacency = vertex_adjacency(m.triangles, m.num_vertices());
+  r.monge.resize(m.num_vertices());
+  ScaleChoice scale;
+  const EstimateOptions used = estimate_mesh_at_scale(view(m), adjacency, o, r.monge, &scale);
+  r.ridges = noise_aware(RidgeOptions{}, scale, used);
+  r.ridges.parts = std::max(parts, 1);
+  r.report = parts > 0 ? ridges_by_parts(view(m), r.monge, r.ridges, &r.lines) : extract_ridges(view(m), r.monge, r.ridges);
+  return r;
+}
+
+bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+void expect_same_report(const RidgeReport& a, const RidgeReport& b, const std::string& what) {
+  ASSERT_EQ(a.umbilics.size(), b.umbilics.size()) << what;
+  for (std::size_t i = 0; i < a.umbilics.size(); ++i) {
+    const Umbilic &u = a.umbilics[i], &v = b.umbilics[i];
+    EXPECT_TRUE(same_bits(u.position.data(), v.position.data(), 3)) << what << " umbilic " << i;
+    EXPECT_EQ(u.triangle, v.triangle) << what;
+    EXPECT_EQ(u.index, v.index) << what;
+    EXPECT_EQ(u.kind, v.kind) << what;
+    EXPECT_EQ(u.ridges, v.ridges) << what;
+    EXPECT_EQ(u.symmetric, v.symmetric) << what;
+    EXPECT_EQ(u.patch, v.patch) << what;
+  }
+  ASSERT_EQ(a.lines.size(), b.lines.size()) << what;
+  for (std::size_t i = 0; i < a.lines.size(); ++i) {
+    const RidgeLine &l = a.lines[i], &m = b.lines[i];
+    ASSERT_EQ(l.points.size(), m.points.size()) << what << " line " << i;
+    EXPECT_TRUE(same_bits(l.points.data(), m.points.data(), l.points.size())) << what << " line " << i;
+    EXPECT_EQ(l.point_faces, m.point_faces) << what;
+    EXPECT_EQ(l.segment_faces, m.segment_faces) << what;
+    EXPECT_EQ(l.segment_types, m.segment_types) << what;
+    EXPECT_EQ(l.color, m.color) << what;
+    EXPECT_EQ(l.type, m.type) << what;
+    EXPECT_EQ(l.umbilics, m.umbilics) << what;
+    EXPECT_EQ(l.closed, m.closed) << what;
+    EXPECT_TRUE(same_bits(&l.length, &m.length, 1) && same_bits(&l.strength, &m.strength, 1) &&
+                same_bits(&l.sharpness, &m.sharpness, 1) && same_bits(&l.significance, &m.significance, 1))
+        << what << " line " << i;
+    EXPECT_EQ(l.crest, m.crest) << what;
+  }
+  ASSERT_EQ(a.turning_points.size(), b.turning_points.size()) << what;
+  EXPECT_TRUE(a.turning_points.empty() ||
+              same_bits(a.turning_points[0].data(), b.turning_points[0].data(), 3 * a.turning_points.size()))
+      << what;
+  ASSERT_EQ(a.purple_points.size(), b.purple_points.size()) << what;
+  EXPECT_TRUE(a.purple_points.empty() ||
+              same_bits(a.purple_points[0].data(), b.purple_points[0].data(), 3 * a.purple_points.size()))
+      << what;
+  EXPECT_EQ(a.odd_triangles, b.odd_triangles) << what;
+  EXPECT_EQ(a.closed, b.closed) << what;
+  EXPECT_EQ(a.euler_characteristic, b.euler_characteristic) << what;
+  EXPECT_EQ(a.singular_triangles, b.singular_triangles) << what;
+  EXPECT_EQ(a.warnings, b.warnings) << what;
+}
+
+// The part of a face in a run by parts: that of its smallest vertex.
+std::vector<int> face_parts(const TriMesh& m, int parts) {
+  const Partition p = morton_partition(m.positions, parts);
+  std::vector<int> out(m.num_faces());
+  for (std::size_t f = 0; f < m.num_faces(); ++f)
+    out[f] = p.part_of_vertex[std::min({m.triangles[3 * f], m.triangles[3 * f + 1], m.triangles[3 * f + 2]})];
+  return out;
+}
+
+struct Seen {
+  std::size_t lines_across_3_parts = 0, umbilics_across_parts = 0;
+};
+
+void check_mesh(const TriMesh& m, const std::string& name, Seen& seen) {
+  const Run whole = run(m, 0);
+  ASSERT_FALSE(whole.report.lines.empty()) << name;
+  for (const int parts : {1, 7, 64}) {
+    const std::string what = name + ", " + std::to_string(parts) + " parts";
+    const Run split = run(m, parts);
+    ASSERT_EQ(split.monge.size(), whole.monge.size());
+    EXPECT_EQ(std::memcmp(split.monge.data(), whole.monge.data(), whole.monge.size() * sizeof(MongeForm)), 0) << what;
+    EXPECT_EQ(split.ridges.umbilics, whole.ridges.umbilics) << what;
+    const RidgeReport& r = split.report;
+    const PartStats& st = split.lines;
+    expect_same_report(r, whole.report, what);
+    EXPECT_EQ(st.parts, parts);
+    if (parts == 1) EXPECT_EQ(st.halo_vertices, 0u) << what;
+    if (parts == 64) {
+      EXPECT_GT(st.halo_vertices, 0u) << what;
+      const std::vector<int> owner = face_parts(m, parts);
+      for (const RidgeLine& l : r.lines) {
+        std::set<int> crossed;
+        for (const index_t f : l.segment_faces) crossed.insert(owner[f]);
+        seen.lines_across_3_parts += crossed.size() >= 3;
+      }
+      for (const Umbilic& u : r.umbilics) {
+        std::set<int> crossed;
+        for (const index_t f : u.patch) crossed.insert(owner[f]);
+        seen.umbilics_across_parts += crossed.size() >= 2;
+      }
+    }
+  }
+}
+
+// CGAL's sample meshes from Debian's tarball (libcgal-dev), extracted once per run.
+std::string cgal_mesh(const std::string& name) {
+  const char* tarball = "/usr/share/doc/libcgal-dev/data.tar.gz";
+  if (!std::filesystem::exists(tarball)) return "";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "jetridge-parts-test";
+  const std::filesystem::path file = dir / "data" / "meshes" / (name + ".off");
+  if (!std::filesystem::exists(file)) {
+    std::filesystem::create_directories(dir);
+    const std::string cmd = "tar -xzf " + std::string(tarball) + " -C '" + dir.string() + "' data/meshes/" + name + ".off";
+    if (std::system(cmd.c_str()) != 0) return "";
+  }
+  return file.string();
+}
+
+}  // namespace
+
+TEST(RidgesByParts, SameAsTheWholeMeshOnTheBezierGridAndEllipsoids) {
+  Seen seen;
+  check_mesh(height_field_grid(HeightField{HeightField::Kind::bezier44}, 0, 1, 0, 1, 100, 100), "bezier", seen);
+  const Ellipsoid e(1, 0.8, 0.6);
+  TriMesh ellipsoid = ellipsoid_mesh(e, ellipsoid_frequency(5000));
+  check_mesh(ellipsoid, "ellipsoid", seen);
+  // Noise of 2% of an edge: the automatic scale's radius (deeper halos) and the regions.
+  perturb_along_normals(ellipsoid, exact_normals(e, view(ellipsoid)), 0.02);
+  check_mesh(ellipsoid, "noisy ellipsoid", seen);
+  // Lines through three parts or more are one line each; umbilics whose patch
+  // straddles parts are reported once (the counts and positions above).
+  EXPECT_GT(seen.lines_across_3_parts, 0u);
+  EXPECT_GT(seen.umbilics_across_parts, 0u);
+}
+
+TEST(RidgesByParts, SameAsTheWholeMeshOnFandiskAndArmadillo) {
+  Seen seen;
+  for (const char* name : {"fandisk", "armadillo"}) {
+    const std::string path = cgal_mesh(name);
+    if (path.empty()) GTEST_SKIP() << "CGAL's data.tar.gz (libcgal-dev) not found";
+    check_mesh(read_mesh(path), name, seen);
+  }
+  EXPECT_GT(seen.lines_across_3_parts, 0u);
+}
+
+TEST(RidgesByParts, PartitionIsBalancedAndHalosHoldTheNeighbourhoods) {
+  const TriMesh m = height_field_grid(HeightField{HeightField::Kind::bezier44}, 0, 1, 0, 1, 60, 60);
+  const Partition p = morton_partition(m.positions, 7);
+  std::vector<std::size_t> size(7, 0);
+  for (const int q : p.part_of_vertex) ++size[q];
+  for (const std::size_t s : size) EXPECT_NEAR(static_cast<double>(s), static_cast<double>(m.num_vertices()) / 7, 1.0);
+  const Csr adjacency = vertex_adjacency(m.triangles, m.num_vertices());
+  const Csr faces = vertex_faces(m.triangles, m.num_vertices());
+  PartBuilder builder(view(m), adjacency, faces, p);
+  for (int q = 0; q < 7; ++q) {
+    const MeshPart part = builder.build(q, 3);
+    EXPECT_EQ(part.owned.size(), size[q]);
+    EXPECT_TRUE(std::is_sorted(part.vertices.begin(), part.vertices.end()));
+    EXPECT_TRUE(std::is_sorted(part.faces.begin(), part.faces.end()));
+    // A complete vertex has every face of the whole mesh around it.
+    for (std::size_t i = 0; i < part.vertices.size(); ++i) {
+      std::size_t around = 0;
+      for (std::size_t f = 0; f < part.faces.size(); ++f)
+        for (int c = 0; c < 3; ++c) around += part.mesh.triangles[3 * f + c] == static_cast<index_t>(i);
+      if (part.complete[i]) EXPECT_EQ(around, faces.row(part.vertices[i]).size());
+    }
+    for (const index_t v : part.owned) EXPECT_EQ(p.part_of_vertex[part.vertices[v]], q);
+  }
+  EXPECT_THROW(morton_partition(m.positions, 0), std::invalid_argument);
+}

@@ -194,7 +194,9 @@ TEST(RidgesByParts, PartitionIsBalancedAndHalosHoldTheNeighbourhoods) {
       std::size_t around = 0;
       for (std::size_t f = 0; f < part.faces.size(); ++f)
         for (int c = 0; c < 3; ++c) around += part.mesh.triangles[3 * f + c] == static_cast<index_t>(i);
-      if (part.complete[i]) EXPECT_EQ(around, faces.row(part.vertices[i]).size());
+      if (part.complete[i]) {
+        EXPECT_EQ(around, faces.row(part.vertices[i]).size());
+      }
     }
     for (const index_t v : part.owned) EXPECT_EQ(p.part_of_vertex[part.vertices[v]], q);
   }

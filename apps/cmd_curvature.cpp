@@ -7,6 +7,7 @@
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
+#include <jetridge/out_of_core.hpp>
 #include <jetridge/render.hpp>
 #include <jetridge/ridges.hpp>
 
@@ -22,6 +23,7 @@ struct CurvatureArgs {
   FitCliOptions fit;
   PictureCliOptions picture;
   int parts = 1;
+  std::string memory;  // out of core: a size such as 4G
   bool lenient = false, quiet = false, white = false, no_legend = false;
 };
 
@@ -50,6 +52,30 @@ void run_curvature(const CurvatureArgs& a) {
     render.threads = a.fit.threads;
   }
 
+  if (!a.memory.empty()) {
+    // Out of core: the file read part by part, the rows streamed out (out_of_core.hpp).
+    const std::size_t memory = jetridge::parse_memory_size(a.memory);
+    if (ext != ".csv") throw std::invalid_argument("--memory writes CSV: name the output *.csv");
+    if (!a.png.empty()) throw std::invalid_argument("--memory: no --png (the picture needs the whole mesh)");
+    if (a.parts > 1) throw std::invalid_argument("--memory cuts the mesh itself: no --parts");
+    if (lower_extension(a.input) != ".ply") throw std::invalid_argument(a.input + ": --memory reads binary PLY (*.ply)");
+    jetridge::OutOfCoreOptions limits;
+    limits.memory = memory;
+    limits.lenient = a.lenient;
+    ProgressBar bar("jets", !a.quiet);
+    options.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
+    const auto t0 = clock::now();
+    jetridge::OutOfCoreStats st;
+    jetridge::curvature_out_of_core(a.input, a.output, options, limits, &st);
+    bar.finish();
+    if (!a.quiet)
+      std::printf("input      %s: %zu vertices, %zu faces, out of core: %d parts of %zu vertices, largest with its halo "
+                  "%zu, halo depth %d, %.3g MB of sorted faces on disk\noutput     %s (%.3fs)\n",
+                  a.input.c_str(), st.vertices, st.faces, st.parts, st.part_vertices, st.largest_region, st.max_depth,
+                  static_cast<double>(st.temp_bytes) / 1048576.0, a.output.c_str(),
+                  std::chrono::duration<double>(clock::now() - t0).count());
+    return;
+  }
   const auto t0 = clock::now();
   jetridge::ReadOptions ro;
   ro.lenient = a.lenient;
@@ -132,6 +158,10 @@ void register_curvature_command(CLI::App& app) {
                   "neighbourhoods need: the same results as one part")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
+  cmd->add_option("--memory", args->memory,
+                  "Out of core: read a binary PLY mesh part by part within about this much memory (e.g. 4G) and "
+                  "stream the CSV rows out; the same file as in memory")
+      ->type_name("SIZE");
   cmd->add_flag("--lenient", args->lenient,
                 "Accept isolated vertices (flagged, NaN) and non-manifold edges instead of refusing the file");
   cmd->add_flag("--quiet,-q", args->quiet, "No summary and no progress bar");

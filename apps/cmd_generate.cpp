@@ -115,7 +115,8 @@ constexpr double grid_bytes_per_vertex = 100, ellipsoid_bytes_per_vertex = 200, 
 void check_output(const std::string& path) {
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext != ".off") throw std::invalid_argument(path + ": the mesh is written as OFF: name the output *.off");
+  if (ext != ".off")
+    throw std::invalid_argument(path + ": the mesh is written as OFF: name the output *.off (grids: or *.ply)");
 }
 
 void add_cloud_options(CLI::App* cmd, CloudArgs& cloud) {
@@ -210,6 +211,24 @@ void add_grid_command(CLI::App* generate, const std::string& name, const std::st
       const jetridge::PointCloud c = jetridge::sample_height_field(jetridge::HeightField::from_name(name), g.u0, g.u1, g.v0,
                                                                    g.v1, args->cloud.points, args->seed, args->cloud.normals);
       write_cloud(*output, c, since(t0));
+      return;
+    }
+    std::string ext = output->size() >= 4 ? output->substr(output->size() - 4) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == ".ply") {
+      // Binary PLY, streamed: meshes larger than memory.
+      if (imperfect->irregular || imperfect->noise != 0)
+        throw std::invalid_argument(*output + ": --irregular and --noise write OFF: name the output *.off");
+      const auto t0 = std::chrono::steady_clock::now();
+      const GridSpec g = grid_spec(name);
+      const int n = args->n > 0 ? args->n : g.n;
+      const std::size_t nv = (n + 1ull) * (n + 1ull), nf = 2ull * n * n;
+      jetridge::PlyMeshStream ply(*output, nv, nf);
+      jetridge::height_field_grid_stream(jetridge::HeightField::from_name(name), g.u0, g.u1, g.v0, g.v1, n, n,
+                                         args->perturbation, args->seed, [&](const double* p) { ply.vertex(p); },
+                                         [&](const jetridge::index_t* t) { ply.face(t); });
+      ply.commit();
+      std::printf("%s: %zu vertices, %zu faces, binary PLY (%.2f s)\n", output->c_str(), nv, nf, since(t0));
       return;
     }
     check_output(*output);

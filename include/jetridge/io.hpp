@@ -11,6 +11,7 @@
 #include <jetridge/palette.hpp>
 #include <jetridge/monge_form.hpp>
 
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -76,6 +77,34 @@ struct PlyColors {
 void write_quantities_ply(const std::string& path, std::span<const double> positions,
                           std::span<const index_t> triangles, std::span<const MongeForm> quantities,
                           const PlyColors& colors);
+
+// Streaming writers, for outputs larger than memory; atomic like the others (the
+// file appears at commit(), complete, or not at all).
+// A binary little-endian PLY mesh: float x y z per vertex, then the triangles.
+class PlyMeshStream {
+ public:
+  PlyMeshStream(const std::string& path, std::size_t vertices, std::size_t faces);
+  ~PlyMeshStream();
+  void vertex(const double* xyz);
+  void face(const index_t* abc);
+  void commit();  // std::logic_error unless every vertex and face announced was written
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+// The quantities CSV of write_quantities_csv, rows appended in input order.
+class QuantityCsvStream {
+ public:
+  explicit QuantityCsvStream(const std::string& path);
+  ~QuantityCsvStream();
+  void append(std::span<const double> positions, std::span<const MongeForm> quantities);
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // A point cloud as XYZ text: "x y z" per point, or "x y z nx ny nz" when it has normals.
 void write_xyz(const std::string& path, const PointCloud& cloud);

@@ -25,6 +25,7 @@
 #include <jetridge/mesh.hpp>
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace jetridge {
@@ -63,9 +64,21 @@ struct ScaleChoice {
 ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet,
                          const ScaleOptions& options = {});
 
+// The same on given samples (mesh numbers), `labels` their numbers in the whole mesh
+// (seeds of the pure noise), and the whole mesh's mean edge length: a mesh holding
+// only the samples' neighbourhoods gives the whole mesh's choice (out of core).
+ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, const ScaleOptions& options,
+                         std::span<const index_t> samples, std::span<const index_t> labels, double mean_edge);
+// The samples choose_scale takes: about `samples` vertices spread evenly over the
+// numbering, isolated ones skipped.
+std::vector<index_t> scale_samples(const Csr& adjacency, int samples);
+
 // The spread of k1 - k2 and b due to noise of standard deviation `noise` on
 // neighbourhoods of `radius` (fills the *_noise fields of `choice`).
 void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, double radius,
                           double noise, int samples, int threads, ScaleChoice& choice);
+void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, double radius,
+                          double noise, std::span<const index_t> samples, std::span<const index_t> labels, int threads,
+                          ScaleChoice& choice);
 
 }  // namespace jetridge

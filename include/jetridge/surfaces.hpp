@@ -10,6 +10,7 @@
 #include <jetridge/mesh.hpp>
 
 #include <array>
+#include <functional>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -47,6 +48,12 @@ ExactQuantities exact_quantities(const HeightField& f, double u, double v);
 // from +z, so normals point up.
 TriMesh height_field_grid(const HeightField& f, double u0, double u1, double v0, double v1, int nu, int nv,
                           double perturbation = 0.0, std::uint64_t seed = 1);
+// The same grid handed over vertex by vertex, then face by face, without holding
+// it (writing meshes larger than memory).
+void height_field_grid_stream(const HeightField& f, double u0, double u1, double v0, double v1, int nu, int nv,
+                              double perturbation, std::uint64_t seed,
+                              const std::function<void(const double* xyz)>& vertex,
+                              const std::function<void(const index_t* abc)>& face);
 
 // The parameters (u, v) of each vertex of the last height_field_grid are its x, y.
 

@@ -3,6 +3,8 @@
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/parts.hpp>
 
+#include "jets/parts_detail.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -13,12 +15,7 @@
 
 namespace jetridge {
 
-namespace {
-
-// Whether every neighbourhood estimate_mesh collects at the part's own vertices
-// (the rule, then more points when it gives too few) lies among the part's
-// complete vertices, whose rows and faces are those of the whole mesh.
-bool neighbourhoods_inside(const MeshPart& part, const Csr& adjacency, const EstimateOptions& options, int threads) {
+bool detail::neighbourhoods_inside(const MeshPart& part, const Csr& adjacency, const EstimateOptions& options, int threads) {
   const NeighborhoodRule rule = resolved_neighborhood(options);
   const int m = jet_size(std::clamp(options.jet.degree, 1, max_jet_degree));
   const NeighborhoodRule enough = options.jet.scheme == FitScheme::interpolation
@@ -47,7 +44,12 @@ bool neighbourhoods_inside(const MeshPart& part, const Csr& adjacency, const Est
   return inside.load();
 }
 
-}  // namespace
+int detail::first_depth(const NeighborhoodRule& rule, double mean_edge) {
+  if (rule.kind == NeighborhoodRule::Kind::rings) return rule.rings + 1;
+  if (rule.kind == NeighborhoodRule::Kind::radius && mean_edge > 0)
+    return static_cast<int>(std::min(64.0, std::ceil(rule.radius / mean_edge))) + 2;
+  return 3;
+}
 
 void estimate_by_parts(const MeshView& mesh, const Csr& adjacency, const EstimateOptions& options,
                        std::span<MongeForm> out, PartStats* stats) {
@@ -70,12 +72,8 @@ void estimate_by_parts(const MeshView& mesh, const Csr& adjacency, const Estimat
   PartBuilder builder(mesh, adjacency, faces, partition);
   // A first depth from the rule: whole rings, or the radius in mean edges; deepened when too small.
   const NeighborhoodRule rule = resolved_neighborhood(o);
-  int depth = 3;
-  if (rule.kind == NeighborhoodRule::Kind::rings) depth = rule.rings + 1;
-  if (rule.kind == NeighborhoodRule::Kind::radius) {
-    const double e = mean_edge_length(adjacency, mesh.positions);
-    depth = e > 0 ? static_cast<int>(std::min(64.0, std::ceil(rule.radius / e))) + 2 : 3;
-  }
+  int depth = detail::first_depth(
+      rule, rule.kind == NeighborhoodRule::Kind::radius ? mean_edge_length(adjacency, mesh.positions) : 0.0);
   PartStats s;
   s.parts = parts;
   std::vector<MongeForm> local;
@@ -86,7 +84,7 @@ void estimate_by_parts(const MeshView& mesh, const Csr& adjacency, const Estimat
     for (;;) {
       part = builder.build(p, depth);
       local_adjacency = vertex_adjacency(part.mesh.triangles, part.mesh.num_vertices(), threads);
-      if (part.whole || neighbourhoods_inside(part, local_adjacency, o, threads)) break;
+      if (part.whole || detail::neighbourhoods_inside(part, local_adjacency, o, threads)) break;
       depth = depth < 64 ? depth * 2 : depth + 64;
       ++s.deepened;
     }

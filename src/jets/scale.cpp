@@ -86,6 +86,12 @@ double median(std::vector<double> v) {
 void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, double radius,
                           double noise, int samples, int threads, ScaleChoice& choice) {
   const std::vector<index_t> chosen = sample_vertices(adjacency, samples);
+  measure_noise_spread(mesh, adjacency, jet, radius, noise, chosen, chosen, threads, choice);
+}
+
+void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, double radius,
+                          double noise, std::span<const index_t> chosen, std::span<const index_t> labels, int threads,
+                          ScaleChoice& choice) {
   const std::size_t ns = chosen.size();
   std::vector<double> gap(ns, nan), b(2 * ns, nan), mean(ns, nan), count(ns, nan);
   const int nt = threads > 0 ? threads : omp_get_max_threads();
@@ -110,7 +116,7 @@ void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetO
       if (nb.size() < static_cast<std::size_t>(jet_size(jet.degree))) continue;
       if (!fitter.fit_jet(pts, jet.degree, j)) continue;
       // The same (x, y), heights of pure noise: what the fit makes of noise alone.
-      std::mt19937_64 rng(0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(chosen[s]));
+      std::mt19937_64 rng(0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(labels[s]));
       std::normal_distribution<double> normal(0.0, noise);
       fake.resize(pts.size());
       const double* E = j.frame;
@@ -146,9 +152,16 @@ void measure_noise_spread(const MeshView& mesh, const Csr& adjacency, const JetO
 
 ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet,
                          const ScaleOptions& options) {
-  ScaleChoice c;
-  c.mean_edge = mean_edge_length(adjacency, mesh.positions);
   const std::vector<index_t> chosen = sample_vertices(adjacency, options.samples);
+  return choose_scale(mesh, adjacency, jet, options, chosen, chosen, mean_edge_length(adjacency, mesh.positions));
+}
+
+std::vector<index_t> scale_samples(const Csr& adjacency, int samples) { return sample_vertices(adjacency, samples); }
+
+ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOptions& jet, const ScaleOptions& options,
+                         std::span<const index_t> chosen, std::span<const index_t> labels, double mean_edge) {
+  ScaleChoice c;
+  c.mean_edge = mean_edge;
   c.samples = static_cast<int>(chosen.size());
   if (chosen.empty() || !(c.mean_edge > 0)) return c;
   const int degree = std::clamp(jet.degree, 1, max_jet_degree);
@@ -203,7 +216,7 @@ ScaleChoice choose_scale(const MeshView& mesh, const Csr& adjacency, const JetOp
   }
   c.at_max = pick + 1 == nr;
   c.radius = c.curve[pick].radius;
-  measure_noise_spread(mesh, adjacency, jet, c.radius, c.noise, options.samples, nt, c);
+  measure_noise_spread(mesh, adjacency, jet, c.radius, c.noise, chosen, labels, nt, c);
   return c;
 }
 

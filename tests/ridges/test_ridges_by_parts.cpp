@@ -116,7 +116,9 @@ void check_mesh(const TriMesh& m, const std::string& name, Seen& seen) {
     const PartStats& st = split.lines;
     expect_same_report(r, whole.report, what);
     EXPECT_EQ(st.parts, parts);
-    if (parts == 1) EXPECT_EQ(st.halo_vertices, 0u) << what;
+    if (parts == 1) {
+      EXPECT_EQ(st.halo_vertices, 0u) << what;
+    }
     if (parts == 64) {
       EXPECT_GT(st.halo_vertices, 0u) << what;
       const std::vector<int> owner = face_parts(m, parts);

@@ -1,0 +1,49 @@
+// jetridge/out_of_core.hpp — the jets of a mesh file larger than memory.
+//
+// The file (binary little-endian PLY) is read part by part: the vertices are cut
+// into runs of consecutive numbers, the faces are sorted once into one temporary
+// file per part (those touching its vertices), and each part is fitted with the
+// halo of neighbouring parts its neighbourhoods need (parts.hpp), its rows written
+// to the output in input order as soon as they are known. What the fit takes from
+// the whole mesh is measured in passes over the parts first: the orientation
+// (closed, signed volume), the mean edge length and, for the automatic scale,
+// the samples' neighbourhoods gathered into one small mesh. The output is byte for
+// byte that of read_mesh, estimate_mesh and write_quantities_csv.
+#pragma once
+
+#include <jetridge/differential_quantities.hpp>
+
+#include <cstddef>
+#include <string>
+
+namespace jetridge {
+
+struct OutOfCoreOptions {
+  std::size_t memory = std::size_t{4} << 30;  // bytes the parts may take
+  std::string temp_dir;                       // for the sorted faces ("": the system's)
+  bool lenient = false;                       // ReadOptions::lenient
+};
+
+struct OutOfCoreStats {
+  std::size_t vertices = 0, faces = 0;
+  int parts = 0;
+  std::size_t part_vertices = 0;     // vertices per part (the last may have fewer)
+  std::size_t largest_region = 0;    // vertices of the largest part with the parts its halo reaches
+  int max_depth = 0;                 // deepest halo, in rings
+  std::size_t temp_bytes = 0;        // the sorted faces on disk
+};
+
+// "4G", "512M", "64k", "1000000" (bytes; K, M, G, T powers of 1024). std::invalid_argument otherwise.
+std::size_t parse_memory_size(const std::string& text);
+
+// Jets at every vertex of `input` (binary little-endian PLY, faces fan-triangulated
+// as read_surface does) into the quantities CSV `output`, with about
+// options.memory bytes. Refused with a one-line InputError: a file that is not
+// binary PLY, truncated, with bad indices, isolated vertices or non-manifold
+// edges (unless lenient); std::runtime_error: a memory limit too small for one
+// part with its halo. No output is left behind on failure. Returns the options used.
+EstimateOptions curvature_out_of_core(const std::string& input, const std::string& output,
+                                      const EstimateOptions& options, const OutOfCoreOptions& limits,
+                                      OutOfCoreStats* stats = nullptr);
+
+}  // namespace jetridge

@@ -2,6 +2,8 @@
 // byte for byte those of one part (cmp on the files), for curvature and ridges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include "cli/cli_run.hpp"
@@ -41,6 +43,35 @@ TEST(CliParts, CurvatureAndRidgesFilesAreIdenticalForAnyNumberOfParts) {
         else EXPECT_TRUE(files[i] == reference[i]) << mesh << ", " << parts << " parts, output " << i;
       }
     }
+  }
+}
+
+// generate ... -o big.ply streams binary PLY; curvature --memory reads it part by part
+// into the CSV the in-memory run writes; bad input in this mode: one line, no output.
+TEST(CliParts, OutOfCoreCurvatureWritesTheInMemoryCsv) {
+  TempDir dir;
+  const std::string ply = dir.path("b.ply");
+  CliRun r = run_cli(dir, "generate bezier -n 100 -o " + shell_quoted(ply));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string whole = dir.path("whole.csv"), parts = dir.path("parts.csv");
+  r = run_cli(dir, "curvature -q " + shell_quoted(ply) + " -o " + shell_quoted(whole) + " --radius off");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_cli(dir, "curvature " + shell_quoted(ply) + " -o " + shell_quoted(parts) + " --radius off --memory 2M");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("out of core"), std::string::npos) << r.out;
+  EXPECT_TRUE(read_file(whole) == read_file(parts));
+  const std::string bytes = read_file(ply);
+  const std::string cut = dir.write("cut.ply", bytes.substr(0, bytes.size() - 100));
+  const std::string out = dir.path("q.csv");
+  for (const std::string& args : {shell_quoted(cut) + " -o " + shell_quoted(out) + " --memory 2M",
+                                  shell_quoted(ply) + " -o " + shell_quoted(out) + " --memory 64k",
+                                  shell_quoted(ply) + " -o " + shell_quoted(dir.path("q.ply")) + " --memory 2M",
+                                  shell_quoted(ply) + " -o " + shell_quoted(out) + " --memory lots"}) {
+    r = run_cli(dir, "curvature " + args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    EXPECT_FALSE(std::filesystem::exists(dir.path("q.ply"))) << args;
   }
 }
 

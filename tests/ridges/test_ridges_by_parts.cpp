@@ -158,6 +158,10 @@ TEST(RidgesByParts, SameAsTheWholeMeshOnTheBezierGridAndEllipsoids) {
   const Ellipsoid e(1, 0.8, 0.6);
   TriMesh ellipsoid = ellipsoid_mesh(e, ellipsoid_frequency(5000));
   check_mesh(ellipsoid, "ellipsoid", seen);
+  // Faces turned inward: the whole mesh decides to flip every normal, the parts follow.
+  TriMesh inward = ellipsoid;
+  for (std::size_t f = 0; f < inward.num_faces(); ++f) std::swap(inward.triangles[3 * f + 1], inward.triangles[3 * f + 2]);
+  check_mesh(inward, "ellipsoid with inward faces", seen);
   // Noise of 2% of an edge: the automatic scale's radius (deeper halos) and the regions.
   perturb_along_normals(ellipsoid, exact_normals(e, view(ellipsoid)), 0.02);
   check_mesh(ellipsoid, "noisy ellipsoid", seen);

@@ -103,13 +103,20 @@ struct Seen {
   std::size_t lines_across_3_parts = 0, umbilics_across_parts = 0;
 };
 
-void check_mesh(const TriMesh& m, const std::string& name, Seen& seen) {
+// Returns the umbilic method the noise-aware pipeline chose.
+UmbilicMethod check_mesh(const TriMesh& m, const std::string& name, Seen& seen) {
   const Run whole = run(m, 0);
-  ASSERT_FALSE(whole.report.lines.empty()) << name;
+  if (whole.report.lines.empty()) {
+    ADD_FAILURE() << name << ": no ridge lines";
+    return whole.ridges.umbilics;
+  }
   for (const int parts : {1, 7, 64}) {
     const std::string what = name + ", " + std::to_string(parts) + " parts";
     const Run split = run(m, parts);
-    ASSERT_EQ(split.monge.size(), whole.monge.size());
+    if (split.monge.size() != whole.monge.size()) {
+      ADD_FAILURE() << what << ": " << split.monge.size() << " Monge forms";
+      continue;
+    }
     EXPECT_EQ(std::memcmp(split.monge.data(), whole.monge.data(), whole.monge.size() * sizeof(MongeForm)), 0) << what;
     EXPECT_EQ(split.ridges.umbilics, whole.ridges.umbilics) << what;
     const RidgeReport& r = split.report;
@@ -134,6 +141,7 @@ void check_mesh(const TriMesh& m, const std::string& name, Seen& seen) {
       }
     }
   }
+  return whole.ridges.umbilics;
 }
 
 // CGAL's sample meshes from Debian's tarball (libcgal-dev), extracted once per run.
@@ -164,7 +172,7 @@ TEST(RidgesByParts, SameAsTheWholeMeshOnTheBezierGridAndEllipsoids) {
   check_mesh(inward, "ellipsoid with inward faces", seen);
   // Noise of 2% of an edge: the automatic scale's radius (deeper halos) and the regions.
   perturb_along_normals(ellipsoid, exact_normals(e, view(ellipsoid)), 0.02);
-  check_mesh(ellipsoid, "noisy ellipsoid", seen);
+  EXPECT_EQ(check_mesh(ellipsoid, "noisy ellipsoid", seen), UmbilicMethod::regions);
   // Lines through three parts or more are one line each; umbilics whose patch
   // straddles parts are reported once (the counts and positions above).
   EXPECT_GT(seen.lines_across_3_parts, 0u);

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -484,12 +485,12 @@ EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, cons
   {
     index_t f = 0;
     ply.for_each_triangle([&](index_t a, index_t b, index_t c) {
+      if (f == std::numeric_limits<index_t>::max()) refuse(input, "more than 2^31 - 1 triangles");
       const FaceRecord r{f++, a, b, c};
       const int pa = layout.part_of(a), pb = layout.part_of(b), pc = layout.part_of(c);
       buckets.add(pa, r);
       if (pb != pa) buckets.add(pb, r);
       if (pc != pa && pc != pb) buckets.add(pc, r);
-      if (f < 0) refuse(input, "more than 2^31 triangles");
     });
     st.faces = static_cast<std::size_t>(f);
   }

@@ -1,5 +1,6 @@
 // jetridge generate SURFACE [options] -o OUT.off: the thesis's test meshes.
 #include "commands.hpp"
+#include "memory.hpp"
 
 #include <jetridge/io.hpp>
 #include <jetridge/surfaces.hpp>
@@ -144,27 +145,10 @@ void write(const std::string& output, const jetridge::TriMesh& mesh, double seco
   std::printf("%s: %zu vertices, %zu faces (%.2f s)\n", output.c_str(), mesh.num_vertices(), mesh.num_faces(), seconds);
 }
 
-// Memory a run may use: the available memory (MemAvailable), or less under a limit of the
-// address space (ulimit -v). 0 when unknown.
-double available_bytes() {
-  double bytes = 0;
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string key; meminfo >> key;) {
-    double kb = 0;
-    meminfo >> kb;
-    if (key == "MemAvailable:") bytes = kb * 1024;
-    meminfo.ignore(256, '\n');
-  }
-  struct rlimit as {};
-  if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
-    bytes = bytes > 0 ? std::min(bytes, static_cast<double>(as.rlim_cur)) : static_cast<double>(as.rlim_cur);
-  return bytes;
-}
-
 // Refuses, before any work, a mesh whose estimated peak memory (measured bytes per vertex of
 // each generator) exceeds what is available, instead of failing later in an allocation.
 void check_memory(const std::string& what, double vertices, double bytes_per_vertex) {
-  const double need = vertices * bytes_per_vertex, have = available_bytes();
+  const double need = vertices * bytes_per_vertex, have = cli_memory::available_bytes();
   if (have > 0 && need > have) {
     char text[256];
     std::snprintf(text, sizeof text, "%s: %.3g vertices need about %.3g GB of memory, more than the %.3g GB available",

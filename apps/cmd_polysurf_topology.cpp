@@ -3,6 +3,7 @@
 // in the surface's domain (thesis §7.7, Fig. 7.4; polysurf_topology.hpp), from the study
 // points of polysurf_study.hpp.
 #include "commands.hpp"
+#include "memory.hpp"
 #include "polysurf_cli.hpp"
 
 #include <jetridge/polysurf_study.hpp>
@@ -24,6 +25,7 @@ using Clock = std::chrono::steady_clock;
 struct TopologyArgs {
   std::string surface, json, svg, obj;
   std::string time_limit;  // empty: none
+  std::string memory;      // empty: the default share of the available memory
   int threads = 1;
 };
 
@@ -33,62 +35,90 @@ void run_topology(const TopologyArgs& a) {
   if (a.threads < 0) throw std::invalid_argument("--threads must be 0 (all cores) or more");
   const Clock::time_point start = Clock::now();
   const std::optional<Clock::time_point> deadline = polysurf_cli::parse_time_limit(a.time_limit, start);
+  const double memory = cli_memory::parse_limit(a.memory);
   polysurf_cli::StepTicker ticker;
   ticker.step("reading " + a.surface);
   const ps::Surface surface = polysurf_cli::read_surface(a.surface);
   const ps::Domain& d = surface.domain;
   ps::TopologyDocument doc;
   doc.surface = a.surface;
-  // Stopped by the time limit: GRAPH.json has what was certified ("complete": false).
-  auto stop = [&](const std::string& before, const ps::RidgeGraph* partial) {
+  std::string stage = "the ridge curve";
+  const auto progress = [&](std::string_view name) {
+    stage = name;
+    ticker.step(name);
+  };
+  // Stopped by a limit: GRAPH.json has what was certified ("complete": false, "stopped",
+  // "missing"), the command exits 1 with the reason.
+  auto stop = [&](const std::string& reason, const std::string& message, const ps::RidgeGraph* partial) {
     doc.complete = false;
-    doc.stopped_before = before;
+    doc.stopped_reason = reason;
+    doc.stopped_before = stage;
     doc.graph = partial;
     doc.seconds.emplace_back("total", since(start));
     jetridge::write_file_atomic(a.json, ps::topology_json(surface, doc));
     ticker.step("");
-    throw std::runtime_error("time limit of " + a.time_limit + " s reached before " + before + "; " +
-                             a.json + " has what was certified (\"complete\": false)");
+    throw std::runtime_error(a.surface + ": " + message + "; " + a.json + " has what was certified (\"complete\": false)");
   };
+  const auto time_text = [&] { return "time limit of " + a.time_limit + " s reached during " + stage; };
 
   ps::RidgeCurve r;
   ps::StudyPoints st;
   try {
-    ps::ComputeOptions co;
-    co.progress = ticker.callback();
-    Clock::time_point t = Clock::now();
-    r = ps::ridge_curve(surface, co);
-    doc.seconds.emplace_back("ridge_curve", since(t));
-    if (deadline && Clock::now() > *deadline) stop("the study points", nullptr);
-    ps::StudyOptions so;
-    so.threads = a.threads;
-    so.progress = ticker.callback();
-    if (deadline) so.deadline = *deadline;  // checked between the systems' stages
-    st = ps::study_points(surface, so);
-  } catch (const ps::SurfaceError& e) {
-    throw ps::SurfaceError(a.surface + ": " + e.what());
-  } catch (const ps::UmbilicError& e) {
-    throw ps::UmbilicError(a.surface + ": " + e.what());
-  } catch (const ps::StudyError& e) {
-    throw ps::StudyError(a.surface + ": study points: " + e.what());
+    try {
+      ps::ComputeOptions co;
+      co.progress = progress;
+      Clock::time_point t = Clock::now();
+      r = ps::ridge_curve(surface, co);
+      doc.seconds.emplace_back("ridge_curve", since(t));
+      if (deadline && Clock::now() > *deadline) {
+        stage = "the study points";
+        stop("time limit", "time limit of " + a.time_limit + " s reached before the study points", nullptr);
+      }
+      ps::StudyOptions so;
+      so.threads = a.threads;
+      so.progress = progress;
+      so.memory_bytes = memory;
+      if (deadline) so.deadline = *deadline;  // checked inside every stage
+      st = ps::study_points(surface, so);
+    } catch (const ps::SurfaceError& e) {
+      throw ps::SurfaceError(a.surface + ": " + e.what());
+    } catch (const ps::UmbilicError& e) {
+      throw ps::UmbilicError(a.surface + ": " + e.what());
+    } catch (const ps::StudyError& e) {
+      throw ps::StudyError(a.surface + ": study points: " + e.what());
+    }
+    doc.study = &st;
+    for (const auto& [name, s] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
+      doc.seconds.emplace_back(name, s->seconds);
+    // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
+    if (!st.stopped.empty()) {
+      stage = st.stopped_stage;
+      if (st.stopped_by_memory) stop("memory limit", st.stopped, nullptr);
+      stop("time limit", time_text(), nullptr);
+    }
+    if (deadline && Clock::now() > *deadline) {
+      stage = "the topology";
+      stop("time limit", "time limit of " + a.time_limit + " s reached before the topology", nullptr);
+    }
+  } catch (const std::bad_alloc&) {
+    doc.study = st.S_u.computed ? &st : nullptr;
+    stop("out of memory", "out of memory during " + stage, nullptr);
   }
-  doc.study = &st;
-  for (const auto& [name, s] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
-    doc.seconds.emplace_back(name, s->seconds);
-  // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
-  if (!st.stopped.empty()) stop("the end of the study points (" + st.stopped + ")", nullptr);
-  if (deadline && Clock::now() > *deadline) stop("the topology", nullptr);
 
   ps::TopologyOptions to;
-  to.progress = ticker.callback();
+  to.progress = progress;
   to.deadline = deadline;
+  to.memory_bytes = memory;
   ps::RidgeGraph g;
   try {
     g = ps::ridge_topology(r, d, st, to);
   } catch (const ps::TopologyTimeout& e) {
-    stop(e.stage, &e.partial);
+    stage = e.stage;
+    stop(e.memory ? "memory limit" : "time limit", e.memory ? std::string(e.what()) : time_text(), &e.partial);
   } catch (const ps::TopologyError& e) {
     throw ps::TopologyError(a.surface + ": topology: " + e.what());
+  } catch (const std::bad_alloc&) {
+    stop("out of memory", "out of memory during " + stage, nullptr);
   }
   doc.seconds.insert(doc.seconds.end(), {{"regularize", g.seconds.regularize},
                                          {"study_fibres", g.seconds.study_fibres},
@@ -129,16 +159,21 @@ void register_polysurf_topology_command(CLI::App* polysurf) {
       "fibres, connections in order. Every count is exact. GRAPH.json: vertices {u, v, kind (umbilic-1, umbilic-3, "
       "purple, critical, border, regular), box {u, v: outward doubles; u_exact, v_exact}, below, above}, edges {a, b, "
       "color}, systems {S_u, S_p, S_c, S_b} {complex, real, in_domain}, counts, degree_violations, seconds per stage. "
-      "With --time-limit the clock is checked between stages; when it runs out the command stops with an error and "
-      "GRAPH.json holds what was certified, with \"complete\": false.");
+      "With --time-limit and --memory the limits are checked inside every stage; when one is reached the command stops "
+      "with an error and GRAPH.json holds what was certified (the study points of the systems computed), with "
+      "\"complete\": false, \"stopped\" and \"missing\".");
   c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
   c->add_option("--json", a->json, "Output JSON (the graph, the systems' counts, seconds)")->required();
   c->add_option("--svg", a->svg, "Output SVG: G over the domain (blue/red edges; 3-ridge umbilics green, 1-ridge "
                                  "yellow, purple points pink, critical points black)");
   c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)");
   c->add_option("--time-limit", a->time_limit,
-                "Stop cleanly after this many seconds, greater than 0 and at most 1e7 (checked between stages); "
+                "Stop cleanly after this many seconds, greater than 0 and at most 1e7 (checked inside every stage); "
                 "default none");
+  c->add_option("--memory", a->memory,
+                "Memory limit, e.g. 800M, 1G (at least 64M): a step whose estimate (degrees x coefficient bits) "
+                "would not fit is refused, and the resident size is checked as it runs; default three quarters of "
+                "the available memory");
   c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants (0: all cores)")->capture_default_str();
   c->callback([a] { run_topology(*a); });
 }

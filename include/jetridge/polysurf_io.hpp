@@ -29,13 +29,15 @@ struct TopologyDocument {
   const StudyPoints* study = nullptr;  // the systems' counts, when computed
   const RidgeGraph* graph = nullptr;   // the graph, complete or partial (time limit), when there is one
   bool complete = false;
-  std::string stopped_before;          // the stage the time limit stopped, when not complete
+  std::string stopped_before;          // the stage a limit stopped, when not complete
+  std::string stopped_reason;          // "time limit", "memory limit" or "out of memory"
   std::vector<std::pair<std::string, double>> seconds;  // wall time by stage, "total" included
 };
 
 // JSON (keys sorted, indented by 2, a final newline): surface, kind, domain (exact), systems
 // {S_u, S_p, S_c, S_b: computed, complex, real, in_domain, on_sides, complex_before_localization},
-// complete, stopped_before, vertices [{u, v, kind, box {u, v (outward-rounded doubles), u_exact,
+// complete, stopped_before, stopped {reason, stage} and missing (the systems not computed, "graph" or
+// "edges") when not complete, the points of each computed system when not complete, vertices [{u, v, kind, box {u, v (outward-rounded doubles), u_exact,
 // v_exact}, below, above}], edges [{a, b, color}], counts {by kind, edges, components, fibres},
 // degree_violations, box_refinements (complete runs), seconds.
 std::string topology_json(const Surface& surface, const TopologyDocument& doc);

@@ -45,7 +45,12 @@ struct StudyOptions {
   int threads = 1;             // threads for the modular subresultants (0: all cores)
   // Stop cleanly at the first stage boundary after this time: the systems computed so far keep
   // computed = true, the others false, and StudyPoints::stopped says where it stopped.
+  // Checked inside every stage's inner loops (subresultants, real roots, fibres, boxes).
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  // The memory limit in bytes (0: none): each large step's estimate (degrees x coefficient
+  // bits) is checked against it before it starts, and the resident size while it runs; a step
+  // that would not fit stops the computation like the deadline (stopped_by_memory).
+  double memory_bytes = 0;
   std::function<void(std::string_view step)> progress;
 };
 
@@ -72,7 +77,10 @@ struct StudySystem {
 struct StudyPoints {
   StudySystem S_u, S_p, S_c, S_b;
   double ridge_seconds = 0;  // computing P, a, b, a', b'
-  std::string stopped;       // empty when complete; else "time limit reached at S_c" (etc.)
+  // Empty when complete; else why and where it stopped ("time limit reached during S_c: ...",
+  // "memory limit of 1 GB reached during ..."), the step, and which limit.
+  std::string stopped, stopped_stage;
+  bool stopped_by_memory = false;
 };
 
 // Throws StudyError (a fibre configuration not handled yet, or a non-generic system),

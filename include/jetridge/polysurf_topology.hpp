@@ -109,15 +109,19 @@ using EdgeColoring = std::function<EdgeColor(const Box&)>;
 struct TopologyOptions {
   int max_rounds = 48;  // regularize_box: rounds of shrinking per box before giving up
   std::function<void(std::string_view step)> progress;
-  std::optional<std::chrono::steady_clock::time_point> deadline;  // checked between stages
+  // Checked inside every step (the exact roots of each fibre, each box's refinement).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  double memory_bytes = 0;  // resident-size limit checked as the steps run (0: none)
 };
 
-// Thrown when the deadline passes between stages: `stage` is the one not started, `partial`
-// what was certified until then (vertices of the fibres done, no edges).
+// Thrown when the deadline passes or the memory limit is reached: `stage` is the step it
+// stopped in, `partial` what was certified until then (vertices of the fibres done, no edges),
+// `memory` which limit.
 struct TopologyTimeout : std::runtime_error {
-  TopologyTimeout(std::string stage_name, RidgeGraph partial_graph);
+  TopologyTimeout(std::string stage_name, RidgeGraph partial_graph, std::string message = {}, bool memory_limit = false);
   std::string stage;
   RidgeGraph partial;
+  bool memory = false;
 };
 
 // Steps 2-5 on any square-free integer curve f. Throws TopologyError, TopologyTimeout.

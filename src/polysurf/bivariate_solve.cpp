@@ -1,12 +1,16 @@
 // Modular subresultants with certified bounds (see bivariate_solve.hpp).
 #include "polysurf/bivariate_solve.hpp"
 
+#include "polysurf/budget.hpp"
+
 #include <flint/fmpz.h>
 #include <flint/nmod_poly.h>
 #include <flint/ulong_extras.h>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -273,6 +277,22 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     }
   }
   const std::size_t np = primes.size();
+  // The memory of this step: the residues (outputs x points x primes words), each thread's
+  // values at the points, and the integer outputs (S_j's own degree and size bounds).
+  {
+    const int nthreads = threads <= 0 ? std::max(1, static_cast<int>(std::thread::hardware_concurrency())) : threads;
+    double need = 8.0 * outputs * static_cast<double>(N) * (static_cast<double>(np) + 3.0 * nthreads) +
+                  (np > 1024 ? 64.0 * static_cast<double>(np) * std::log2(static_cast<double>(np))
+                             : 20.0 * static_cast<double>(np) * static_cast<double>(np));  // the CRT's tables
+    for (int j = 0; j <= kmax; ++j)
+      need += (j + 1.0) * static_cast<double>(std::min(N, (q - j) * dF + (p - j) * dG + 1)) *
+              ((static_cast<double>(q - j) * lF + static_cast<double>(p - j) * lG) / 8.0 + 16.0);
+    reserve(need, "the subresultants (degrees " + std::to_string(p) + ", " + std::to_string(q) + " in the eliminated "
+                  "variable, " + std::to_string(N - 1) + " in the other, " + std::to_string(static_cast<long>(bits)) +
+                  "-bit bound)");
+  }
+  Budget* const budget = current_budget();
+  std::exception_ptr worker_error;
   // residues[o][e * np + k]: coefficient x^e of output o modulo primes[k].
   std::vector<std::vector<ulong>> residues(static_cast<std::size_t>(outputs),
                                            std::vector<ulong>(static_cast<std::size_t>(N) * np, 0));
@@ -331,6 +351,7 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     Scratch scratch;
     long rejected = 0;
     for (ulong x = 1; static_cast<long>(xs.size()) < N; ++x, DF.step(Fd), DG.step(Fd)) {
+      if ((x & 15) == 0 && budget) budget->poll();
       DF.values(f);
       DG.values(g);
       if (!normal_sequence(Fd, f, g, kmax, S, scratch)) {
@@ -376,20 +397,39 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
         const ThreadCacheRelease release;
-        for (std::size_t k = static_cast<std::size_t>(t); k < np; k += static_cast<std::size_t>(threads)) {
-          {
-            std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure.empty()) return;
+        const BudgetScope scope(budget);
+        try {
+          for (std::size_t k = static_cast<std::size_t>(t); k < np; k += static_cast<std::size_t>(threads)) {
+            {
+              std::lock_guard<std::mutex> lock(failure_mutex);
+              if (!failure.empty() || worker_error) return;
+            }
+            run_prime(k);
           }
-          run_prime(k);
+        } catch (...) {  // a limit reached or out of memory: rethrown on the calling thread
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!worker_error) worker_error = std::current_exception();
         }
       });
     for (std::thread& th : pool) th.join();
   }
+  if (worker_error) std::rethrow_exception(worker_error);
   if (!failure.empty()) throw NotNormal(failure);
 
-  // Chinese remaindering of each coefficient, on both threads.
-  const Garner crt(primes);
+  // Chinese remaindering of each coefficient, on both threads. Garner's tables take
+  // 20 primes^2 bytes: past 1024 primes (a 63000-bit bound) FLINT's product tree instead, with
+  // all the primes for every output (the same integers: each fits their product).
+  const bool tree = np > 1024;
+  std::unique_ptr<Garner> garner;
+  fmpz_comb_t comb;
+  if (tree) fmpz_comb_init(comb, primes.data(), static_cast<slong>(np));
+  else garner = std::make_unique<Garner>(primes);
+  struct CombRelease {
+    fmpz_comb_struct* c;
+    ~CombRelease() {
+      if (c) fmpz_comb_clear(c);
+    }
+  } comb_release{tree ? comb : nullptr};
   std::vector<YPoly> out(static_cast<std::size_t>(kmax + 1));
   struct Job {
     const std::vector<ulong>* r;
@@ -414,9 +454,19 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
   const auto run_crt = [&](int t) {
     Integer c;
     std::vector<ulong> scratch;
+    fmpz_comb_temp_t temp;
+    if (tree) fmpz_comb_temp_init(temp, comb);
+    struct TempRelease {
+      fmpz_comb_temp_struct* t;
+      ~TempRelease() {
+        if (t) fmpz_comb_temp_clear(t);
+      }
+    } temp_release{tree ? temp : nullptr};
     for (Job& jb : jobs)
       for (long e = t; e < jb.terms; e += threads) {
-        crt.reconstruct(c, jb.r->data() + static_cast<std::size_t>(e) * np, jb.nprimes, scratch);
+        if (budget) budget->poll();  // one reconstruction is O(primes^2): thousands of primes take ms
+        if (tree) fmpz_multi_CRT_ui(c.get(), jb.r->data() + static_cast<std::size_t>(e) * np, comb, temp, 1);
+        else garner->reconstruct(c, jb.r->data() + static_cast<std::size_t>(e) * np, jb.nprimes, scratch);
         fmpz_swap(jb.X->get()->coeffs + e, c.get());
       }
   };
@@ -425,12 +475,19 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
   } else {
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
-      pool.emplace_back([&run_crt, t] {
+      pool.emplace_back([&, t] {
         const ThreadCacheRelease release;
-        run_crt(t);
+        const BudgetScope scope(budget);
+        try {
+          run_crt(t);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!worker_error) worker_error = std::current_exception();
+        }
       });
     for (std::thread& th : pool) th.join();
   }
+  if (worker_error) std::rethrow_exception(worker_error);
   for (Job& jb : jobs) {
     _fmpz_poly_set_length(jb.X->get(), jb.terms);
     _fmpz_poly_normalise(jb.X->get());

@@ -5,6 +5,7 @@
 #include <jetridge/polysurf_study.hpp>
 
 #include "polysurf/ball.hpp"
+#include "polysurf/budget.hpp"
 #include "polysurf/elimination.hpp"
 
 #include <acb_poly.h>
@@ -114,6 +115,7 @@ KPoly prem(KPoly A, const KPoly& B, const NumberField& K, KPoly* quotient = null
   const XPoly& lb = B.back();
   if (quotient) quotient->assign(static_cast<std::size_t>(std::max(da - db + 1, 0L)), XPoly());
   for (long k = da; k >= db; --k) {
+    poll();
     const XPoly t = A[static_cast<std::size_t>(k)];
     for (XPoly& x : A) x = K.mul(x, lb);
     if (quotient) {
@@ -239,6 +241,7 @@ bool no_points_on_fibres(const NumberField& K, const std::vector<const ZPoly*>& 
     arb_fmpz_poly_complex_roots(alphas, K.fw.get(), 0, prec);
     bool all = true;
     for (slong i = 0; i < n && all; ++i) {
+      poll();
       // Each polynomial's coefficients at alpha; the lowest degree one gives the candidate u.
       std::size_t best = ks.size();
       long best_deg = 1L << 30;
@@ -402,6 +405,7 @@ ParamPiece impose(const ParamPiece& x, const PairFibres& Y, const std::vector<co
   XPoly E = one();
   if (V.degree() > 0) {
     for (const ParamPiece& y : Y.singles) {
+      poll();
       XPoly W = gcd(V, y.E);
       if (W.degree() > 0) W = gcd(W, cross(x.n, x.d, y.n, y.d));
       if (W.degree() > 0) E = mul(E, W);
@@ -422,10 +426,15 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
   if (B.degree() > max_degree)
     throw StudyError(std::to_string(B.degree()) + " special fibres (several points, or both leading coefficients zero): "
                      "more than the exact fibre solver takes (" + std::to_string(max_degree) + ")");
-  fmpz_poly_factor_t fac;
-  fmpz_poly_factor_init(fac);
+  struct Factors {  // owned: a limit reached (or an error) inside the loop frees it
+    fmpz_poly_factor_t f;
+    Factors() { fmpz_poly_factor_init(f); }
+    ~Factors() { fmpz_poly_factor_clear(f); }
+  } factors;
+  fmpz_poly_factor_struct* const fac = factors.f;
   fmpz_poly_factor(fac, B.get());
   for (slong i = 0; i < fac->num; ++i) {
+    poll();
     FieldPiece fp;
     fp.f = XPoly(fac->p + i);
     make_primitive(fp.f);
@@ -445,7 +454,6 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
         any = true;
       }
       if (!any) {
-        fmpz_poly_factor_clear(fac);
         throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
       }
       if (G.degree() < 1) continue;
@@ -468,7 +476,6 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
       if (!h.empty()) hs.push_back(std::move(h));  // zero: vanishes on the whole fibre, the others decide
     }
     if (hs.empty()) {
-      fmpz_poly_factor_clear(fac);
       throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
     }
     std::sort(hs.begin(), hs.end(), [](const KPoly& a, const KPoly& b) { return a.size() < b.size(); });
@@ -480,13 +487,13 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
     fp.g = std::move(g);
     out.push_back(std::move(fp));
   }
-  fmpz_poly_factor_clear(fac);
   return out;
 }
 
 void remove_points(Pieces& s, const Pieces& T, const std::vector<const ZPoly*>& t_polys) {
   for (ParamPiece& x : s.params) {
     for (const ParamPiece& t : T.params) {
+      poll();
       if (x.E.degree() <= 0) break;
       XPoly U = gcd(x.E, t.E);
       if (U.degree() > 0) U = gcd(U, cross(x.n, x.d, t.n, t.d));
@@ -526,6 +533,7 @@ std::vector<FieldPoint> field_points_on_fibre(const FieldPiece& fp, RealRoot v, 
   for (const Rational& c : {dom.u0, dom.u1})
     if (vanishes_at(fp.g, c, K)) exact_sides.push_back(c);
   for (slong prec = 128;; prec *= 2) {
+    poll();
     if (prec > (1L << 20)) throw std::logic_error("study points: a fibre's roots could not be separated");
     const auto halve = [&] {
       const Rational mid = (v.lo + v.hi) / two;

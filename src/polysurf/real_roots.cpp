@@ -10,6 +10,8 @@
 
 #include <flint/nmod_poly.h>
 
+#include "polysurf/budget.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -172,6 +174,7 @@ long UnitIntervalIsolator::isolate(const fmpz_poly_t f, std::vector<DyadicRoot>&
     root.root_at_lo = false;
   }
   while (depth_ > 0) {
+    if ((tests & 31) == 31) detail::poll();  // a limit reached: the nodes stay owned by the isolator
     Node& n = *nodes_[--depth_];  // popped; its slot is reused below as the left child
     if (n.root_at_lo) emit(out, n.c, n.k, true, 0);
     // Descartes' bound for the roots of q in (0, 1).

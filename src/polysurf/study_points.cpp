@@ -2,6 +2,7 @@
 #include <jetridge/polysurf_study.hpp>
 
 #include "polysurf/bivariate_solve.hpp"
+#include "polysurf/budget.hpp"
 #include "polysurf/elimination.hpp"
 #include "polysurf/fibres.hpp"
 
@@ -18,10 +19,6 @@ namespace {
 
 using namespace detail;
 using Clock = std::chrono::steady_clock;
-
-struct DeadlinePassed : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -82,8 +79,7 @@ bool no_common_zero_in_strip(const ZPoly& F, const ZPoly& G, const Domain& dom, 
 // factors of one square-free resultant), then each point boxed: u from the parameterization
 // (RootBox) or from the fibre's roots over the number field (field pieces).
 void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width, const ZPoly& F,
-          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind,
-          Clock::time_point deadline, const char* stage) {
+          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
   out.complex_solutions = pieces.count();
   struct VRoot {
     const XPoly* poly;
@@ -127,7 +123,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     elims.push_back(std::make_shared<const Elimination>(std::move(e)));
   }
   for (const VRoot& vr : roots) {
-    if (Clock::now() > deadline) throw DeadlinePassed(stage);
+    poll();
     if (vr.field) {
       const FieldPiece& fp = pieces.fields[vr.piece];
       const std::vector<FieldPoint> pts = field_points_on_fibre(fp, vr.r, width, dom);
@@ -187,6 +183,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         throw std::logic_error("study points: no enclosure of u at an exact root");
       }
       if (round > 20000) throw std::logic_error("study points: a box could not be decided");
+      if ((round & 7) == 7) poll();
       // u = -s10 / s11 still unknown: s10 and s11 nearly vanish together here (a cluster of their
       // roots next to this root of E, near a fibre with a point at infinity). Deciding it needs
       // the v-interval far below the cluster's size; first try to show that no common zero of
@@ -230,13 +227,9 @@ int refine_sign(const ZPoly& p, RootBox& x, Box& box) {
   return 0;
 }
 
-void study_points_into(const Surface& surface, const StudyOptions& options, StudyPoints& out) {
-  const auto step = [&](std::string_view name) {
-    if (options.progress) options.progress(name);
-  };
-  const auto check_deadline = [&](const char* stage) {
-    if (Clock::now() > options.deadline) throw DeadlinePassed(stage);
-  };
+void study_points_into(const Surface& surface, const StudyOptions& options, StudyPoints& out, Budget& budget) {
+  const auto step = [&](std::string_view name) { budget.step(name); };
+  const auto check_deadline = [&](const char*) { budget.poll(); };
   const Domain& dom = surface.domain;
   auto t = Clock::now();
   step("ridge curve: P, a, b, a', b'");
@@ -317,7 +310,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
     const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
     fill(out.S_p, sp, dom, options.width, r.a, r.ap, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
-         [&](Box& b) { return box_sign(deltaP2, b); }, options.deadline, "S_p (its boxes)");
+         [&](Box& b) { return box_sign(deltaP2, b); });
     out.S_p.seconds = since(t);
     out.S_p.computed = true;
   }
@@ -346,7 +339,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     // at every other solution of (P, P_u): its sign is each critical point's kind (0: not generic).
     const ZPoly Pv = r.P.dv();
     fill(out.S_c, sc, dom, options.width, r.P, Pu, [&](RootBox& x, Box& b) { return refine_sign(Pv, x, b); },
-         [&](Box& b) { return box_sign(Pv, b); }, options.deadline, "S_c (its boxes)");
+         [&](Box& b) { return box_sign(Pv, b); });
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }
@@ -380,11 +373,16 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
 
 StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
   if (options.width.sign() <= 0) throw std::invalid_argument("study points: the box width must be positive");
+  install_throwing_allocators();
   StudyPoints out;
+  Budget budget(options.deadline, options.memory_bytes, options.progress);
+  const BudgetScope scope(&budget);
   try {
-    study_points_into(surface, options, out);
-  } catch (const DeadlinePassed& e) {
-    out.stopped = std::string("time limit reached at ") + e.what();
+    study_points_into(surface, options, out, budget);
+  } catch (const LimitReached& e) {
+    out.stopped = e.what();
+    out.stopped_stage = e.stage;
+    out.stopped_by_memory = e.memory;
   }
   return out;
 }

@@ -4,7 +4,13 @@
 // S_(e-1) = prem(A, B) / (s^(d-e) lc(A)) up to sign (Ducos). Every division is exact.
 #include "polysurf/subresultants.hpp"
 
+#include "polysurf/budget.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 namespace jetridge::polysurf::detail {
 
@@ -58,6 +64,7 @@ YPoly pseudo_remainder(const YPoly& A, const YPoly& B) {
   YPoly R = A;
   XPoly t;
   while (!R.is_zero() && R.degree() >= db) {
+    poll();
     const long k = R.degree() - db;
     const XPoly top = R.lead();
     for (XPoly& x : R.c) fmpz_poly_mul(x.get(), x.get(), B.lead().get());
@@ -84,6 +91,26 @@ XPoly Subresultants::sres(long j) const {
 Subresultants subresultants(const YPoly& P, const YPoly& Q) {
   const long p = P.degree(), q = Q.degree();
   if (q < 1 || p <= q) throw std::invalid_argument("subresultants: need deg P > deg Q >= 1");
+  {
+    // The memory of the sequence: S_j has degree <= (q - j) deg_x P + (p - j) deg_x Q in x and
+    // coefficients of <= (q - j) bits(P) + (p - j) bits(Q) + log2(terms) bits; the pseudo-
+    // remainders before their exact divisions are about twice that.
+    const auto size = [](const YPoly& A, double& deg, double& bits) {
+      deg = bits = 0;
+      for (const XPoly& c : A.c) {
+        deg = std::max(deg, static_cast<double>(c.degree()));
+        bits = std::max(bits, static_cast<double>(std::labs(fmpz_poly_max_bits(c.get()))));
+      }
+      bits += std::log2(static_cast<double>(A.c.size()) * (deg + 1) + 1);
+    };
+    double dP, bP, dQ, bQ;
+    size(P, dP, bP);
+    size(Q, dQ, bQ);
+    double need = 0;
+    for (long j = 0; j <= q; ++j)
+      need += (j + 1.0) * ((q - j) * dP + (p - j) * dQ + 1) * (((q - j) * bP + (p - j) * bQ) / 8.0 + 16.0);
+    reserve(3 * need, "the exact subresultants (degrees " + std::to_string(p) + ", " + std::to_string(q) + ")");
+  }
   Subresultants out;
   out.S.resize(static_cast<std::size_t>(q + 1));
   XPoly s, t;

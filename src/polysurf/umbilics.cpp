@@ -4,6 +4,7 @@
 #include <jetridge/polysurf_roots.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
+#include "polysurf/budget.hpp"
 #include "polysurf/centred_form.hpp"
 #include "polysurf/elimination.hpp"
 #include "polysurf/subresultants.hpp"
@@ -224,6 +225,7 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
         const bool small = box.u1 - box.u0 <= half && box.v1 - box.v0 <= half;
         if (at[0] == Place::inside && at[1] == Place::inside && small && unique(box)) break;
       }
+      if ((round & 7) == 7) poll();
       if (x.x_exact()) {
         if (x.y_known() && t == 0) break;  // a point: nothing left to refine
         if (x.y_known()) {

@@ -29,6 +29,8 @@
 // of f(u0, v), refined exactly.
 #include "topology/topology_detail.hpp"
 
+#include "polysurf/budget.hpp"
+
 #include "polysurf/centred_form.hpp"
 
 #include <algorithm>
@@ -127,6 +129,7 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
   int side_fail = 0;
   const Rational two(2), four(4);
   for (int round = 0; round <= max_rounds; ++round) {
+    detail::poll();
     const Crossings c = crossings(f, cur, left, !left);
     const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
     if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == 1) {
@@ -178,6 +181,7 @@ RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb
   if (h.sign() <= 0) h = W;
   bool grow = !force_v;  // until an extra arc or another point's box is met
   for (int round = 0; round <= max_rounds; ++round) {
+    detail::poll();
     const Rational w = std::min(W, h) / four;
     const Box p = sb.refine(w);
     if (p.u1 - p.u0 > w || p.v1 - p.v0 > w)
@@ -258,6 +262,7 @@ RegularBox regularize_box(const ZPoly& f, const Box& d, const StudyBox& sb, int 
   make(g, gu);
   int side_fail = 0, stalled = 0;
   for (int round = 0; round <= max_rounds; ++round) {
+    detail::poll();
     const Crossings c = crossings(f, cur, false, false);
     const bool inside = d.v0 < cur.v0 && cur.v1 < d.v1;
     if ((round > 0 || !force_v) && inside && c.sides_clear && c.top + c.bottom == expected)

@@ -2,6 +2,8 @@
 // wrapper, and the checks of the graph.
 #include "topology/topology_detail.hpp"
 
+#include "polysurf/budget.hpp"
+
 #include <algorithm>
 #include <memory>
 #include <numeric>
@@ -35,9 +37,9 @@ int expected_degree(VertexKind k) {
 
 const char* to_string(EdgeColor c) { return c == EdgeColor::blue ? "blue" : c == EdgeColor::red ? "red" : "none"; }
 
-TopologyTimeout::TopologyTimeout(std::string stage_name, RidgeGraph partial_graph)
-    : std::runtime_error("time limit reached before " + stage_name), stage(std::move(stage_name)),
-      partial(std::move(partial_graph)) {}
+TopologyTimeout::TopologyTimeout(std::string stage_name, RidgeGraph partial_graph, std::string message, bool memory_limit)
+    : std::runtime_error(message.empty() ? "time limit reached before " + stage_name : message),
+      stage(std::move(stage_name)), partial(std::move(partial_graph)), memory(memory_limit) {}
 
 Box to_box(const Domain& d) { return Box{d.u0, d.u1, d.v0, d.v1}; }
 
@@ -58,8 +60,10 @@ RidgeGraph partial_graph(const std::vector<FibrePoints>& fibres) {
 
 }  // namespace
 
-RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> study, const TopologyOptions& options,
-                          const EdgeColoring& coloring) {
+namespace {
+
+RidgeGraph curve_topology_into(const ZPoly& f, const Box& d, std::vector<StudyBox> study, const TopologyOptions& options,
+                               const EdgeColoring& coloring, detail::Budget& budget, std::vector<FibrePoints>& done) {
   if (f.is_zero()) throw TopologyError("the curve polynomial is zero");
   if (!(d.u0 < d.u1 && d.v0 < d.v1)) throw TopologyError("empty domain");
   // A corner on the curve is a vertex of the side fibre v = v0 or v1 (intermediate_fibre), when
@@ -70,9 +74,10 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
       if (f.sign_at(*u, *v) == 0 && (fu.sign_at(*u, *v) == 0 || fv.sign_at(*u, *v) == 0))
         throw TopologyError("the curve passes through the corner (" + u->str() + ", " + v->str() +
                             ") of D tangent to a side or singular (not generic)");
-  auto step = [&](const char* name, const std::vector<FibrePoints>& done) {
-    if (options.deadline && Clock::now() > *options.deadline) throw TopologyTimeout(name, partial_graph(done));
-    if (options.progress) options.progress(name);
+  // Each step records the fibres certified so far (what a limit reached keeps).
+  auto step = [&](const char* name, const std::vector<FibrePoints>& certified) {
+    done = certified;
+    budget.step(name);
   };
   TopologySeconds sec;
   long rounds = 0;
@@ -197,6 +202,21 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
   g.seconds = sec;
   g.box_refinements = rounds;
   return g;
+}
+
+}  // namespace
+
+RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> study, const TopologyOptions& options,
+                          const EdgeColoring& coloring) {
+  detail::install_throwing_allocators();
+  detail::Budget budget(options.deadline.value_or(Clock::time_point::max()), options.memory_bytes, options.progress);
+  const detail::BudgetScope scope(&budget);
+  std::vector<FibrePoints> done;
+  try {
+    return curve_topology_into(f, d, std::move(study), options, coloring, budget, done);
+  } catch (const detail::LimitReached& e) {
+    throw TopologyTimeout(e.stage, partial_graph(done), e.what(), e.memory);
+  }
 }
 
 std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& domain) {

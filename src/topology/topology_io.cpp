@@ -27,13 +27,25 @@ const char* kind_name(SurfaceKind k) {
   return "?";
 }
 
-json system_json(const StudySystem& s) {
-  return {{"computed", s.computed},
-          {"complex", s.complex_solutions},
-          {"real", s.real_solutions},
-          {"in_domain", s.in_domain},
-          {"on_sides", s.on_sides},
-          {"complex_before_localization", s.complex_before_localization}};
+// with_points: the certified boxes too (a run stopped by a limit keeps them).
+json system_json(const StudySystem& s, bool with_points) {
+  json out = {{"computed", s.computed},
+              {"complex", s.complex_solutions},
+              {"real", s.real_solutions},
+              {"in_domain", s.in_domain},
+              {"on_sides", s.on_sides},
+              {"complex_before_localization", s.complex_before_localization}};
+  if (with_points && s.computed) {
+    json pts = json::array();
+    for (const StudyPoint& p : s.points)
+      pts.push_back({{"box", {{"u", interval(p.box.u0, p.box.u1)},
+                              {"v", interval(p.box.v0, p.box.v1)},
+                              {"u_exact", {p.box.u0.str(), p.box.u1.str()}},
+                              {"v_exact", {p.box.v0.str(), p.box.v1.str()}}}},
+                     {"kind", p.kind}});
+    out["points"] = std::move(pts);
+  }
+  return out;
 }
 
 void add_graph(json& out, const RidgeGraph& g) {
@@ -68,13 +80,25 @@ std::string topology_json(const Surface& surface, const TopologyDocument& doc) {
   json out = {{"surface", doc.surface},
               {"kind", kind_name(surface.kind)},
               {"domain", {d.u0.str(), d.u1.str(), d.v0.str(), d.v1.str()}}};
+  json missing = json::array();
+  const bool points = !doc.complete;
   if (doc.study) {
     const StudyPoints& st = *doc.study;
-    out["systems"] = {{"S_u", system_json(st.S_u)}, {"S_p", system_json(st.S_p)}, {"S_c", system_json(st.S_c)},
-                      {"S_b", system_json(st.S_b)}};
+    out["systems"] = {{"S_u", system_json(st.S_u, points)}, {"S_p", system_json(st.S_p, points)},
+                      {"S_c", system_json(st.S_c, points)}, {"S_b", system_json(st.S_b, points)}};
+    for (const auto& [name, sys] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
+      if (!sys->computed) missing.push_back(name);
+  } else {
+    missing = json::array({"S_u", "S_p", "S_c", "S_b"});
   }
   out["complete"] = doc.complete;
-  if (!doc.complete) out["stopped_before"] = doc.stopped_before;
+  if (!doc.complete) {
+    out["stopped_before"] = doc.stopped_before;
+    out["stopped"] = {{"reason", doc.stopped_reason.empty() ? "time limit" : doc.stopped_reason},
+                      {"stage", doc.stopped_before}};
+    missing.push_back(doc.graph ? "edges" : "graph");
+    out["missing"] = std::move(missing);
+  }
   if (doc.graph) {
     add_graph(out, *doc.graph);
     if (doc.complete) out["box_refinements"] = doc.graph->box_refinements;

@@ -3,7 +3,13 @@
 // a complete run (on a surface whose study points polysurf_study can compute).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <fcntl.h>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -31,7 +37,7 @@ TEST(cli_polysurf_topology, HelpExplains) {
   TempDir dir;
   const CliRun r = run_cli(dir, "polysurf topology --help");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* word : {"--json", "--svg", "--obj", "--time-limit", "--threads", "umbilic-3", "purple", "critical",
+  for (const char* word : {"--json", "--svg", "--obj", "--time-limit", "--memory", "--threads", "umbilic-3", "purple", "critical",
                            "border", "Sign_ridge", "complete"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
@@ -83,11 +89,103 @@ TEST(cli_polysurf_topology, TimeLimitInsideTheStudyPoints) {
   EXPECT_NE(r.err.find("time limit of"), std::string::npos) << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
   EXPECT_EQ(j.at("complete"), false);
-  EXPECT_NE(j.at("stopped_before").get<std::string>().find("study points"), std::string::npos);
+  EXPECT_EQ(j.at("stopped").at("reason"), "time limit");
+  EXPECT_EQ(j.at("stopped_before").get<std::string>().rfind("S_", 0), 0u) << j.at("stopped_before");  // inside S_p or S_c
   const auto& sys = j.at("systems");
   EXPECT_EQ(sys.at("S_u").at("computed"), true);  // the umbilics take under a second
   EXPECT_EQ(sys.at("S_u").at("complex"), 160);
   EXPECT_EQ(sys.at("S_c").at("computed"), false);
+}
+
+// A small parametric surface whose purple points' special fibres (several points on a fibre,
+// solved in number fields) take minutes and, before the limits were checked inside them,
+// gigabytes: the time and memory limits are honoured inside that stage.
+const char* const kSpecialFibresSurface =
+    "domain -1 1 -1 1\nx u + 0.1*v^2\ny v + u^2/4\nz u*v + 0.2*u^3 + 0.1*v^3\n";
+
+// The CLI run directly (no shell), with its wall time and peak resident size (wait4's rusage
+// of the child alone).
+struct Measured {
+  int status = -1;
+  std::string err;
+  double seconds = 0;
+  double peak_bytes = 0;
+};
+Measured run_measured(const TempDir& dir, std::vector<std::string> args) {
+  const std::string err = dir.path("measured-stderr.txt");
+  args.insert(args.begin(), JETRIDGE_CLI);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), null = open("/dev/null", O_WRONLY);
+    dup2(fd, 2);
+    dup2(null, 1);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Measured m;
+  int status = 0;
+  struct rusage ru {};
+  wait4(pid, &status, 0, &ru);
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  m.peak_bytes = static_cast<double>(ru.ru_maxrss) * 1024;
+  m.err = testing::read_file(err);
+  return m;
+}
+
+void expect_partial_with_umbilics(const nlohmann::json& j, const std::string& reason) {
+  EXPECT_EQ(j.at("complete"), false);
+  EXPECT_EQ(j.at("stopped").at("reason"), reason);
+  EXPECT_FALSE(j.at("stopped").at("stage").get<std::string>().empty());
+  const auto& su = j.at("systems").at("S_u");
+  ASSERT_EQ(su.at("computed"), true);  // the umbilics take milliseconds here: kept, with their boxes
+  EXPECT_EQ(su.at("points").size(), su.at("in_domain").get<std::size_t>());
+  for (const auto& p : su.at("points")) {
+    EXPECT_LE(p.at("box").at("u")[0].get<double>(), p.at("box").at("u")[1].get<double>());
+    EXPECT_TRUE(p.at("kind") == 1 || p.at("kind") == 3) << p;
+  }
+  const auto& missing = j.at("missing");
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "graph"), missing.end()) << missing;
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "S_c"), missing.end()) << missing;
+  EXPECT_EQ(j.count("vertices"), 0u);
+}
+
+TEST(cli_polysurf_topology, TimeLimitHonouredInsideTheFibreSolving) {
+  TempDir dir;
+  const std::string surf = dir.write("fibres.surf", kSpecialFibresSurface), json = dir.path("g.json");
+  const Measured m = run_measured(dir, {"polysurf", "topology", surf, "--json", json, "--time-limit", "5"});
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_LT(m.seconds, 6.0) << m.err;  // the bound: the limit plus at most one second
+  EXPECT_EQ(lines(m.err.substr(m.err.rfind("jetridge: "))), 1) << m.err;
+  EXPECT_NE(m.err.find("time limit of 5 s reached during S_p"), std::string::npos) << m.err;
+  expect_partial_with_umbilics(nlohmann::json::parse(testing::read_file(json)), "time limit");
+}
+
+TEST(cli_polysurf_topology, MemoryLimitRespected) {
+  // 96 MiB: the fibre solving's subresultants need more; refused before they start, or stopped
+  // when the resident size passes the limit, never far beyond it.
+  TempDir dir;
+  const std::string surf = dir.write("fibres.surf", kSpecialFibresSurface), json = dir.path("g.json");
+  const double limit = 96.0 * 1024 * 1024;
+  const Measured m = run_measured(dir, {"polysurf", "topology", surf, "--json", json, "--memory", "96M"});
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_NE(m.err.find("memory limit of 101 MB"), std::string::npos) << m.err;
+  EXPECT_LE(m.peak_bytes, 1.05 * limit) << m.err;
+  expect_partial_with_umbilics(nlohmann::json::parse(testing::read_file(json)), "memory limit");
+  // Bad values: one line, nothing written.
+  std::filesystem::remove(json);
+  for (const char* bad : {"0", "-1G", "12Q", "1G5", "10M", "nan"}) {
+    const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(json) +
+                                      " --memory " + shell_quoted(bad));
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--memory must be a size"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(json));
+  }
 }
 
 // A complete run: the schema of GRAPH.json, and the SVG and OBJ consistent with it.

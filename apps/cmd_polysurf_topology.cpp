@@ -63,62 +63,100 @@ void run_topology(const TopologyArgs& a) {
 
   ps::RidgeCurve r;
   ps::StudyPoints st;
-  try {
-    try {
-      ps::ComputeOptions co;
-      co.progress = progress;
-      Clock::time_point t = Clock::now();
-      r = ps::ridge_curve(surface, co);
-      doc.seconds.emplace_back("ridge_curve", since(t));
-      if (deadline && Clock::now() > *deadline) {
-        stage = "the study points";
-        stop("time limit", "time limit of " + a.time_limit + " s reached before the study points", nullptr);
-      }
-      ps::StudyOptions so;
-      so.threads = a.threads;
-      so.progress = progress;
-      so.memory_bytes = memory;
-      if (deadline) so.deadline = *deadline;  // checked inside every stage
-      st = ps::study_points(surface, so);
-    } catch (const ps::SurfaceError& e) {
-      throw ps::SurfaceError(a.surface + ": " + e.what());
-    } catch (const ps::UmbilicError& e) {
-      throw ps::UmbilicError(a.surface + ": " + e.what());
-    } catch (const ps::StudyError& e) {
-      throw ps::StudyError(a.surface + ": study points: " + e.what());
-    }
-    doc.study = &st;
-    for (const auto& [name, s] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
-      doc.seconds.emplace_back(name, s->seconds);
-    // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
-    if (!st.stopped.empty()) {
-      stage = st.stopped_stage;
-      if (st.stopped_by_memory) stop("memory limit", st.stopped, nullptr);
-      stop("time limit", time_text(), nullptr);
-    }
-    if (deadline && Clock::now() > *deadline) {
-      stage = "the topology";
-      stop("time limit", "time limit of " + a.time_limit + " s reached before the topology", nullptr);
-    }
-  } catch (const std::bad_alloc&) {
-    doc.study = st.S_u.computed ? &st : nullptr;
-    stop("out of memory", "out of memory during " + stage, nullptr);
-  }
-
-  ps::TopologyOptions to;
-  to.progress = progress;
-  to.deadline = deadline;
-  to.memory_bytes = memory;
   ps::RidgeGraph g;
-  try {
-    g = ps::ridge_topology(r, d, st, to);
-  } catch (const ps::TopologyTimeout& e) {
-    stage = e.stage;
-    stop(e.memory ? "memory limit" : "time limit", e.memory ? std::string(e.what()) : time_text(), &e.partial);
-  } catch (const ps::TopologyError& e) {
-    throw ps::TopologyError(a.surface + ": topology: " + e.what());
-  } catch (const std::bad_alloc&) {
-    stop("out of memory", "out of memory during " + stage, nullptr);
+  ps::RidgeGraph partial;
+  // Fibres v = const first; when the study points or the graph cannot be computed in that
+  // projection for a reason another choice of fibres removes (a pair not in generic position
+  // in u, several study points on one fibre that do not separate, a branch along the fibre at
+  // a study point), the fibres u = const: the surface with its parameters exchanged, its
+  // graph transposed back into (u, v). Only §7.3.1's properties of the surface are refused.
+  std::string first_failure;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const bool exchanged = attempt == 1;
+    const ps::Surface s_k = exchanged ? ps::with_parameters_exchanged(surface) : surface;
+    const auto back = [&] {  // the study points in the surface's own (u, v)
+      if (exchanged) ps::exchange_parameters(st);
+    };
+    const auto removable = [&](const std::string& what) {
+      if (exchanged || what.find("§7.3.1") != std::string::npos) {
+        if (exchanged) throw std::runtime_error(a.surface + ": with the fibres v = const: " + first_failure +
+                                                "; with the fibres u = const: " + what);
+        return false;
+      }
+      first_failure = what;
+      doc.seconds.clear();
+      return true;
+    };
+    try {
+      try {
+        ps::ComputeOptions co;
+        co.progress = progress;
+        Clock::time_point t = Clock::now();
+        r = ps::ridge_curve(s_k, co);
+        doc.seconds.emplace_back("ridge_curve", since(t));
+        if (deadline && Clock::now() > *deadline) {
+          stage = "the study points";
+          stop("time limit", "time limit of " + a.time_limit + " s reached before the study points", nullptr);
+        }
+        ps::StudyOptions so;
+        so.threads = a.threads;
+        so.progress = progress;
+        so.memory_bytes = memory;
+        if (deadline) so.deadline = *deadline;  // checked inside every stage
+        st = ps::study_points(s_k, so);
+      } catch (const ps::SurfaceError& e) {
+        throw ps::SurfaceError(a.surface + ": " + e.what());
+      } catch (const ps::UmbilicError& e) {
+        if (removable(std::string("study points: ") + e.what())) continue;
+        throw ps::UmbilicError(a.surface + ": " + e.what());
+      } catch (const ps::StudyError& e) {
+        if (removable(std::string("study points: ") + e.what())) continue;
+        throw ps::StudyError(a.surface + ": study points: " + e.what());
+      }
+      doc.study = &st;
+      for (const auto& [name, sys] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
+        doc.seconds.emplace_back(name, sys->seconds);
+      // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
+      if (!st.stopped.empty()) {
+        back();
+        stage = st.stopped_stage;
+        if (st.stopped_by_memory) stop("memory limit", st.stopped, nullptr);
+        stop("time limit", time_text(), nullptr);
+      }
+      if (deadline && Clock::now() > *deadline) {
+        back();
+        stage = "the topology";
+        stop("time limit", "time limit of " + a.time_limit + " s reached before the topology", nullptr);
+      }
+    } catch (const std::bad_alloc&) {
+      doc.study = st.S_u.computed ? &st : nullptr;
+      back();
+      stop("out of memory", "out of memory during " + stage, nullptr);
+    }
+
+    ps::TopologyOptions to;
+    to.progress = progress;
+    to.deadline = deadline;
+    to.memory_bytes = memory;
+    try {
+      g = ps::ridge_topology(r, s_k.domain, st, to);
+    } catch (const ps::TopologyTimeout& e) {
+      stage = e.stage;
+      partial = e.partial;
+      if (exchanged) ps::exchange_parameters(partial);
+      back();
+      stop(e.memory ? "memory limit" : "time limit", e.memory ? std::string(e.what()) : time_text(), &partial);
+    } catch (const ps::TopologyError& e) {
+      if (removable(std::string("topology: ") + e.what())) continue;
+      throw ps::TopologyError(a.surface + ": topology: " + e.what());
+    } catch (const std::bad_alloc&) {
+      back();
+      stop("out of memory", "out of memory during " + stage, nullptr);
+    }
+    back();
+    if (exchanged) ps::exchange_parameters(g);
+    doc.fibres_note = exchanged ? "u = const (with the fibres v = const: " + first_failure + ")" : "";
+    break;
   }
   doc.seconds.insert(doc.seconds.end(), {{"regularize", g.seconds.regularize},
                                          {"study_fibres", g.seconds.study_fibres},

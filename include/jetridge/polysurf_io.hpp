@@ -31,6 +31,7 @@ struct TopologyDocument {
   bool complete = false;
   std::string stopped_before;          // the stage a limit stopped, when not complete
   std::string stopped_reason;          // "time limit", "memory limit" or "out of memory"
+  std::string fibres_note;             // why the fibres are u = const, when they are
   std::vector<std::pair<std::string, double>> seconds;  // wall time by stage, "total" included
 };
 

@@ -87,6 +87,7 @@ struct RidgeGraph {
   std::vector<GraphFibre> fibres;  // by increasing v
   TopologySeconds seconds;
   long box_refinements = 0;        // rounds of regularize_box over all boxes
+  bool fibres_along_u = false;     // fibres u = const (exchange_parameters), else v = const
 };
 
 // One study box: a point of the curve where the fibre is not transverse (umbilic1/3, purple,
@@ -138,6 +139,17 @@ RidgeGraph ridge_topology(const RidgeCurve& r, const Domain& domain, const Study
                           const TopologyOptions& options = {});
 
 Box to_box(const Domain& d);
+
+// The other choice of fibres. The surface with its parameters exchanged, Phi'(u, v) =
+// Phi(v, u) on the transposed domain (a parametric surface): the same surface, whose fibres
+// v = const are the original's u = const. Its normal is reversed, so its blue ridges are the
+// original's red ones (docs/conventions.md).
+Surface with_parameters_exchanged(const Surface& s);
+// G (or the study points) of the exchanged surface back in the surface's own (u, v): every
+// box and position transposed, edge colours exchanged. The graph's fibres are then the lines
+// u = const (RidgeGraph::fibres_along_u).
+void exchange_parameters(RidgeGraph& g);
+void exchange_parameters(StudyPoints& st);
 
 // The vertices whose degree is not expected_degree(kind), one line each ("" none).
 std::vector<std::string> degree_violations(const RidgeGraph& g);

@@ -179,6 +179,11 @@ inline std::optional<Elimination> eliminate(const ZPoly& F0, const ZPoly& G0, co
   return e;
 }
 
+// The umbilics' elimination (umbilics.cpp): the first pair of {T = A - D, B, C} and variable
+// that pass eliminate()'s checks, else the same in sheared coordinates x = u + t v, y = v
+// (Elimination::shear); nullopt with the reasons in `why` when none does.
+std::optional<Elimination> umbilic_elimination(const ZPoly& T, const ZPoly& B, const ZPoly& C, std::string& why);
+
 enum class Place { inside, outside, undecided };
 
 inline Place place(const Rational& a, const Rational& b, const Rational& lo, const Rational& hi) {

@@ -310,13 +310,41 @@ XPoly cross(const XPoly& s10, const XPoly& s11, const XPoly& t10, const XPoly& t
 PairFibres decompose_pair(const ZPoly& F0, const ZPoly& G0, const std::string& name, int kmax, int threads) {
   YPoly F = to_ypoly(F0, var_u), G = to_ypoly(G0, var_u);
   if (F.degree() < G.degree()) std::swap(F, G);
-  if (F.degree() == G.degree() || G.degree() < 1)
+  if (G.degree() < 1)
     throw StudyError("pair " + name + ": degrees in u " + std::to_string(F.degree()) + ", " +
-                     std::to_string(G.degree()) + " (need distinct, >= 1)");
+                     std::to_string(G.degree()) + " (need one >= 1)");
+  // Equal degrees in u: F <- lc(G) F - lc(F) G, of lower degree. Where G = 0 it is lc(G) F, so
+  // the pair gains only points on the fibres lc(G)(v) = 0: those fibres are made special
+  // (solved exactly with the original polynomials of the system).
+  XPoly forced = one();
+  while (F.degree() == G.degree()) {
+    const XPoly lf = F.lead(), lg = G.lead();
+    YPoly H;
+    H.c.resize(F.c.size());
+    for (std::size_t j = 0; j < F.c.size(); ++j) {
+      XPoly a, b;
+      fmpz_poly_mul(a.get(), lg.get(), F.c[j].get());
+      if (j < G.c.size()) fmpz_poly_mul(b.get(), lf.get(), G.c[j].get());
+      fmpz_poly_sub(H.c[j].get(), a.get(), b.get());
+    }
+    H.normalize();
+    if (H.is_zero()) throw StudyError("pair " + name + ": a common factor (not zero-dimensional)");
+    forced = mul(forced, lg);
+    F = std::move(G);
+    G = std::move(H);
+    if (G.degree() < 1) {  // lc(G) F - lc(F) G in v only: every common point is on its fibres
+      PairFibres p;
+      p.name = name;
+      XPoly all = mul(G.c[0], forced);
+      squarefree_part(p.Rs.get(), all.get());
+      p.special = p.Rs;
+      return p;
+    }
+  }
   kmax = std::min<int>(kmax, static_cast<int>(G.degree()));
   // Where both leading coefficients vanish the subresultants do not specialize: such fibres
-  // are special.
-  const XPoly L = gcd(F.lead(), G.lead());
+  // are special (and those forced above).
+  const XPoly L = mul(gcd(F.lead(), G.lead()), forced);
   std::vector<YPoly> S;
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -327,7 +355,11 @@ PairFibres decompose_pair(const ZPoly& F0, const ZPoly& G0, const std::string& n
   PairFibres p;
   p.name = name;
   if (S[0].is_zero()) throw StudyError("pair " + name + ": a common factor (not zero-dimensional)");
-  squarefree_part(p.Rs.get(), S[0].c[0].get());
+  {
+    // The forced fibres belong to R*: they may hold solutions of the system.
+    XPoly all = forced.degree() > 0 ? mul(S[0].c[0], forced) : S[0].c[0];
+    squarefree_part(p.Rs.get(), all.get());
+  }
   const auto coeff = [&](int j, int i) {
     const YPoly& Sj = S[static_cast<std::size_t>(j)];
     return static_cast<std::size_t>(i) < Sj.c.size() ? Sj.c[static_cast<std::size_t>(i)] : XPoly();

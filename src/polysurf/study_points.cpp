@@ -41,6 +41,57 @@ XPoly on_vertical_side(const ZPoly& P, const Rational& c) {
   return out;
 }
 
+// The square-free polynomial in v whose roots are the v-coordinates of the solutions of an
+// elimination: E itself when x = v; otherwise (x = u or x = u + t v, y = v = -s10(x) / s11(x))
+// Res_x(E(x), s11(x) v + s10(x)), with s10, s11 reduced modulo E first.
+XPoly umbilic_fibres(const Elimination& e) {
+  if (e.x_var == var_v && e.shear == 0) return e.E;
+  QX E, n, d;
+  fmpq_poly_set_fmpz_poly(E.get(), e.E.get());
+  fmpq_poly_set_fmpz_poly(n.get(), e.s10.get());
+  fmpq_poly_set_fmpz_poly(d.get(), e.s11.get());
+  fmpq_poly_rem(n.get(), n.get(), E.get());
+  fmpq_poly_rem(d.get(), d.get(), E.get());
+  // One common denominator for both (the point is their ratio).
+  Integer den;
+  fmpz_lcm(den.get(), fmpq_poly_denref(n.get()), fmpq_poly_denref(d.get()));
+  XPoly nn, dd;
+  const auto scaled = [&](const QX& q, XPoly& out) {
+    Integer f;
+    fmpz_divexact(f.get(), den.get(), fmpq_poly_denref(q.get()));
+    fmpq_poly_get_numerator(out.get(), q.get());
+    fmpz_poly_scalar_mul_fmpz(out.get(), out.get(), f.get());
+  };
+  scaled(n, nn);
+  scaled(d, dd);
+  // As polynomials in x over Z[v]: E (constant in v) and dd(x) v + nn(x).
+  YPoly F, G;
+  for (slong i = 0; i <= e.E.degree(); ++i) {
+    XPoly c;
+    fmpz_poly_set_coeff_fmpz(c.get(), 0, e.E.get()->coeffs + i);
+    F.c.push_back(std::move(c));
+  }
+  const slong m = std::max(nn.degree(), dd.degree());
+  for (slong i = 0; i <= m; ++i) {
+    XPoly c;
+    if (i <= nn.degree()) fmpz_poly_set_coeff_fmpz(c.get(), 0, nn.get()->coeffs + i);
+    if (i <= dd.degree()) fmpz_poly_set_coeff_fmpz(c.get(), 1, dd.get()->coeffs + i);
+    G.c.push_back(std::move(c));
+  }
+  G.normalize();
+  XPoly out;
+  if (G.degree() < 1) {  // v = -nn / dd is the same at every solution
+    out = G.c.empty() ? XPoly() : G.c[0];
+  } else {
+    const Subresultants sub = subresultants(F, G);
+    out = sub.sres(0);
+  }
+  if (out.is_zero() || out.degree() < 1) throw std::logic_error("study points: the umbilics' fibres");
+  XPoly sq;
+  squarefree_part(sq.get(), out.get());
+  return sq;
+}
+
 // Certifies that F and G have no common zero in [u0, u1] x [v_lo, v_hi] (a thin strip): every
 // piece of a bisection of [u0, u1] has F or G certified nonzero on it (balls). False if undecided.
 bool no_common_zero_in_strip(const ZPoly& F, const ZPoly& G, const Domain& dom, const Rational& v_lo,
@@ -253,24 +304,37 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
   const std::array<std::array<const char*, 3>, 3> names = {{{"A-D", "B", "C"}, {"A-D", "C", "B"}, {"B", "C", "A-D"}}};
   for (std::size_t i = 0; i < triples.size() && !eu; ++i)
     eu = eliminate(*triples[i][0], *triples[i][1], *triples[i][2], names[i][0], names[i][1], names[i][2], var_u, why);
-  if (!eu) throw StudyError("S_u in the study fibres (u eliminated): " + why);
-  if (eu->E.degree() != us.complex_solutions)
-    throw std::logic_error("study points: the umbilics in the study fibres disagree with the umbilics module");
+  Pieces su;  // S_u for the localizations below
+  std::string su_fibres;
+  if (eu) {
+    if (eu->E.degree() != us.complex_solutions)
+      throw std::logic_error("study points: the umbilics in the study fibres disagree with the umbilics module");
+    su.params.push_back({eu->E, eu->s10, eu->s11});
+    su_fibres = eu->method;
+  } else {
+    // No pair is generic in u (equal degrees, shared roots at infinity, or several umbilics on
+    // one fibre v = const): the umbilics' own elimination (v eliminated, or sheared) gives their
+    // fibres instead, the square-free B_u(v) whose roots are the umbilics' v; the localizations
+    // then remove exactly the points of S_p and S_c where A - D, B, C vanish on those fibres.
+    std::string why2;
+    const std::optional<Elimination> e = umbilic_elimination(T, r.w.B, r.w.C, why2);
+    if (!e) throw StudyError("S_u in the study fibres: " + why + why2);
+    su.fields.push_back({umbilic_fibres(*e), {}});
+    su_fibres = "their fibres v = const from " + e->method;
+  }
   out.S_u.complex_solutions = out.S_u.complex_before_localization = us.complex_solutions;
   out.S_u.real_solutions = us.real_solutions;
   out.S_u.in_domain = us.in_domain;
   for (const Umbilic& u : us.umbilics) out.S_u.points.push_back({u.box, u.ridges, u.refine});
   std::sort(out.S_u.points.begin(), out.S_u.points.end(),
             [](const StudyPoint& a, const StudyPoint& b) { return a.box.v0 < b.box.v0; });
-  out.S_u.method = us.method + "; in the study fibres: " + eu->method;
+  out.S_u.method = us.method + "; in the study fibres: " + su_fibres;
   out.S_u.seconds = since(t);
   out.S_u.computed = true;
 
   // S_p: pairs (a, a'), (a, b), (a, b'). On a fibre where (a, a') has one common point, the
   // others are imposed by coincidence with their own single points (or exactly on their special
   // fibres); the fibres special for (a, a') are solved in number fields. Minus the umbilics.
-  Pieces su;
-  su.params.push_back({eu->E, eu->s10, eu->s11});
   const std::vector<const ZPoly*> umb_polys = {&T, &r.w.B, &r.w.C};
   const std::vector<const ZPoly*> purple_polys = {&r.a, &r.ap, &r.b, &r.bp};
   Pieces sp;

@@ -86,6 +86,38 @@ int box_sign(const ZPoly& p, const Box& box, long precision) {
   return centred_sign(p, box);
 }
 
+std::optional<Elimination> detail::umbilic_elimination(const ZPoly& T, const ZPoly& B, const ZPoly& C, std::string& why) {
+  // x = u + t v (a generic linear change separates the solutions and the points at infinity).
+  std::optional<Elimination> elim;
+  const std::array<std::array<const char*, 3>, 3> names = {{{"A-D", "B", "C"}, {"A-D", "C", "B"}, {"B", "C", "A-D"}}};
+  const auto try_all = [&](const ZPoly& t0, const ZPoly& b0, const ZPoly& c0, const std::vector<int>& y_vars) {
+    const std::array<std::array<const ZPoly*, 3>, 3> triples = {{{&t0, &b0, &c0}, {&t0, &c0, &b0}, {&b0, &c0, &t0}}};
+    for (int y_var : y_vars)
+      for (std::size_t i = 0; i < triples.size() && !elim; ++i)
+        elim = eliminate(*triples[i][0], *triples[i][1], *triples[i][2], names[i][0], names[i][1], names[i][2], y_var,
+                         why);
+  };
+  try_all(T, B, C, {var_v, var_u});
+  for (long t : {1L, -1L, 2L, -2L, 3L, -3L, 5L, -7L}) {
+    if (elim) break;
+    // F(x - t y, y): the polynomials in the sheared coordinates (x in slot u, y in slot v).
+    ZPoly sub_u = ZPoly::u() - t * ZPoly::v(), sub_v = ZPoly::v();
+    const auto shear = [&](const ZPoly& f) {
+      ZPoly g;
+      const fmpz_mpoly_struct* vals[2] = {sub_u.get(), sub_v.get()};
+      fmpz_mpoly_compose_fmpz_mpoly(g.get(), f.get(), const_cast<fmpz_mpoly_struct* const*>(vals), zctx(), zctx());
+      return g;
+    };
+    try_all(shear(T), shear(B), shear(C), {var_v});
+    if (elim) {
+      elim->shear = t;
+      elim->method += " (in coordinates x = u " + std::string(t > 0 ? "+ " : "- ") + std::to_string(std::labs(t)) +
+                      " v, y = v)";
+    }
+  }
+  return elim;
+}
+
 UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   const auto start = Clock::now();
   if (options.width.sign() <= 0) throw std::invalid_argument("umbilics: the box width must be positive");
@@ -98,37 +130,10 @@ UmbilicSet umbilics(const Surface& surface, const UmbilicOptions& options) {
   if (T.is_zero() && w.B.is_zero() && w.C.is_zero())
     throw UmbilicError("every point is an umbilic (A - D, B and C vanish identically: a piece of a plane or sphere)");
 
-  // Steps 1-3: the first pair and variable in generic position; then sheared coordinates
-  // x = u + t v (a generic linear change separates the solutions and the points at infinity).
+  // Steps 1-3: the first pair and variable in generic position; then sheared coordinates.
   step("umbilics: subresultants");
-  std::optional<Elimination> elim;
   std::string why;
-  const std::array<std::array<const char*, 3>, 3> names = {{{"A-D", "B", "C"}, {"A-D", "C", "B"}, {"B", "C", "A-D"}}};
-  const auto try_all = [&](const ZPoly& t0, const ZPoly& b0, const ZPoly& c0, const std::vector<int>& y_vars) {
-    const std::array<std::array<const ZPoly*, 3>, 3> triples = {{{&t0, &b0, &c0}, {&t0, &c0, &b0}, {&b0, &c0, &t0}}};
-    for (int y_var : y_vars)
-      for (std::size_t i = 0; i < triples.size() && !elim; ++i)
-        elim = eliminate(*triples[i][0], *triples[i][1], *triples[i][2], names[i][0], names[i][1], names[i][2], y_var,
-                         why);
-  };
-  try_all(T, w.B, w.C, {var_v, var_u});
-  for (long t : {1L, -1L, 2L, -2L, 3L, -3L, 5L, -7L}) {
-    if (elim) break;
-    // F(x - t y, y): the polynomials in the sheared coordinates (x in slot u, y in slot v).
-    ZPoly sub_u = ZPoly::u() - t * ZPoly::v(), sub_v = ZPoly::v();
-    const auto shear = [&](const ZPoly& f) {
-      ZPoly g;
-      const fmpz_mpoly_struct* vals[2] = {sub_u.get(), sub_v.get()};
-      fmpz_mpoly_compose_fmpz_mpoly(g.get(), f.get(), const_cast<fmpz_mpoly_struct* const*>(vals), zctx(), zctx());
-      return g;
-    };
-    try_all(shear(T), shear(w.B), shear(w.C), {var_v});
-    if (elim) {
-      elim->shear = t;
-      elim->method += " (in coordinates x = u " + std::string(t > 0 ? "+ " : "- ") + std::to_string(std::labs(t)) +
-                      " v, y = v)";
-    }
-  }
+  std::optional<Elimination> elim = umbilic_elimination(T, w.B, w.C, why);
   if (!elim)
     throw UmbilicError("the umbilic system A - D = B = C = 0 is not in generic position for elimination, even after "
                        "shears (" + why.substr(0, why.size() >= 2 ? why.size() - 2 : 0) + ")");

@@ -292,6 +292,38 @@ RidgeGraph ridge_topology(const RidgeCurve& r, const Domain& domain, const Study
   return curve_topology(r.P, to_box(domain), ridge_study_boxes(st, domain), options, coloring);
 }
 
+Surface with_parameters_exchanged(const Surface& s) {
+  Surface t;
+  t.kind = SurfaceKind::parametric;
+  t.domain = Domain{s.domain.v0, s.domain.v1, s.domain.u0, s.domain.u1};
+  const slong swap[2] = {var_v, var_u};  // u -> v, v -> u
+  for (const auto& [from, to] : {std::pair{&s.x, &t.x}, {&s.y, &t.y}, {&s.z, &t.z}})
+    fmpq_mpoly_compose_fmpq_mpoly_gen(to->get(), from->get(), swap, qctx(), qctx());
+  return t;
+}
+
+namespace {
+Box transposed(const Box& b) { return Box{b.v0, b.v1, b.u0, b.u1}; }
+}  // namespace
+
+void exchange_parameters(RidgeGraph& g) {
+  for (GraphVertex& x : g.vertices) {
+    x.box = transposed(x.box);
+    std::swap(x.u, x.v);
+  }
+  for (GraphEdge& e : g.edges)
+    e.color = e.color == EdgeColor::blue ? EdgeColor::red : e.color == EdgeColor::red ? EdgeColor::blue : e.color;
+  g.fibres_along_u = !g.fibres_along_u;
+}
+
+void exchange_parameters(StudyPoints& st) {
+  for (StudySystem* s : {&st.S_u, &st.S_p, &st.S_c, &st.S_b})
+    for (StudyPoint& p : s->points) {
+      p.box = transposed(p.box);
+      if (p.refine) p.refine = [f = std::move(p.refine)](const Rational& w) { return transposed(f(w)); };
+    }
+}
+
 std::vector<std::string> degree_violations(const RidgeGraph& g) {
   std::vector<int> degree(g.vertices.size(), 0);
   for (const GraphEdge& e : g.edges) {

@@ -67,6 +67,7 @@ void add_graph(json& out, const RidgeGraph& g) {
   counts["edges"] = g.edges.size();
   counts["components"] = connected_components(g);
   counts["fibres"] = g.fibres.size();
+  out["fibres"] = g.fibres_along_u ? "u = const" : "v = const";
   out["vertices"] = std::move(vs);
   out["edges"] = std::move(es);
   out["counts"] = std::move(counts);
@@ -92,6 +93,7 @@ std::string topology_json(const Surface& surface, const TopologyDocument& doc) {
     missing = json::array({"S_u", "S_p", "S_c", "S_b"});
   }
   out["complete"] = doc.complete;
+  if (!doc.fibres_note.empty()) out["fibres_choice"] = doc.fibres_note;
   if (!doc.complete) {
     out["stopped_before"] = doc.stopped_before;
     out["stopped"] = {{"reason", doc.stopped_reason.empty() ? "time limit" : doc.stopped_reason},

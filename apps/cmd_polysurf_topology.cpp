@@ -78,11 +78,21 @@ void run_topology(const TopologyArgs& a) {
       if (exchanged) ps::exchange_parameters(st);
     };
     const auto removable = [&](const std::string& what) {
-      if (exchanged || what.find("§7.3.1") != std::string::npos) {
-        if (exchanged) throw std::runtime_error(a.surface + ": with the fibres v = const: " + first_failure +
-                                                "; with the fibres u = const: " + what);
+      if (what.find("§7.3.1") != std::string::npos) {  // a property of the surface: no fibres help
+        if (exchanged) {
+          back();  // the same check on the points in (u, v), for the message's coordinates
+          try {
+            ps::ridge_study_boxes(st, surface.domain);
+          } catch (const ps::TopologyError& e) {
+            throw ps::TopologyError(a.surface + ": topology: " + e.what());
+          }
+          throw ps::TopologyError(a.surface + ": " + what);
+        }
         return false;
       }
+      if (exchanged)
+        throw std::runtime_error(a.surface + ": with the fibres v = const: " + first_failure +
+                                 "; with the fibres u = const: " + what);
       first_failure = what;
       doc.seconds.clear();
       return true;

@@ -40,11 +40,15 @@ void run_umbilics(const UmbilicArgs& a) {
   ticker.step("writing " + a.json);
   jetridge::write_file_atomic(a.json, ps::umbilics_json(u, surface, a.surface, *width));
   ticker.step("");
-  long three = 0;
-  for (const ps::Umbilic& m : u.umbilics) three += m.ridges == 3;
-  std::printf("S_u: %ld complex solutions, %ld real, %ld in the domain (%ld 3-ridge, %ld 1-ridge), %.3f s -> %s\n",
-              u.complex_solutions, u.real_solutions, u.in_domain, three,
-              static_cast<long>(u.umbilics.size()) - three, u.seconds, a.json.c_str());
+  long three = 0, one = 0;
+  for (const ps::Umbilic& m : u.umbilics) three += m.ridges == 3, one += m.ridges == 1;
+  const long undecided = static_cast<long>(u.umbilics.size()) - three - one;
+  const std::string unclassified =
+      undecided ? ", " + std::to_string(undecided) + " unclassified: delta(P3) not certified nonzero (not generic, §7.3.1)"
+                : "";
+  std::printf("S_u: %ld complex solutions, %ld real, %ld in the domain (%ld 3-ridge, %ld 1-ridge%s), %.3f s -> %s\n",
+              u.complex_solutions, u.real_solutions, u.in_domain, three, one, unclassified.c_str(), u.seconds,
+              a.json.c_str());
 }
 
 }  // namespace

@@ -349,8 +349,12 @@ PairFibres decompose_pair(const ZPoly& F0, const ZPoly& G0, const std::string& n
   const auto t0 = std::chrono::steady_clock::now();
   try {
     S = modular_subresultants(F, G, kmax, nullptr, threads);
-  } catch (const NotNormal& e) {
-    throw StudyError("pair " + name + ": " + e.what() + " (not handled)");
+  } catch (const NotNormal&) {
+    // A defective sequence over Z[v] (a gap in the degrees: symmetric surfaces): no point
+    // specializes it, so the exact subresultants (Lazard–Ducos, defective steps included).
+    // S_j are the same determinants, so the fibre decomposition below is unchanged.
+    Subresultants sub = subresultants(F, G);
+    S.assign(sub.S.begin(), sub.S.begin() + kmax + 1);
   }
   PairFibres p;
   p.name = name;

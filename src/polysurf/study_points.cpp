@@ -341,25 +341,42 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
   {
     t = Clock::now();
     check_deadline("S_p");
-    step("S_p: subresultants of (a, a')");
-    const PairFibres X = decompose_pair(r.a, r.ap, "(a, a')", 1, options.threads);
-    check_deadline("S_p");
-    step("S_p: subresultants of (a, b)");
-    const PairFibres Y = decompose_pair(r.a, r.b, "(a, b)", 1, options.threads);
-    check_deadline("S_p");
-    step("S_p: subresultants of (a, b')");
-    const PairFibres Z = decompose_pair(r.a, r.bp, "(a, b')", 1, options.threads);
+    // The hub h paired with each of the other three; when a pair of one hub is unusable (a
+    // common factor: the ridge curves of a symmetric surface share a component), the next hub.
+    const std::array<const char*, 4> pnames = {"a", "a'", "b", "b'"};
+    const std::array<const ZPoly*, 4> pp = {&r.a, &r.ap, &r.b, &r.bp};
+    const std::array<std::array<int, 4>, 4> hubs = {{{0, 1, 2, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}, {3, 2, 0, 1}}};
+    std::optional<PairFibres> X, Y, Z;
+    std::string pair_names, failures;
+    for (const auto& h : hubs) {
+      const auto pair = [&](int k) {
+        const std::string name = std::string("(") + pnames[h[0]] + ", " + pnames[h[k]] + ")";
+        step("S_p: subresultants of " + name);
+        return decompose_pair(*pp[h[0]], *pp[h[k]], name, 1, options.threads);
+      };
+      try {
+        X = pair(1);
+        Y = pair(2);
+        Z = pair(3);
+        pair_names = X->name + ", " + Y->name + ", " + Z->name;
+        break;
+      } catch (const StudyError& e) {
+        failures += std::string(e.what()) + "; ";
+        X.reset();
+      }
+    }
+    if (!X) throw StudyError("S_p: no pairs of a, a', b, b' usable: " + failures.substr(0, failures.size() - 2));
     check_deadline("S_p");
     step("S_p: gcds and special fibres");
-    for (const ParamPiece& x : X.singles) {
-      step("S_p: impose (a, b)");
-      ParamPiece p0 = impose(x, Y, purple_polys);
-      step("S_p: impose (a, b')");
-      ParamPiece p = impose(p0, Z, purple_polys);
+    for (const ParamPiece& x : X->singles) {
+      step("S_p: impose " + Y->name);
+      ParamPiece p0 = impose(x, *Y, purple_polys);
+      step("S_p: impose " + Z->name);
+      ParamPiece p = impose(p0, *Z, purple_polys);
       step("S_p: imposed");
       if (p.E.degree() > 0) sp.params.push_back(std::move(p));
     }
-    const XPoly B = gcd3(X.special, Y.Rs, Z.Rs);
+    const XPoly B = gcd3(X->special, Y->Rs, Z->Rs);
     step("S_p: solve on fibres " + std::to_string(B.degree()));
     sp.fields = solve_on_fibres(B, purple_polys);
     step("S_p: remove umbilics");
@@ -367,8 +384,8 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     remove_points(sp, su, umb_polys);
     long field_fibres = 0;
     for (const FieldPiece& f : sp.fields) field_fibres += f.f.degree();
-    out.S_p.method = "u eliminated from (a, a'), (a, b), (a, b') by modular subresultants; common points by gcds in v; " +
-                     std::to_string(B.degree()) + " special fibres of (a, a') solved in number fields (" +
+    out.S_p.method = "u eliminated from " + pair_names + " by modular subresultants; common points by gcds in v; " +
+                     std::to_string(B.degree()) + " special fibres of " + X->name + " solved in number fields (" +
                      std::to_string(field_fibres) + " hold solutions); umbilics removed by gcds";
     step("S_p: real roots and boxes");
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();

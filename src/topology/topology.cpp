@@ -227,25 +227,28 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
   // umbilic (1 or 3 branches; the cubic part nonzero: multiplicity 3), a purple point is a
   // crossing (delta(P2) > 0: two real branches, not an isolated point; multiplicity 2), a
   // critical point is not singular (P_v != 0: no other real singular point in D).
+  const std::string advice =
+      ": the method of chapter 7 cannot follow the ridges through such a point; perturb the surface's coefficients "
+      "slightly or choose a domain without it";
   const auto at = [](const StudyPoint& p) {
     return " near (" + std::to_string(p.box.u0.to_double()) + ", " + std::to_string(p.box.v0.to_double()) + ")";
   };
   for (const StudyPoint& p : st.S_u.points) {
     if (p.kind != 1 && p.kind != 3)
       throw TopologyError("an umbilic" + at(p) + " with an undecided number of ridges: delta(P3) not certified nonzero "
-                          "(not generic, §7.3.1)");
+                          "(not generic, §7.3.1)" + advice);
     out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1, p.refine});
   }
   for (const StudyPoint& p : st.S_p.points) {
     if (p.kind != 1)
-      throw TopologyError("a purple point" + at(p) + " where delta(P2) is not certified positive (not generic, §7.3.1)");
+      throw TopologyError("a purple point" + at(p) + " where delta(P2) is not certified positive (not generic, §7.3.1)" + advice);
     out.push_back(StudyBox{p.box, VertexKind::purple, p.refine});
   }
   for (const StudyPoint& p : st.S_c.points) {
     if (p.kind == 0)
       throw TopologyError("a critical point" + at(p) +
                           " where P_v is not certified nonzero: a singular point of P that is neither an umbilic nor a "
-                          "purple point (not generic, §7.3.1)");
+                          "purple point (not generic, §7.3.1)" + advice);
     out.push_back(StudyBox{p.box, VertexKind::critical, p.refine});
   }
   for (const StudyPoint& p : st.S_b.points) {

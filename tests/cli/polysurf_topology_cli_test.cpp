@@ -33,6 +33,14 @@ int lines(const std::string& s) {
   return n;
 }
 
+// Lines of stderr that are errors (progress lines of long steps start "jetridge polysurf:").
+int error_lines(const std::string& s) {
+  int n = 0;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) n += line.rfind("jetridge: ", 0) == 0;
+  return n;
+}
+
 TEST(cli_polysurf_topology, HelpExplains) {
   TempDir dir;
   const CliRun r = run_cli(dir, "polysurf topology --help");
@@ -186,6 +194,93 @@ TEST(cli_polysurf_topology, MemoryLimitRespected) {
     EXPECT_NE(r.err.find("--memory must be a size"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(json));
   }
+}
+
+nlohmann::json run_topology_json(const TempDir& dir, const std::string& surface_text, CliRun* run = nullptr) {
+  const std::string surf = dir.write("s.surf", surface_text), json = dir.path("g.json");
+  std::filesystem::remove(json);
+  const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(json));
+  if (run) *run = r;
+  if (r.status != 0) return nlohmann::json();
+  return nlohmann::json::parse(testing::read_file(json));
+}
+
+int edges_of_color(const nlohmann::json& j, const std::string& color) {
+  int n = 0;
+  for (const auto& e : j.at("edges")) n += e.at("color") == color;
+  return n;
+}
+
+TEST(cli_polysurf_topology, OtherFibresWhenTheNaturalProjectionIsNotGeneric) {
+  // No pair of A - D, B, C and no pair of a, a', b, b' is generic in u (equal degrees), and
+  // the purple point at the origin has a branch along its fibre v = 0, so its box cannot be
+  // regularized: the graph is computed in the fibres u = const, in the surface's own (u, v).
+  TempDir dir;
+  CliRun r;
+  const nlohmann::json j = run_topology_json(dir, "domain -1 1 -1 1\nx u\ny v + 0.1*u^2\nz 0.5*u^2 + 0.3*v^2 + 0.2*u*v^2\n", &r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(j.at("complete"), true);
+  EXPECT_EQ(j.at("fibres"), "u = const");
+  EXPECT_NE(j.at("fibres_choice").get<std::string>().find("did not regularize"), std::string::npos);
+  const auto& c = j.at("counts");
+  EXPECT_EQ(c.at("umbilic-1"), 1);
+  EXPECT_EQ(c.at("umbilic-3"), 0);
+  EXPECT_EQ(c.at("purple"), 1);
+  EXPECT_EQ(c.at("critical"), 2);
+  EXPECT_EQ(c.at("border"), 6);
+  EXPECT_EQ(c.at("edges"), 34);
+  EXPECT_EQ(c.at("components"), 2);
+  EXPECT_TRUE(j.at("degree_violations").empty());
+  // The purple point is at the origin in (u, v).
+  bool purple_at_origin = false;
+  for (const auto& x : j.at("vertices"))
+    if (x.at("kind") == "purple")
+      purple_at_origin = x.at("box").at("u")[0] <= 0.0 && x.at("box").at("u")[1] >= 0.0 &&
+                         x.at("box").at("v")[0] <= 0.0 && x.at("box").at("v")[1] >= 0.0;
+  EXPECT_TRUE(purple_at_origin);
+  // The same surface written with u and v exchanged is computed in its fibres v = const: the
+  // same graph transposed, blue and red exchanged (the normal is reversed).
+  const nlohmann::json t = run_topology_json(dir, "domain -1 1 -1 1\nx v\ny u + 0.1*v^2\nz 0.5*v^2 + 0.3*u^2 + 0.2*v*u^2\n", &r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(t.at("fibres"), "v = const");
+  EXPECT_EQ(t.at("counts"), j.at("counts"));
+  EXPECT_EQ(edges_of_color(t, "blue"), edges_of_color(j, "red"));
+  EXPECT_EQ(edges_of_color(t, "red"), edges_of_color(j, "blue"));
+  ASSERT_EQ(t.at("vertices").size(), j.at("vertices").size());
+  for (std::size_t i = 0; i < j.at("vertices").size(); ++i) {
+    EXPECT_EQ(t.at("vertices")[i].at("u"), j.at("vertices")[i].at("v"));
+    EXPECT_EQ(t.at("vertices")[i].at("v"), j.at("vertices")[i].at("u"));
+  }
+}
+
+TEST(cli_polysurf_topology, OnlyPropertiesOfTheSurfaceAreRefused) {
+  // Each refusal names the property of §7.3.1, the place (in the surface's (u, v)) and what to do.
+  TempDir dir;
+  CliRun r;
+  // Mirror-symmetric: the ridge line v = 0 lies along a fibre (removed by the fibres u = const),
+  // and the umbilic at the origin has a Monge cubic u^3 with delta(P3) = 0.
+  run_topology_json(dir, "domain -1 1 -1 1\nheight 0.5*u^2 + 0.5*v^2 + u^3\n", &r);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  for (const char* word : {"umbilic near (0.000000, 0.000000)", "delta(P3)", "§7.3.1", "perturb"})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << ": " << r.err;
+  // The monkey saddle: two ridges of one colour cross away from the umbilic (a singular point
+  // of P that is neither an umbilic nor a purple point).
+  run_topology_json(dir, "domain -1 1 -1 1\nheight u^3 - 3*u*v^2\n", &r);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  for (const char* word : {"critical point near", "P_v is not certified nonzero", "§7.3.1", "perturb"})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << ": " << r.err;
+  EXPECT_EQ(r.err.find("not normal"), std::string::npos) << r.err;
+}
+
+TEST(cli_polysurf_topology, UnclassifiedUmbilicsAreNotCountedAsOneRidge) {
+  TempDir dir;
+  const std::string surf = dir.write("d0.surf", "domain -1 1 -1 1\nheight 0.5*u^2 + 0.5*v^2 + u^3\n");
+  const CliRun r = run_cli(dir, "polysurf umbilics " + shell_quoted(surf) + " --json " + shell_quoted(dir.path("u.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Two umbilics in D: (0, 0) with delta(P3) = 0 (u^3) and one 1-ridge.
+  EXPECT_NE(r.out.find("2 in the domain (0 3-ridge, 1 1-ridge, 1 unclassified"), std::string::npos) << r.out;
 }
 
 // A complete run: the schema of GRAPH.json, and the SVG and OBJ consistent with it.

@@ -218,6 +218,27 @@ class Garner {
   std::vector<std::vector<ulong>> prefix_;
 };
 
+// The 62-bit primes below 2^62 in decreasing order until their product exceeds 2^bits: one
+// list for the process, extended on demand (the fibre solving's bounds reach 10^5 primes,
+// seconds of primality tests each time), the search polled for the limits.
+std::vector<ulong> word_primes(double bits) {
+  static std::mutex mutex;
+  static std::vector<ulong> list;
+  static std::vector<double> log_product;  // log2 of the product of the first k + 1
+  std::lock_guard<std::mutex> lock(mutex);
+  ulong pr = list.empty() ? (UWORD(1) << 62) + 1 : list.back();
+  for (long k = 0; log_product.empty() || log_product.back() < bits; ++k) {
+    if ((k & 255) == 255) poll();
+    do pr -= 2;
+    while (!n_is_prime(pr));
+    list.push_back(pr);
+    log_product.push_back((log_product.empty() ? 0.0 : log_product.back()) + std::log2(static_cast<double>(pr)));
+  }
+  const std::size_t n = static_cast<std::size_t>(std::lower_bound(log_product.begin(), log_product.end(), bits) -
+                                                 log_product.begin()) + 1;
+  return std::vector<ulong>(list.begin(), list.begin() + static_cast<long>(std::min(n, list.size())));
+}
+
 double l1_bits(const YPoly& P) {
   Integer sum, a;
   for (const XPoly& c : P.c)
@@ -265,17 +286,7 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
   // Output layout: coefficient i of S_j at index j (j + 1) / 2 + i.
   const int outputs = (kmax + 1) * (kmax + 2) / 2;
   // Primes: 62-bit, from a fixed start, until their product exceeds 2^bits.
-  std::vector<ulong> primes;
-  {
-    double have = 0;
-    ulong pr = (UWORD(1) << 62) + 1;
-    while (have < bits) {
-      do pr -= 2;
-      while (!n_is_prime(pr));
-      primes.push_back(pr);
-      have += std::log2(static_cast<double>(pr));
-    }
-  }
+  const std::vector<ulong> primes = word_primes(bits);
   const std::size_t np = primes.size();
   // The memory of this step: the residues (outputs x points x primes words), each thread's
   // values at the points, and the integer outputs (S_j's own degree and size bounds).
@@ -381,6 +392,14 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     std::vector<ulong> weights(static_cast<std::size_t>(N)), coeffs(static_cast<std::size_t>(N));
     _nmod_poly_interpolation_weights(weights.data(), tree, N, Fd.mod);
     for (int o = 0; o < outputs; ++o) {
+      if (budget) {
+        try {
+          budget->poll();
+        } catch (...) {
+          _nmod_poly_tree_free(tree, N);
+          throw;
+        }
+      }
       _nmod_poly_interpolate_nmod_vec_fast_precomp(coeffs.data(), ys[static_cast<std::size_t>(o)].data(), tree,
                                                    weights.data(), N, Fd.mod);
       for (long e = 0; e < N; ++e)

@@ -113,8 +113,10 @@ struct Elimination {
 
 inline const char* var_name(int var) { return var == var_u ? "u" : "v"; }
 
+// reduce_equal_degrees: a pair of equal degrees in y with constant leading coefficients (the usual
+// case in sheared coordinates) becomes (lc(G) F - lc(F) G, G), the same common zeros.
 inline std::optional<Elimination> eliminate(const ZPoly& F0, const ZPoly& G0, const ZPoly& H, const char* nf, const char* ng,
-                                     const char* nh, int y_var, std::string& why) {
+                                     const char* nh, int y_var, std::string& why, bool reduce_equal_degrees = false) {
   YPoly F = detail::to_ypoly(F0, y_var), G = detail::to_ypoly(G0, y_var);
   const char *pf = nf, *pg = ng;
   if (F.degree() < G.degree()) {
@@ -122,6 +124,23 @@ inline std::optional<Elimination> eliminate(const ZPoly& F0, const ZPoly& G0, co
     std::swap(pf, pg);
   }
   const std::string pair = std::string("(") + pf + ", " + pg + ") in " + var_name(y_var);
+  // Equal degrees with constant leading coefficients (the usual case in sheared coordinates):
+  // lc(G) F - lc(F) G has the same common zeros with G, and a lower degree.
+  while (reduce_equal_degrees && G.degree() >= 1 && F.degree() == G.degree() && F.lead().degree() == 0 &&
+         G.lead().degree() == 0) {
+    const XPoly lf = F.lead(), lg = G.lead();
+    for (std::size_t j = 0; j < F.c.size(); ++j) {
+      XPoly a, b;
+      fmpz_poly_scalar_mul_fmpz(a.get(), F.c[j].get(), lg.get()->coeffs);
+      fmpz_poly_scalar_mul_fmpz(b.get(), G.c[j].get(), lf.get()->coeffs);
+      fmpz_poly_sub(F.c[j].get(), a.get(), b.get());
+    }
+    F.normalize();
+    if (F.degree() < G.degree()) {
+      std::swap(F, G);
+      std::swap(pf, pg);
+    }
+  }
   if (G.degree() < 1 || F.degree() == G.degree()) {
     why += pair + ": degrees " + std::to_string(F.degree()) + ", " + std::to_string(G.degree()) + "; ";
     return std::nullopt;

@@ -90,14 +90,17 @@ std::optional<Elimination> detail::umbilic_elimination(const ZPoly& T, const ZPo
   // x = u + t v (a generic linear change separates the solutions and the points at infinity).
   std::optional<Elimination> elim;
   const std::array<std::array<const char*, 3>, 3> names = {{{"A-D", "B", "C"}, {"A-D", "C", "B"}, {"B", "C", "A-D"}}};
-  const auto try_all = [&](const ZPoly& t0, const ZPoly& b0, const ZPoly& c0, const std::vector<int>& y_vars) {
+  const auto try_all = [&](const ZPoly& t0, const ZPoly& b0, const ZPoly& c0, const std::vector<int>& y_vars,
+                           bool reduce) {
     const std::array<std::array<const ZPoly*, 3>, 3> triples = {{{&t0, &b0, &c0}, {&t0, &c0, &b0}, {&b0, &c0, &t0}}};
     for (int y_var : y_vars)
       for (std::size_t i = 0; i < triples.size() && !elim; ++i)
         elim = eliminate(*triples[i][0], *triples[i][1], *triples[i][2], names[i][0], names[i][1], names[i][2], y_var,
-                         why);
+                         why, reduce);
   };
-  try_all(T, B, C, {var_v, var_u});
+  try_all(T, B, C, {var_v, var_u}, false);
+  // In sheared coordinates the polynomials have equal degrees in y (their total degrees) and
+  // constant leading coefficients: reduced to unequal degrees, the same common zeros.
   for (long t : {1L, -1L, 2L, -2L, 3L, -3L, 5L, -7L}) {
     if (elim) break;
     // F(x - t y, y): the polynomials in the sheared coordinates (x in slot u, y in slot v).
@@ -108,7 +111,7 @@ std::optional<Elimination> detail::umbilic_elimination(const ZPoly& T, const ZPo
       fmpz_mpoly_compose_fmpz_mpoly(g.get(), f.get(), const_cast<fmpz_mpoly_struct* const*>(vals), zctx(), zctx());
       return g;
     };
-    try_all(shear(T), shear(B), shear(C), {var_v});
+    try_all(shear(T), shear(B), shear(C), {var_v}, true);
     if (elim) {
       elim->shear = t;
       elim->method += " (in coordinates x = u " + std::string(t > 0 ? "+ " : "- ") + std::to_string(std::labs(t)) +

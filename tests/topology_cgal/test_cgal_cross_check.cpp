@@ -23,6 +23,8 @@
 #include <flint/fmpq.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <map>
 #include <numeric>
 #include <vector>
@@ -259,4 +261,62 @@ TEST(CgalCrossCheck, RidgeCurveOfACubicSurface) {
   std::printf("ridge curve of the cubic: %d umbilic-3, %d umbilic-1, %d purple, %d critical, %d border, %zu vertices, "
               "%zu edges, %d components; CGAL events in D: %zu\n",
               n[1], n[0], n[2], n[3], n[4], g.vertices.size(), g.edges.size(), ps::connected_components(g), in_d.size());
+}
+
+// The corpus' cubic height functions (tests/polysurf_corpus/make_corpus.py, seeded), everything
+// from jetridge (S_u, S_p, S_c, S_b and the graph) against CGAL's analysis of the same P: the
+// events in D with other than (1, 1) branches are G's study vertices of the same (below, above)
+// one to one, each CGAL event in exactly one study box.
+TEST(CgalCrossCheck, CorpusCubicHeightFunctions) {
+  const std::string dir = ::testing::TempDir() + "/jetridge-cgal-corpus";
+  const std::string gen = std::string(JETRIDGE_SOURCE_DIR) + "/tests/polysurf_corpus/make_corpus.py";
+  ASSERT_EQ(std::system(("/usr/bin/python3 '" + gen + "' '" + dir + "'").c_str()), 0);
+  int compared = 0;
+  for (int k = 0; k < 10; ++k) {
+    const std::string name = "cubic-height-" + std::to_string(k);
+    SCOPED_TRACE(name);
+    const ps::Surface s = ps::read_surface_file(dir + "/" + name + ".surf");
+    const ps::RidgeCurve r = ps::ridge_curve(s);
+    ps::RidgeGraph g;
+    try {
+      g = ps::ridge_topology(r, s.domain, ps::study_points(s));
+    } catch (const std::exception& e) {  // the fibres v = const do not suit it (the CLI exchanges them)
+      std::printf("%s: not compared (%s)\n", name.c_str(), e.what());
+      continue;
+    }
+    ++compared;
+    EXPECT_TRUE(ps::degree_violations(g).empty());
+    const Reduced cg = reduce_cgal(r.P);
+    const ps::Box d = ps::to_box(s.domain);
+    auto inside = [&](const ps::Box& b) { return d.u0 < b.u0 && b.u1 < d.u1 && d.v0 < b.v0 && b.v1 < d.v1; };
+    auto meets = [](const ps::Box& a, const ps::Box& b) {
+      return !(a.u1 < b.u0 || b.u1 < a.u0 || a.v1 < b.v0 || b.v1 < a.v0);
+    };
+    std::map<std::pair<int, int>, int> ours, theirs;
+    std::vector<const ps::GraphVertex*> study;
+    for (const ps::GraphVertex& x : g.vertices)
+      if (x.kind != VertexKind::regular && x.kind != VertexKind::border && std::pair(x.below, x.above) != std::pair(1, 1)) {
+        ++ours[{x.below, x.above}];
+        study.push_back(&x);
+      }
+    int events = 0;
+    for (std::size_t i = 0; i < cg.boxes.size(); ++i) {
+      if (!inside(cg.boxes[i])) continue;
+      ++events;
+      ++theirs[cg.branches[i]];
+      int n = 0;
+      for (const ps::GraphVertex* x : study)
+        if (meets(x->box, cg.boxes[i])) {
+          ++n;
+          EXPECT_EQ(std::pair(x->below, x->above), cg.branches[i]);
+        }
+      EXPECT_EQ(n, 1) << "CGAL event " << i;
+    }
+    EXPECT_EQ(ours, theirs);
+    const std::vector<int> n = ps::count_kinds(g);
+    std::printf("%s: %d umbilic-3, %d umbilic-1, %d purple, %d critical, %d border, %zu edges, %d components; "
+                "CGAL events in D: %d\n",
+                name.c_str(), n[1], n[0], n[2], n[3], n[4], g.edges.size(), ps::connected_components(g), events);
+  }
+  EXPECT_GE(compared, 8);
 }

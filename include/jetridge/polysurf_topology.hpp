@@ -87,6 +87,7 @@ struct RidgeGraph {
   std::vector<GraphFibre> fibres;  // by increasing v
   TopologySeconds seconds;
   long box_refinements = 0;        // rounds of regularize_box over all boxes
+  bool fibres_along_u = false;     // fibres u = const (exchange_parameters), else v = const
 };
 
 // One study box: a point of the curve where the fibre is not transverse (umbilic1/3, purple,
@@ -109,15 +110,19 @@ using EdgeColoring = std::function<EdgeColor(const Box&)>;
 struct TopologyOptions {
   int max_rounds = 48;  // regularize_box: rounds of shrinking per box before giving up
   std::function<void(std::string_view step)> progress;
-  std::optional<std::chrono::steady_clock::time_point> deadline;  // checked between stages
+  // Checked inside every step (the exact roots of each fibre, each box's refinement).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  double memory_bytes = 0;  // resident-size limit checked as the steps run (0: none)
 };
 
-// Thrown when the deadline passes between stages: `stage` is the one not started, `partial`
-// what was certified until then (vertices of the fibres done, no edges).
+// Thrown when the deadline passes or the memory limit is reached: `stage` is the step it
+// stopped in, `partial` what was certified until then (vertices of the fibres done, no edges),
+// `memory` which limit.
 struct TopologyTimeout : std::runtime_error {
-  TopologyTimeout(std::string stage_name, RidgeGraph partial_graph);
+  TopologyTimeout(std::string stage_name, RidgeGraph partial_graph, std::string message = {}, bool memory_limit = false);
   std::string stage;
   RidgeGraph partial;
+  bool memory = false;
 };
 
 // Steps 2-5 on any square-free integer curve f. Throws TopologyError, TopologyTimeout.
@@ -134,6 +139,17 @@ RidgeGraph ridge_topology(const RidgeCurve& r, const Domain& domain, const Study
                           const TopologyOptions& options = {});
 
 Box to_box(const Domain& d);
+
+// The other choice of fibres. The surface with its parameters exchanged, Phi'(u, v) =
+// Phi(v, u) on the transposed domain (a parametric surface): the same surface, whose fibres
+// v = const are the original's u = const. Its normal is reversed, so its blue ridges are the
+// original's red ones (docs/conventions.md).
+Surface with_parameters_exchanged(const Surface& s);
+// G (or the study points) of the exchanged surface back in the surface's own (u, v): every
+// box and position transposed, edge colours exchanged. The graph's fibres are then the lines
+// u = const (RidgeGraph::fibres_along_u).
+void exchange_parameters(RidgeGraph& g);
+void exchange_parameters(StudyPoints& st);
 
 // The vertices whose degree is not expected_degree(kind), one line each ("" none).
 std::vector<std::string> degree_violations(const RidgeGraph& g);

@@ -1,12 +1,16 @@
 // Modular subresultants with certified bounds (see bivariate_solve.hpp).
 #include "polysurf/bivariate_solve.hpp"
 
+#include "polysurf/budget.hpp"
+
 #include <flint/fmpz.h>
 #include <flint/nmod_poly.h>
 #include <flint/ulong_extras.h>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -214,6 +218,27 @@ class Garner {
   std::vector<std::vector<ulong>> prefix_;
 };
 
+// The 62-bit primes below 2^62 in decreasing order until their product exceeds 2^bits: one
+// list for the process, extended on demand (the fibre solving's bounds reach 10^5 primes,
+// seconds of primality tests each time), the search polled for the limits.
+std::vector<ulong> word_primes(double bits) {
+  static std::mutex mutex;
+  static std::vector<ulong> list;
+  static std::vector<double> log_product;  // log2 of the product of the first k + 1
+  std::lock_guard<std::mutex> lock(mutex);
+  ulong pr = list.empty() ? (UWORD(1) << 62) + 1 : list.back();
+  for (long k = 0; log_product.empty() || log_product.back() < bits; ++k) {
+    if ((k & 255) == 255) poll();
+    do pr -= 2;
+    while (!n_is_prime(pr));
+    list.push_back(pr);
+    log_product.push_back((log_product.empty() ? 0.0 : log_product.back()) + std::log2(static_cast<double>(pr)));
+  }
+  const std::size_t n = static_cast<std::size_t>(std::lower_bound(log_product.begin(), log_product.end(), bits) -
+                                                 log_product.begin()) + 1;
+  return std::vector<ulong>(list.begin(), list.begin() + static_cast<long>(std::min(n, list.size())));
+}
+
 double l1_bits(const YPoly& P) {
   Integer sum, a;
   for (const XPoly& c : P.c)
@@ -261,18 +286,24 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
   // Output layout: coefficient i of S_j at index j (j + 1) / 2 + i.
   const int outputs = (kmax + 1) * (kmax + 2) / 2;
   // Primes: 62-bit, from a fixed start, until their product exceeds 2^bits.
-  std::vector<ulong> primes;
-  {
-    double have = 0;
-    ulong pr = (UWORD(1) << 62) + 1;
-    while (have < bits) {
-      do pr -= 2;
-      while (!n_is_prime(pr));
-      primes.push_back(pr);
-      have += std::log2(static_cast<double>(pr));
-    }
-  }
+  const std::vector<ulong> primes = word_primes(bits);
   const std::size_t np = primes.size();
+  // The memory of this step: the residues (outputs x points x primes words), each thread's
+  // values at the points, and the integer outputs (S_j's own degree and size bounds).
+  {
+    const int nthreads = threads <= 0 ? std::max(1, static_cast<int>(std::thread::hardware_concurrency())) : threads;
+    double need = 8.0 * outputs * static_cast<double>(N) * (static_cast<double>(np) + 3.0 * nthreads) +
+                  (np > 1024 ? 64.0 * static_cast<double>(np) * std::log2(static_cast<double>(np))
+                             : 20.0 * static_cast<double>(np) * static_cast<double>(np));  // the CRT's tables
+    for (int j = 0; j <= kmax; ++j)
+      need += (j + 1.0) * static_cast<double>(std::min(N, (q - j) * dF + (p - j) * dG + 1)) *
+              ((static_cast<double>(q - j) * lF + static_cast<double>(p - j) * lG) / 8.0 + 16.0);
+    reserve(need, "the subresultants (degrees " + std::to_string(p) + ", " + std::to_string(q) + " in the eliminated "
+                  "variable, " + std::to_string(N - 1) + " in the other, " + std::to_string(static_cast<long>(bits)) +
+                  "-bit bound)");
+  }
+  Budget* const budget = current_budget();
+  std::exception_ptr worker_error;
   // residues[o][e * np + k]: coefficient x^e of output o modulo primes[k].
   std::vector<std::vector<ulong>> residues(static_cast<std::size_t>(outputs),
                                            std::vector<ulong>(static_cast<std::size_t>(N) * np, 0));
@@ -331,6 +362,7 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     Scratch scratch;
     long rejected = 0;
     for (ulong x = 1; static_cast<long>(xs.size()) < N; ++x, DF.step(Fd), DG.step(Fd)) {
+      if ((x & 15) == 0 && budget) budget->poll();
       DF.values(f);
       DG.values(g);
       if (!normal_sequence(Fd, f, g, kmax, S, scratch)) {
@@ -360,6 +392,14 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     std::vector<ulong> weights(static_cast<std::size_t>(N)), coeffs(static_cast<std::size_t>(N));
     _nmod_poly_interpolation_weights(weights.data(), tree, N, Fd.mod);
     for (int o = 0; o < outputs; ++o) {
+      if (budget) {
+        try {
+          budget->poll();
+        } catch (...) {
+          _nmod_poly_tree_free(tree, N);
+          throw;
+        }
+      }
       _nmod_poly_interpolate_nmod_vec_fast_precomp(coeffs.data(), ys[static_cast<std::size_t>(o)].data(), tree,
                                                    weights.data(), N, Fd.mod);
       for (long e = 0; e < N; ++e)
@@ -376,20 +416,39 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
         const ThreadCacheRelease release;
-        for (std::size_t k = static_cast<std::size_t>(t); k < np; k += static_cast<std::size_t>(threads)) {
-          {
-            std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure.empty()) return;
+        const BudgetScope scope(budget);
+        try {
+          for (std::size_t k = static_cast<std::size_t>(t); k < np; k += static_cast<std::size_t>(threads)) {
+            {
+              std::lock_guard<std::mutex> lock(failure_mutex);
+              if (!failure.empty() || worker_error) return;
+            }
+            run_prime(k);
           }
-          run_prime(k);
+        } catch (...) {  // a limit reached or out of memory: rethrown on the calling thread
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!worker_error) worker_error = std::current_exception();
         }
       });
     for (std::thread& th : pool) th.join();
   }
+  if (worker_error) std::rethrow_exception(worker_error);
   if (!failure.empty()) throw NotNormal(failure);
 
-  // Chinese remaindering of each coefficient, on both threads.
-  const Garner crt(primes);
+  // Chinese remaindering of each coefficient, on both threads. Garner's tables take
+  // 20 primes^2 bytes: past 1024 primes (a 63000-bit bound) FLINT's product tree instead, with
+  // all the primes for every output (the same integers: each fits their product).
+  const bool tree = np > 1024;
+  std::unique_ptr<Garner> garner;
+  fmpz_comb_t comb;
+  if (tree) fmpz_comb_init(comb, primes.data(), static_cast<slong>(np));
+  else garner = std::make_unique<Garner>(primes);
+  struct CombRelease {
+    fmpz_comb_struct* c;
+    ~CombRelease() {
+      if (c) fmpz_comb_clear(c);
+    }
+  } comb_release{tree ? comb : nullptr};
   std::vector<YPoly> out(static_cast<std::size_t>(kmax + 1));
   struct Job {
     const std::vector<ulong>* r;
@@ -414,9 +473,19 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
   const auto run_crt = [&](int t) {
     Integer c;
     std::vector<ulong> scratch;
+    fmpz_comb_temp_t temp;
+    if (tree) fmpz_comb_temp_init(temp, comb);
+    struct TempRelease {
+      fmpz_comb_temp_struct* t;
+      ~TempRelease() {
+        if (t) fmpz_comb_temp_clear(t);
+      }
+    } temp_release{tree ? temp : nullptr};
     for (Job& jb : jobs)
       for (long e = t; e < jb.terms; e += threads) {
-        crt.reconstruct(c, jb.r->data() + static_cast<std::size_t>(e) * np, jb.nprimes, scratch);
+        if (budget) budget->poll();  // one reconstruction is O(primes^2): thousands of primes take ms
+        if (tree) fmpz_multi_CRT_ui(c.get(), jb.r->data() + static_cast<std::size_t>(e) * np, comb, temp, 1);
+        else garner->reconstruct(c, jb.r->data() + static_cast<std::size_t>(e) * np, jb.nprimes, scratch);
         fmpz_swap(jb.X->get()->coeffs + e, c.get());
       }
   };
@@ -425,12 +494,19 @@ std::vector<YPoly> modular_subresultants(const YPoly& F, const YPoly& G, int kma
   } else {
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
-      pool.emplace_back([&run_crt, t] {
+      pool.emplace_back([&, t] {
         const ThreadCacheRelease release;
-        run_crt(t);
+        const BudgetScope scope(budget);
+        try {
+          run_crt(t);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!worker_error) worker_error = std::current_exception();
+        }
       });
     for (std::thread& th : pool) th.join();
   }
+  if (worker_error) std::rethrow_exception(worker_error);
   for (Job& jb : jobs) {
     _fmpz_poly_set_length(jb.X->get(), jb.terms);
     _fmpz_poly_normalise(jb.X->get());

@@ -5,6 +5,7 @@
 #include <jetridge/polysurf_study.hpp>
 
 #include "polysurf/ball.hpp"
+#include "polysurf/budget.hpp"
 #include "polysurf/elimination.hpp"
 
 #include <acb_poly.h>
@@ -114,6 +115,7 @@ KPoly prem(KPoly A, const KPoly& B, const NumberField& K, KPoly* quotient = null
   const XPoly& lb = B.back();
   if (quotient) quotient->assign(static_cast<std::size_t>(std::max(da - db + 1, 0L)), XPoly());
   for (long k = da; k >= db; --k) {
+    poll();
     const XPoly t = A[static_cast<std::size_t>(k)];
     for (XPoly& x : A) x = K.mul(x, lb);
     if (quotient) {
@@ -239,6 +241,7 @@ bool no_points_on_fibres(const NumberField& K, const std::vector<const ZPoly*>& 
     arb_fmpz_poly_complex_roots(alphas, K.fw.get(), 0, prec);
     bool all = true;
     for (slong i = 0; i < n && all; ++i) {
+      poll();
       // Each polynomial's coefficients at alpha; the lowest degree one gives the candidate u.
       std::size_t best = ks.size();
       long best_deg = 1L << 30;
@@ -307,24 +310,60 @@ XPoly cross(const XPoly& s10, const XPoly& s11, const XPoly& t10, const XPoly& t
 PairFibres decompose_pair(const ZPoly& F0, const ZPoly& G0, const std::string& name, int kmax, int threads) {
   YPoly F = to_ypoly(F0, var_u), G = to_ypoly(G0, var_u);
   if (F.degree() < G.degree()) std::swap(F, G);
-  if (F.degree() == G.degree() || G.degree() < 1)
+  if (G.degree() < 1)
     throw StudyError("pair " + name + ": degrees in u " + std::to_string(F.degree()) + ", " +
-                     std::to_string(G.degree()) + " (need distinct, >= 1)");
+                     std::to_string(G.degree()) + " (need one >= 1)");
+  // Equal degrees in u: F <- lc(G) F - lc(F) G, of lower degree. Where G = 0 it is lc(G) F, so
+  // the pair gains only points on the fibres lc(G)(v) = 0: those fibres are made special
+  // (solved exactly with the original polynomials of the system).
+  XPoly forced = one();
+  while (F.degree() == G.degree()) {
+    const XPoly lf = F.lead(), lg = G.lead();
+    YPoly H;
+    H.c.resize(F.c.size());
+    for (std::size_t j = 0; j < F.c.size(); ++j) {
+      XPoly a, b;
+      fmpz_poly_mul(a.get(), lg.get(), F.c[j].get());
+      if (j < G.c.size()) fmpz_poly_mul(b.get(), lf.get(), G.c[j].get());
+      fmpz_poly_sub(H.c[j].get(), a.get(), b.get());
+    }
+    H.normalize();
+    if (H.is_zero()) throw StudyError("pair " + name + ": a common factor (not zero-dimensional)");
+    forced = mul(forced, lg);
+    F = std::move(G);
+    G = std::move(H);
+    if (G.degree() < 1) {  // lc(G) F - lc(F) G in v only: every common point is on its fibres
+      PairFibres p;
+      p.name = name;
+      XPoly all = mul(G.c[0], forced);
+      squarefree_part(p.Rs.get(), all.get());
+      p.special = p.Rs;
+      return p;
+    }
+  }
   kmax = std::min<int>(kmax, static_cast<int>(G.degree()));
   // Where both leading coefficients vanish the subresultants do not specialize: such fibres
-  // are special.
-  const XPoly L = gcd(F.lead(), G.lead());
+  // are special (and those forced above).
+  const XPoly L = mul(gcd(F.lead(), G.lead()), forced);
   std::vector<YPoly> S;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     S = modular_subresultants(F, G, kmax, nullptr, threads);
-  } catch (const NotNormal& e) {
-    throw StudyError("pair " + name + ": " + e.what() + " (not handled)");
+  } catch (const NotNormal&) {
+    // A defective sequence over Z[v] (a gap in the degrees: symmetric surfaces): no point
+    // specializes it, so the exact subresultants (Lazard–Ducos, defective steps included).
+    // S_j are the same determinants, so the fibre decomposition below is unchanged.
+    Subresultants sub = subresultants(F, G);
+    S.assign(sub.S.begin(), sub.S.begin() + kmax + 1);
   }
   PairFibres p;
   p.name = name;
   if (S[0].is_zero()) throw StudyError("pair " + name + ": a common factor (not zero-dimensional)");
-  squarefree_part(p.Rs.get(), S[0].c[0].get());
+  {
+    // The forced fibres belong to R*: they may hold solutions of the system.
+    XPoly all = forced.degree() > 0 ? mul(S[0].c[0], forced) : S[0].c[0];
+    squarefree_part(p.Rs.get(), all.get());
+  }
   const auto coeff = [&](int j, int i) {
     const YPoly& Sj = S[static_cast<std::size_t>(j)];
     return static_cast<std::size_t>(i) < Sj.c.size() ? Sj.c[static_cast<std::size_t>(i)] : XPoly();
@@ -402,6 +441,7 @@ ParamPiece impose(const ParamPiece& x, const PairFibres& Y, const std::vector<co
   XPoly E = one();
   if (V.degree() > 0) {
     for (const ParamPiece& y : Y.singles) {
+      poll();
       XPoly W = gcd(V, y.E);
       if (W.degree() > 0) W = gcd(W, cross(x.n, x.d, y.n, y.d));
       if (W.degree() > 0) E = mul(E, W);
@@ -422,10 +462,15 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
   if (B.degree() > max_degree)
     throw StudyError(std::to_string(B.degree()) + " special fibres (several points, or both leading coefficients zero): "
                      "more than the exact fibre solver takes (" + std::to_string(max_degree) + ")");
-  fmpz_poly_factor_t fac;
-  fmpz_poly_factor_init(fac);
+  struct Factors {  // owned: a limit reached (or an error) inside the loop frees it
+    fmpz_poly_factor_t f;
+    Factors() { fmpz_poly_factor_init(f); }
+    ~Factors() { fmpz_poly_factor_clear(f); }
+  } factors;
+  fmpz_poly_factor_struct* const fac = factors.f;
   fmpz_poly_factor(fac, B.get());
   for (slong i = 0; i < fac->num; ++i) {
+    poll();
     FieldPiece fp;
     fp.f = XPoly(fac->p + i);
     make_primitive(fp.f);
@@ -445,7 +490,6 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
         any = true;
       }
       if (!any) {
-        fmpz_poly_factor_clear(fac);
         throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
       }
       if (G.degree() < 1) continue;
@@ -468,7 +512,6 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
       if (!h.empty()) hs.push_back(std::move(h));  // zero: vanishes on the whole fibre, the others decide
     }
     if (hs.empty()) {
-      fmpz_poly_factor_clear(fac);
       throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
     }
     std::sort(hs.begin(), hs.end(), [](const KPoly& a, const KPoly& b) { return a.size() < b.size(); });
@@ -480,13 +523,13 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
     fp.g = std::move(g);
     out.push_back(std::move(fp));
   }
-  fmpz_poly_factor_clear(fac);
   return out;
 }
 
 void remove_points(Pieces& s, const Pieces& T, const std::vector<const ZPoly*>& t_polys) {
   for (ParamPiece& x : s.params) {
     for (const ParamPiece& t : T.params) {
+      poll();
       if (x.E.degree() <= 0) break;
       XPoly U = gcd(x.E, t.E);
       if (U.degree() > 0) U = gcd(U, cross(x.n, x.d, t.n, t.d));
@@ -526,6 +569,7 @@ std::vector<FieldPoint> field_points_on_fibre(const FieldPiece& fp, RealRoot v, 
   for (const Rational& c : {dom.u0, dom.u1})
     if (vanishes_at(fp.g, c, K)) exact_sides.push_back(c);
   for (slong prec = 128;; prec *= 2) {
+    poll();
     if (prec > (1L << 20)) throw std::logic_error("study points: a fibre's roots could not be separated");
     const auto halve = [&] {
       const Rational mid = (v.lo + v.hi) / two;

@@ -2,6 +2,7 @@
 #include <jetridge/polysurf_study.hpp>
 
 #include "polysurf/bivariate_solve.hpp"
+#include "polysurf/budget.hpp"
 #include "polysurf/elimination.hpp"
 #include "polysurf/fibres.hpp"
 
@@ -18,10 +19,6 @@ namespace {
 
 using namespace detail;
 using Clock = std::chrono::steady_clock;
-
-struct DeadlinePassed : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -42,6 +39,57 @@ XPoly on_vertical_side(const ZPoly& P, const Rational& c) {
     if (j < n) fmpz_divexact(den_pow.get(), den_pow.get(), c.den());
   }
   return out;
+}
+
+// The square-free polynomial in v whose roots are the v-coordinates of the solutions of an
+// elimination: E itself when x = v; otherwise (x = u or x = u + t v, y = v = -s10(x) / s11(x))
+// Res_x(E(x), s11(x) v + s10(x)), with s10, s11 reduced modulo E first.
+XPoly umbilic_fibres(const Elimination& e) {
+  if (e.x_var == var_v && e.shear == 0) return e.E;
+  QX E, n, d;
+  fmpq_poly_set_fmpz_poly(E.get(), e.E.get());
+  fmpq_poly_set_fmpz_poly(n.get(), e.s10.get());
+  fmpq_poly_set_fmpz_poly(d.get(), e.s11.get());
+  fmpq_poly_rem(n.get(), n.get(), E.get());
+  fmpq_poly_rem(d.get(), d.get(), E.get());
+  // One common denominator for both (the point is their ratio).
+  Integer den;
+  fmpz_lcm(den.get(), fmpq_poly_denref(n.get()), fmpq_poly_denref(d.get()));
+  XPoly nn, dd;
+  const auto scaled = [&](const QX& q, XPoly& out) {
+    Integer f;
+    fmpz_divexact(f.get(), den.get(), fmpq_poly_denref(q.get()));
+    fmpq_poly_get_numerator(out.get(), q.get());
+    fmpz_poly_scalar_mul_fmpz(out.get(), out.get(), f.get());
+  };
+  scaled(n, nn);
+  scaled(d, dd);
+  // As polynomials in x over Z[v]: E (constant in v) and dd(x) v + nn(x).
+  YPoly F, G;
+  for (slong i = 0; i <= e.E.degree(); ++i) {
+    XPoly c;
+    fmpz_poly_set_coeff_fmpz(c.get(), 0, e.E.get()->coeffs + i);
+    F.c.push_back(std::move(c));
+  }
+  const slong m = std::max(nn.degree(), dd.degree());
+  for (slong i = 0; i <= m; ++i) {
+    XPoly c;
+    if (i <= nn.degree()) fmpz_poly_set_coeff_fmpz(c.get(), 0, nn.get()->coeffs + i);
+    if (i <= dd.degree()) fmpz_poly_set_coeff_fmpz(c.get(), 1, dd.get()->coeffs + i);
+    G.c.push_back(std::move(c));
+  }
+  G.normalize();
+  XPoly out;
+  if (G.degree() < 1) {  // v = -nn / dd is the same at every solution
+    out = G.c.empty() ? XPoly() : G.c[0];
+  } else {
+    const Subresultants sub = subresultants(F, G);
+    out = sub.sres(0);
+  }
+  if (out.is_zero() || out.degree() < 1) throw std::logic_error("study points: the umbilics' fibres");
+  XPoly sq;
+  squarefree_part(sq.get(), out.get());
+  return sq;
 }
 
 // Certifies that F and G have no common zero in [u0, u1] x [v_lo, v_hi] (a thin strip): every
@@ -82,8 +130,7 @@ bool no_common_zero_in_strip(const ZPoly& F, const ZPoly& G, const Domain& dom, 
 // factors of one square-free resultant), then each point boxed: u from the parameterization
 // (RootBox) or from the fibre's roots over the number field (field pieces).
 void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width, const ZPoly& F,
-          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind,
-          Clock::time_point deadline, const char* stage) {
+          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
   out.complex_solutions = pieces.count();
   struct VRoot {
     const XPoly* poly;
@@ -127,7 +174,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     elims.push_back(std::make_shared<const Elimination>(std::move(e)));
   }
   for (const VRoot& vr : roots) {
-    if (Clock::now() > deadline) throw DeadlinePassed(stage);
+    poll();
     if (vr.field) {
       const FieldPiece& fp = pieces.fields[vr.piece];
       const std::vector<FieldPoint> pts = field_points_on_fibre(fp, vr.r, width, dom);
@@ -187,6 +234,7 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         throw std::logic_error("study points: no enclosure of u at an exact root");
       }
       if (round > 20000) throw std::logic_error("study points: a box could not be decided");
+      if ((round & 7) == 7) poll();
       // u = -s10 / s11 still unknown: s10 and s11 nearly vanish together here (a cluster of their
       // roots next to this root of E, near a fibre with a point at infinity). Deciding it needs
       // the v-interval far below the cluster's size; first try to show that no common zero of
@@ -230,13 +278,9 @@ int refine_sign(const ZPoly& p, RootBox& x, Box& box) {
   return 0;
 }
 
-void study_points_into(const Surface& surface, const StudyOptions& options, StudyPoints& out) {
-  const auto step = [&](std::string_view name) {
-    if (options.progress) options.progress(name);
-  };
-  const auto check_deadline = [&](const char* stage) {
-    if (Clock::now() > options.deadline) throw DeadlinePassed(stage);
-  };
+void study_points_into(const Surface& surface, const StudyOptions& options, StudyPoints& out, Budget& budget) {
+  const auto step = [&](std::string_view name) { budget.step(name); };
+  const auto check_deadline = [&](const char*) { budget.poll(); };
   const Domain& dom = surface.domain;
   auto t = Clock::now();
   step("ridge curve: P, a, b, a', b'");
@@ -260,49 +304,79 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
   const std::array<std::array<const char*, 3>, 3> names = {{{"A-D", "B", "C"}, {"A-D", "C", "B"}, {"B", "C", "A-D"}}};
   for (std::size_t i = 0; i < triples.size() && !eu; ++i)
     eu = eliminate(*triples[i][0], *triples[i][1], *triples[i][2], names[i][0], names[i][1], names[i][2], var_u, why);
-  if (!eu) throw StudyError("S_u in the study fibres (u eliminated): " + why);
-  if (eu->E.degree() != us.complex_solutions)
-    throw std::logic_error("study points: the umbilics in the study fibres disagree with the umbilics module");
+  Pieces su;  // S_u for the localizations below
+  std::string su_fibres;
+  if (eu) {
+    if (eu->E.degree() != us.complex_solutions)
+      throw std::logic_error("study points: the umbilics in the study fibres disagree with the umbilics module");
+    su.params.push_back({eu->E, eu->s10, eu->s11});
+    su_fibres = eu->method;
+  } else {
+    // No pair is generic in u (equal degrees, shared roots at infinity, or several umbilics on
+    // one fibre v = const): the umbilics' own elimination (v eliminated, or sheared) gives their
+    // fibres instead, the square-free B_u(v) whose roots are the umbilics' v; the localizations
+    // then remove exactly the points of S_p and S_c where A - D, B, C vanish on those fibres.
+    std::string why2;
+    const std::optional<Elimination> e = umbilic_elimination(T, r.w.B, r.w.C, why2);
+    if (!e) throw StudyError("S_u in the study fibres: " + why + why2);
+    su.fields.push_back({umbilic_fibres(*e), {}});
+    su_fibres = "their fibres v = const from " + e->method;
+  }
   out.S_u.complex_solutions = out.S_u.complex_before_localization = us.complex_solutions;
   out.S_u.real_solutions = us.real_solutions;
   out.S_u.in_domain = us.in_domain;
   for (const Umbilic& u : us.umbilics) out.S_u.points.push_back({u.box, u.ridges, u.refine});
   std::sort(out.S_u.points.begin(), out.S_u.points.end(),
             [](const StudyPoint& a, const StudyPoint& b) { return a.box.v0 < b.box.v0; });
-  out.S_u.method = us.method + "; in the study fibres: " + eu->method;
+  out.S_u.method = us.method + "; in the study fibres: " + su_fibres;
   out.S_u.seconds = since(t);
   out.S_u.computed = true;
 
   // S_p: pairs (a, a'), (a, b), (a, b'). On a fibre where (a, a') has one common point, the
   // others are imposed by coincidence with their own single points (or exactly on their special
   // fibres); the fibres special for (a, a') are solved in number fields. Minus the umbilics.
-  Pieces su;
-  su.params.push_back({eu->E, eu->s10, eu->s11});
   const std::vector<const ZPoly*> umb_polys = {&T, &r.w.B, &r.w.C};
   const std::vector<const ZPoly*> purple_polys = {&r.a, &r.ap, &r.b, &r.bp};
   Pieces sp;
   {
     t = Clock::now();
     check_deadline("S_p");
-    step("S_p: subresultants of (a, a')");
-    const PairFibres X = decompose_pair(r.a, r.ap, "(a, a')", 1, options.threads);
-    check_deadline("S_p");
-    step("S_p: subresultants of (a, b)");
-    const PairFibres Y = decompose_pair(r.a, r.b, "(a, b)", 1, options.threads);
-    check_deadline("S_p");
-    step("S_p: subresultants of (a, b')");
-    const PairFibres Z = decompose_pair(r.a, r.bp, "(a, b')", 1, options.threads);
+    // The hub h paired with each of the other three; when a pair of one hub is unusable (a
+    // common factor: the ridge curves of a symmetric surface share a component), the next hub.
+    const std::array<const char*, 4> pnames = {"a", "a'", "b", "b'"};
+    const std::array<const ZPoly*, 4> pp = {&r.a, &r.ap, &r.b, &r.bp};
+    const std::array<std::array<int, 4>, 4> hubs = {{{0, 1, 2, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}, {3, 2, 0, 1}}};
+    std::optional<PairFibres> X, Y, Z;
+    std::string pair_names, failures;
+    for (const auto& h : hubs) {
+      const auto pair = [&](int k) {
+        const std::string name = std::string("(") + pnames[h[0]] + ", " + pnames[h[k]] + ")";
+        step("S_p: subresultants of " + name);
+        return decompose_pair(*pp[h[0]], *pp[h[k]], name, 1, options.threads);
+      };
+      try {
+        X = pair(1);
+        Y = pair(2);
+        Z = pair(3);
+        pair_names = X->name + ", " + Y->name + ", " + Z->name;
+        break;
+      } catch (const StudyError& e) {
+        failures += std::string(e.what()) + "; ";
+        X.reset();
+      }
+    }
+    if (!X) throw StudyError("S_p: no pairs of a, a', b, b' usable: " + failures.substr(0, failures.size() - 2));
     check_deadline("S_p");
     step("S_p: gcds and special fibres");
-    for (const ParamPiece& x : X.singles) {
-      step("S_p: impose (a, b)");
-      ParamPiece p0 = impose(x, Y, purple_polys);
-      step("S_p: impose (a, b')");
-      ParamPiece p = impose(p0, Z, purple_polys);
+    for (const ParamPiece& x : X->singles) {
+      step("S_p: impose " + Y->name);
+      ParamPiece p0 = impose(x, *Y, purple_polys);
+      step("S_p: impose " + Z->name);
+      ParamPiece p = impose(p0, *Z, purple_polys);
       step("S_p: imposed");
       if (p.E.degree() > 0) sp.params.push_back(std::move(p));
     }
-    const XPoly B = gcd3(X.special, Y.Rs, Z.Rs);
+    const XPoly B = gcd3(X->special, Y->Rs, Z->Rs);
     step("S_p: solve on fibres " + std::to_string(B.degree()));
     sp.fields = solve_on_fibres(B, purple_polys);
     step("S_p: remove umbilics");
@@ -310,14 +384,14 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     remove_points(sp, su, umb_polys);
     long field_fibres = 0;
     for (const FieldPiece& f : sp.fields) field_fibres += f.f.degree();
-    out.S_p.method = "u eliminated from (a, a'), (a, b), (a, b') by modular subresultants; common points by gcds in v; " +
-                     std::to_string(B.degree()) + " special fibres of (a, a') solved in number fields (" +
+    out.S_p.method = "u eliminated from " + pair_names + " by modular subresultants; common points by gcds in v; " +
+                     std::to_string(B.degree()) + " special fibres of " + X->name + " solved in number fields (" +
                      std::to_string(field_fibres) + " hold solutions); umbilics removed by gcds";
     step("S_p: real roots and boxes");
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
     const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
     fill(out.S_p, sp, dom, options.width, r.a, r.ap, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
-         [&](Box& b) { return box_sign(deltaP2, b); }, options.deadline, "S_p (its boxes)");
+         [&](Box& b) { return box_sign(deltaP2, b); });
     out.S_p.seconds = since(t);
     out.S_p.computed = true;
   }
@@ -346,7 +420,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     // at every other solution of (P, P_u): its sign is each critical point's kind (0: not generic).
     const ZPoly Pv = r.P.dv();
     fill(out.S_c, sc, dom, options.width, r.P, Pu, [&](RootBox& x, Box& b) { return refine_sign(Pv, x, b); },
-         [&](Box& b) { return box_sign(Pv, b); }, options.deadline, "S_c (its boxes)");
+         [&](Box& b) { return box_sign(Pv, b); });
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }
@@ -380,11 +454,16 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
 
 StudyPoints study_points(const Surface& surface, const StudyOptions& options) {
   if (options.width.sign() <= 0) throw std::invalid_argument("study points: the box width must be positive");
+  install_throwing_allocators();
   StudyPoints out;
+  Budget budget(options.deadline, options.memory_bytes, options.progress);
+  const BudgetScope scope(&budget);
   try {
-    study_points_into(surface, options, out);
-  } catch (const DeadlinePassed& e) {
-    out.stopped = std::string("time limit reached at ") + e.what();
+    study_points_into(surface, options, out, budget);
+  } catch (const LimitReached& e) {
+    out.stopped = e.what();
+    out.stopped_stage = e.stage;
+    out.stopped_by_memory = e.memory;
   }
   return out;
 }

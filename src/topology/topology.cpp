@@ -2,6 +2,8 @@
 // wrapper, and the checks of the graph.
 #include "topology/topology_detail.hpp"
 
+#include "polysurf/budget.hpp"
+
 #include <algorithm>
 #include <memory>
 #include <numeric>
@@ -35,9 +37,9 @@ int expected_degree(VertexKind k) {
 
 const char* to_string(EdgeColor c) { return c == EdgeColor::blue ? "blue" : c == EdgeColor::red ? "red" : "none"; }
 
-TopologyTimeout::TopologyTimeout(std::string stage_name, RidgeGraph partial_graph)
-    : std::runtime_error("time limit reached before " + stage_name), stage(std::move(stage_name)),
-      partial(std::move(partial_graph)) {}
+TopologyTimeout::TopologyTimeout(std::string stage_name, RidgeGraph partial_graph, std::string message, bool memory_limit)
+    : std::runtime_error(message.empty() ? "time limit reached before " + stage_name : message),
+      stage(std::move(stage_name)), partial(std::move(partial_graph)), memory(memory_limit) {}
 
 Box to_box(const Domain& d) { return Box{d.u0, d.u1, d.v0, d.v1}; }
 
@@ -58,8 +60,10 @@ RidgeGraph partial_graph(const std::vector<FibrePoints>& fibres) {
 
 }  // namespace
 
-RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> study, const TopologyOptions& options,
-                          const EdgeColoring& coloring) {
+namespace {
+
+RidgeGraph curve_topology_into(const ZPoly& f, const Box& d, std::vector<StudyBox> study, const TopologyOptions& options,
+                               const EdgeColoring& coloring, detail::Budget& budget, std::vector<FibrePoints>& done) {
   if (f.is_zero()) throw TopologyError("the curve polynomial is zero");
   if (!(d.u0 < d.u1 && d.v0 < d.v1)) throw TopologyError("empty domain");
   // A corner on the curve is a vertex of the side fibre v = v0 or v1 (intermediate_fibre), when
@@ -70,9 +74,10 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
       if (f.sign_at(*u, *v) == 0 && (fu.sign_at(*u, *v) == 0 || fv.sign_at(*u, *v) == 0))
         throw TopologyError("the curve passes through the corner (" + u->str() + ", " + v->str() +
                             ") of D tangent to a side or singular (not generic)");
-  auto step = [&](const char* name, const std::vector<FibrePoints>& done) {
-    if (options.deadline && Clock::now() > *options.deadline) throw TopologyTimeout(name, partial_graph(done));
-    if (options.progress) options.progress(name);
+  // Each step records the fibres certified so far (what a limit reached keeps).
+  auto step = [&](const char* name, const std::vector<FibrePoints>& certified) {
+    done = certified;
+    budget.step(name);
   };
   TopologySeconds sec;
   long rounds = 0;
@@ -199,6 +204,21 @@ RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> st
   return g;
 }
 
+}  // namespace
+
+RidgeGraph curve_topology(const ZPoly& f, const Box& d, std::vector<StudyBox> study, const TopologyOptions& options,
+                          const EdgeColoring& coloring) {
+  detail::install_throwing_allocators();
+  detail::Budget budget(options.deadline.value_or(Clock::time_point::max()), options.memory_bytes, options.progress);
+  const detail::BudgetScope scope(&budget);
+  std::vector<FibrePoints> done;
+  try {
+    return curve_topology_into(f, d, std::move(study), options, coloring, budget, done);
+  } catch (const detail::LimitReached& e) {
+    throw TopologyTimeout(e.stage, partial_graph(done), e.what(), e.memory);
+  }
+}
+
 std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& domain) {
   std::vector<StudyBox> out;
   for (const auto& [name, sys] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
@@ -207,25 +227,28 @@ std::vector<StudyBox> ridge_study_boxes(const StudyPoints& st, const Domain& dom
   // umbilic (1 or 3 branches; the cubic part nonzero: multiplicity 3), a purple point is a
   // crossing (delta(P2) > 0: two real branches, not an isolated point; multiplicity 2), a
   // critical point is not singular (P_v != 0: no other real singular point in D).
+  const std::string advice =
+      ": the method of chapter 7 cannot follow the ridges through such a point; perturb the surface's coefficients "
+      "slightly or choose a domain without it";
   const auto at = [](const StudyPoint& p) {
     return " near (" + std::to_string(p.box.u0.to_double()) + ", " + std::to_string(p.box.v0.to_double()) + ")";
   };
   for (const StudyPoint& p : st.S_u.points) {
     if (p.kind != 1 && p.kind != 3)
       throw TopologyError("an umbilic" + at(p) + " with an undecided number of ridges: delta(P3) not certified nonzero "
-                          "(not generic, §7.3.1)");
+                          "(not generic, §7.3.1)" + advice);
     out.push_back(StudyBox{p.box, p.kind == 3 ? VertexKind::umbilic3 : VertexKind::umbilic1, p.refine});
   }
   for (const StudyPoint& p : st.S_p.points) {
     if (p.kind != 1)
-      throw TopologyError("a purple point" + at(p) + " where delta(P2) is not certified positive (not generic, §7.3.1)");
+      throw TopologyError("a purple point" + at(p) + " where delta(P2) is not certified positive (not generic, §7.3.1)" + advice);
     out.push_back(StudyBox{p.box, VertexKind::purple, p.refine});
   }
   for (const StudyPoint& p : st.S_c.points) {
     if (p.kind == 0)
       throw TopologyError("a critical point" + at(p) +
                           " where P_v is not certified nonzero: a singular point of P that is neither an umbilic nor a "
-                          "purple point (not generic, §7.3.1)");
+                          "purple point (not generic, §7.3.1)" + advice);
     out.push_back(StudyBox{p.box, VertexKind::critical, p.refine});
   }
   for (const StudyPoint& p : st.S_b.points) {
@@ -270,6 +293,38 @@ RidgeGraph ridge_topology(const RidgeCurve& r, const Domain& domain, const Study
     return s == RidgeSign::blue ? EdgeColor::blue : s == RidgeSign::red ? EdgeColor::red : EdgeColor::none;
   };
   return curve_topology(r.P, to_box(domain), ridge_study_boxes(st, domain), options, coloring);
+}
+
+Surface with_parameters_exchanged(const Surface& s) {
+  Surface t;
+  t.kind = SurfaceKind::parametric;
+  t.domain = Domain{s.domain.v0, s.domain.v1, s.domain.u0, s.domain.u1};
+  const slong swap[2] = {var_v, var_u};  // u -> v, v -> u
+  for (const auto& [from, to] : {std::pair{&s.x, &t.x}, {&s.y, &t.y}, {&s.z, &t.z}})
+    fmpq_mpoly_compose_fmpq_mpoly_gen(to->get(), from->get(), swap, qctx(), qctx());
+  return t;
+}
+
+namespace {
+Box transposed(const Box& b) { return Box{b.v0, b.v1, b.u0, b.u1}; }
+}  // namespace
+
+void exchange_parameters(RidgeGraph& g) {
+  for (GraphVertex& x : g.vertices) {
+    x.box = transposed(x.box);
+    std::swap(x.u, x.v);
+  }
+  for (GraphEdge& e : g.edges)
+    e.color = e.color == EdgeColor::blue ? EdgeColor::red : e.color == EdgeColor::red ? EdgeColor::blue : e.color;
+  g.fibres_along_u = !g.fibres_along_u;
+}
+
+void exchange_parameters(StudyPoints& st) {
+  for (StudySystem* s : {&st.S_u, &st.S_p, &st.S_c, &st.S_b})
+    for (StudyPoint& p : s->points) {
+      p.box = transposed(p.box);
+      if (p.refine) p.refine = [f = std::move(p.refine)](const Rational& w) { return transposed(f(w)); };
+    }
 }
 
 std::vector<std::string> degree_violations(const RidgeGraph& g) {

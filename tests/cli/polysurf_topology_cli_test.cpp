@@ -3,7 +3,13 @@
 // a complete run (on a surface whose study points polysurf_study can compute).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <fcntl.h>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -27,11 +33,19 @@ int lines(const std::string& s) {
   return n;
 }
 
+// Lines of stderr that are errors (progress lines of long steps start "jetridge polysurf:").
+int error_lines(const std::string& s) {
+  int n = 0;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) n += line.rfind("jetridge: ", 0) == 0;
+  return n;
+}
+
 TEST(cli_polysurf_topology, HelpExplains) {
   TempDir dir;
   const CliRun r = run_cli(dir, "polysurf topology --help");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* word : {"--json", "--svg", "--obj", "--time-limit", "--threads", "umbilic-3", "purple", "critical",
+  for (const char* word : {"--json", "--svg", "--obj", "--time-limit", "--memory", "--threads", "umbilic-3", "purple", "critical",
                            "border", "Sign_ridge", "complete"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
@@ -83,11 +97,190 @@ TEST(cli_polysurf_topology, TimeLimitInsideTheStudyPoints) {
   EXPECT_NE(r.err.find("time limit of"), std::string::npos) << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
   EXPECT_EQ(j.at("complete"), false);
-  EXPECT_NE(j.at("stopped_before").get<std::string>().find("study points"), std::string::npos);
+  EXPECT_EQ(j.at("stopped").at("reason"), "time limit");
+  EXPECT_EQ(j.at("stopped_before").get<std::string>().rfind("S_", 0), 0u) << j.at("stopped_before");  // inside S_p or S_c
   const auto& sys = j.at("systems");
   EXPECT_EQ(sys.at("S_u").at("computed"), true);  // the umbilics take under a second
   EXPECT_EQ(sys.at("S_u").at("complex"), 160);
   EXPECT_EQ(sys.at("S_c").at("computed"), false);
+}
+
+// A small parametric surface whose purple points' special fibres (several points on a fibre,
+// solved in number fields) take minutes and, before the limits were checked inside them,
+// gigabytes: the time and memory limits are honoured inside that stage.
+const char* const kSpecialFibresSurface =
+    "domain -1 1 -1 1\nx u + 0.1*v^2\ny v + u^2/4\nz u*v + 0.2*u^3 + 0.1*v^3\n";
+
+// The CLI run directly (no shell), with its wall time and peak resident size (wait4's rusage
+// of the child alone).
+struct Measured {
+  int status = -1;
+  std::string err;
+  double seconds = 0;
+  double peak_bytes = 0;
+};
+Measured run_measured(const TempDir& dir, std::vector<std::string> args) {
+  const std::string err = dir.path("measured-stderr.txt");
+  args.insert(args.begin(), JETRIDGE_CLI);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), null = open("/dev/null", O_WRONLY);
+    dup2(fd, 2);
+    dup2(null, 1);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Measured m;
+  int status = 0;
+  struct rusage ru {};
+  wait4(pid, &status, 0, &ru);
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  m.peak_bytes = static_cast<double>(ru.ru_maxrss) * 1024;
+  m.err = testing::read_file(err);
+  return m;
+}
+
+void expect_partial_with_umbilics(const nlohmann::json& j, const std::string& reason) {
+  EXPECT_EQ(j.at("complete"), false);
+  EXPECT_EQ(j.at("stopped").at("reason"), reason);
+  EXPECT_FALSE(j.at("stopped").at("stage").get<std::string>().empty());
+  const auto& su = j.at("systems").at("S_u");
+  ASSERT_EQ(su.at("computed"), true);  // the umbilics take milliseconds here: kept, with their boxes
+  EXPECT_EQ(su.at("points").size(), su.at("in_domain").get<std::size_t>());
+  for (const auto& p : su.at("points")) {
+    EXPECT_LE(p.at("box").at("u")[0].get<double>(), p.at("box").at("u")[1].get<double>());
+    EXPECT_TRUE(p.at("kind") == 1 || p.at("kind") == 3) << p;
+  }
+  const auto& missing = j.at("missing");
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "graph"), missing.end()) << missing;
+  EXPECT_NE(std::find(missing.begin(), missing.end(), "S_c"), missing.end()) << missing;
+  EXPECT_EQ(j.count("vertices"), 0u);
+}
+
+TEST(cli_polysurf_topology, TimeLimitHonouredInsideTheFibreSolving) {
+  TempDir dir;
+  const std::string surf = dir.write("fibres.surf", kSpecialFibresSurface), json = dir.path("g.json");
+  const Measured m = run_measured(dir, {"polysurf", "topology", surf, "--json", json, "--time-limit", "5"});
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_LT(m.seconds, 6.0) << m.err;  // the bound: the limit plus at most one second
+  EXPECT_EQ(lines(m.err.substr(m.err.rfind("jetridge: "))), 1) << m.err;
+  EXPECT_NE(m.err.find("time limit of 5 s reached during S_p"), std::string::npos) << m.err;
+  expect_partial_with_umbilics(nlohmann::json::parse(testing::read_file(json)), "time limit");
+}
+
+TEST(cli_polysurf_topology, MemoryLimitRespected) {
+  // 96 MiB: the fibre solving's subresultants need more; refused before they start, or stopped
+  // when the resident size passes the limit, never far beyond it.
+  TempDir dir;
+  const std::string surf = dir.write("fibres.surf", kSpecialFibresSurface), json = dir.path("g.json");
+  const double limit = 96.0 * 1024 * 1024;
+  const Measured m = run_measured(dir, {"polysurf", "topology", surf, "--json", json, "--memory", "96M"});
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_NE(m.err.find("memory limit of 101 MB"), std::string::npos) << m.err;
+  EXPECT_LE(m.peak_bytes, 1.05 * limit) << m.err;
+  expect_partial_with_umbilics(nlohmann::json::parse(testing::read_file(json)), "memory limit");
+  // Bad values: one line, nothing written.
+  std::filesystem::remove(json);
+  for (const char* bad : {"0", "-1G", "12Q", "1G5", "10M", "nan"}) {
+    const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(json) +
+                                      " --memory " + shell_quoted(bad));
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--memory must be a size"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(json));
+  }
+}
+
+nlohmann::json run_topology_json(const TempDir& dir, const std::string& surface_text, CliRun* run = nullptr) {
+  const std::string surf = dir.write("s.surf", surface_text), json = dir.path("g.json");
+  std::filesystem::remove(json);
+  const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(json));
+  if (run) *run = r;
+  if (r.status != 0) return nlohmann::json();
+  return nlohmann::json::parse(testing::read_file(json));
+}
+
+int edges_of_color(const nlohmann::json& j, const std::string& color) {
+  int n = 0;
+  for (const auto& e : j.at("edges")) n += e.at("color") == color;
+  return n;
+}
+
+TEST(cli_polysurf_topology, OtherFibresWhenTheNaturalProjectionIsNotGeneric) {
+  // No pair of A - D, B, C and no pair of a, a', b, b' is generic in u (equal degrees), and
+  // the purple point at the origin has a branch along its fibre v = 0, so its box cannot be
+  // regularized: the graph is computed in the fibres u = const, in the surface's own (u, v).
+  TempDir dir;
+  CliRun r;
+  const nlohmann::json j = run_topology_json(dir, "domain -1 1 -1 1\nx u\ny v + 0.1*u^2\nz 0.5*u^2 + 0.3*v^2 + 0.2*u*v^2\n", &r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(j.at("complete"), true);
+  EXPECT_EQ(j.at("fibres"), "u = const");
+  EXPECT_NE(j.at("fibres_choice").get<std::string>().find("did not regularize"), std::string::npos);
+  const auto& c = j.at("counts");
+  EXPECT_EQ(c.at("umbilic-1"), 1);
+  EXPECT_EQ(c.at("umbilic-3"), 0);
+  EXPECT_EQ(c.at("purple"), 1);
+  EXPECT_EQ(c.at("critical"), 2);
+  EXPECT_EQ(c.at("border"), 6);
+  EXPECT_EQ(c.at("edges"), 34);
+  EXPECT_EQ(c.at("components"), 2);
+  EXPECT_TRUE(j.at("degree_violations").empty());
+  // The purple point is at the origin in (u, v).
+  bool purple_at_origin = false;
+  for (const auto& x : j.at("vertices"))
+    if (x.at("kind") == "purple")
+      purple_at_origin = x.at("box").at("u")[0] <= 0.0 && x.at("box").at("u")[1] >= 0.0 &&
+                         x.at("box").at("v")[0] <= 0.0 && x.at("box").at("v")[1] >= 0.0;
+  EXPECT_TRUE(purple_at_origin);
+  // The same surface written with u and v exchanged is computed in its fibres v = const: the
+  // same graph transposed, blue and red exchanged (the normal is reversed).
+  const nlohmann::json t = run_topology_json(dir, "domain -1 1 -1 1\nx v\ny u + 0.1*v^2\nz 0.5*v^2 + 0.3*u^2 + 0.2*v*u^2\n", &r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(t.at("fibres"), "v = const");
+  EXPECT_EQ(t.at("counts"), j.at("counts"));
+  EXPECT_EQ(edges_of_color(t, "blue"), edges_of_color(j, "red"));
+  EXPECT_EQ(edges_of_color(t, "red"), edges_of_color(j, "blue"));
+  ASSERT_EQ(t.at("vertices").size(), j.at("vertices").size());
+  for (std::size_t i = 0; i < j.at("vertices").size(); ++i) {
+    EXPECT_EQ(t.at("vertices")[i].at("u"), j.at("vertices")[i].at("v"));
+    EXPECT_EQ(t.at("vertices")[i].at("v"), j.at("vertices")[i].at("u"));
+  }
+}
+
+TEST(cli_polysurf_topology, OnlyPropertiesOfTheSurfaceAreRefused) {
+  // Each refusal names the property of §7.3.1, the place (in the surface's (u, v)) and what to do.
+  TempDir dir;
+  CliRun r;
+  // Mirror-symmetric: the ridge line v = 0 lies along a fibre (removed by the fibres u = const),
+  // and the umbilic at the origin has a Monge cubic u^3 with delta(P3) = 0.
+  run_topology_json(dir, "domain -1 1 -1 1\nheight 0.5*u^2 + 0.5*v^2 + u^3\n", &r);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  for (const char* word : {"umbilic near (0.000000, 0.000000)", "delta(P3)", "§7.3.1", "perturb"})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << ": " << r.err;
+  // The monkey saddle: two ridges of one colour cross away from the umbilic (a singular point
+  // of P that is neither an umbilic nor a purple point).
+  run_topology_json(dir, "domain -1 1 -1 1\nheight u^3 - 3*u*v^2\n", &r);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  for (const char* word : {"critical point near", "P_v is not certified nonzero", "§7.3.1", "perturb"})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << ": " << r.err;
+  EXPECT_EQ(r.err.find("not normal"), std::string::npos) << r.err;
+}
+
+TEST(cli_polysurf_topology, UnclassifiedUmbilicsAreNotCountedAsOneRidge) {
+  TempDir dir;
+  const std::string surf = dir.write("d0.surf", "domain -1 1 -1 1\nheight 0.5*u^2 + 0.5*v^2 + u^3\n");
+  const CliRun r = run_cli(dir, "polysurf umbilics " + shell_quoted(surf) + " --json " + shell_quoted(dir.path("u.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Two umbilics in D: (0, 0) with delta(P3) = 0 (u^3) and one 1-ridge.
+  EXPECT_NE(r.out.find("2 in the domain (0 3-ridge, 1 1-ridge, 1 unclassified"), std::string::npos) << r.out;
 }
 
 // A complete run: the schema of GRAPH.json, and the SVG and OBJ consistent with it.

@@ -24,23 +24,14 @@ struct CurvatureArgs {
   bool lenient = false, quiet = false, white = false, no_legend = false;
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 void run_curvature(const CurvatureArgs& a) {
   using clock = std::chrono::steady_clock;
-  const std::string ext = lower_extension(a.output);
-  if (ext != ".csv" && ext != ".ply")
-    throw std::invalid_argument(a.output + ": output must end in .csv or .ply");
+  const std::string ext = cli_checks::lower_extension(a.output);  // .csv or .ply (checked when parsed)
   jetridge::EstimateOptions options = a.fit.resolve();
   jetridge::RenderOptions render;
   a.picture.check();
   if (a.png.empty() && !a.picture.up.empty()) throw std::invalid_argument("--up needs --png");
   if (!a.png.empty()) {
-    if (lower_extension(a.png) != ".png") throw std::invalid_argument("--png " + a.png + ": must end in .png");
     parse_picture_size(a.size, render.width, render.height);
     if (!a.view.empty()) render.automatic_view = false, render.view = parse_view_angles(a.view);
     render.white_background = a.white;
@@ -72,6 +63,26 @@ void run_curvature(const CurvatureArgs& a) {
   bar.finish();
   const auto t2 = clock::now();
 
+  RunSummary s;
+  s.input = a.input;
+  s.output = a.output;
+  if (!a.png.empty()) s.output += ", " + a.png;
+  s.vertices = positions.size() / 3;
+  s.faces = sample.is_mesh ? sample.mesh.num_faces() : 0;
+  s.point_cloud = !sample.is_mesh;
+  s.read_s = std::chrono::duration<double>(t1 - t0).count();
+  s.fit_s = std::chrono::duration<double>(t2 - t1).count();
+  s.options = options;
+  // Nothing at all could be fitted: say so, write nothing, fail.
+  const std::size_t fitted = fitted_vertices(q);
+  if (fitted == 0) {
+    s.output = "none written";
+    if (!a.quiet) print_summary(stdout, s, q);
+    throw std::runtime_error(a.input + ": none of the " + std::to_string(q.size()) +
+                             " vertices could be fitted (each needs at least 3 usable points around it, not all on "
+                             "a line); nothing written");
+  }
+
   static const std::vector<jetridge::index_t> no_faces;
   if (ext == ".csv") jetridge::write_quantities_csv(a.output, positions, q);
   else {
@@ -89,17 +100,9 @@ void run_curvature(const CurvatureArgs& a) {
   const auto t3 = clock::now();
 
   if (!a.quiet) {
-    RunSummary s;
-    s.input = a.input;
-    s.output = a.output;
-    s.vertices = positions.size() / 3;
-    s.faces = sample.is_mesh ? sample.mesh.num_faces() : 0;
-    s.point_cloud = !sample.is_mesh;
-    s.read_s = std::chrono::duration<double>(t1 - t0).count();
-    s.fit_s = std::chrono::duration<double>(t2 - t1).count();
     s.write_s = std::chrono::duration<double>(t3 - t2).count();
-    s.options = options;
     print_summary(stdout, s, q);
+    for (const std::string& w : jetridge::fit_warnings(q, options, {})) print_warning("curvature", w);
   }
 }
 
@@ -112,13 +115,17 @@ void register_curvature_command(CLI::App& app) {
       "Estimate normal, principal curvatures k1 >= k2 and directions, Monge coefficients b0..b3, c0..c4 and "
       "P1, P2 at every vertex of a mesh (OFF, OBJ, PLY, STL) or point of a cloud (XYZ, PLY without faces) "
       "by fitting osculating jets (thesis ch. 4)");
-  cmd->add_option("INPUT", args->input, "Mesh or point cloud")->required();
+  cmd->add_option("INPUT", args->input, "Mesh or point cloud")->check(cli_checks::input("mesh or point cloud"))->required();
   cmd->add_option("-o,--output", args->output,
                   "OUT.csv (one row per input vertex, in input order) or OUT.ply (binary, per-vertex properties)")
+      ->check(cli_checks::output({".csv", ".ply"}))
       ->required();
-  auto* png = cmd->add_option("--png", args->png, "Picture of the shaded mesh, coloured by --color (PNG)");
-  cmd->add_option("--view", args->view, "Viewing direction AZ,EL in degrees around the up axis (see jetridge ridges)")->needs(png);
-  cmd->add_option("--size", args->size, "Picture size WxH in pixels")->needs(png)->capture_default_str();
+  auto* png = cmd->add_option("--png", args->png, "Picture of the shaded mesh, coloured by --color (PNG)")
+                  ->check(cli_checks::output({".png"}));
+  cmd->add_option("--view", args->view, "Viewing direction AZ,EL in degrees around the up axis (see jetridge ridges)")
+      ->check(view_check())
+      ->needs(png);
+  cmd->add_option("--size", args->size, "Picture size WxH in pixels")->check(size_check())->needs(png)->capture_default_str();
   cmd->add_flag("--white", args->white, "White background in the picture (default dark)")->needs(png);
   cmd->add_flag("--no-legend", args->no_legend, "No colour bar in the picture")->needs(png);
   args->picture.add_to(*cmd, nullptr, false, "the PLY output's vertex colours (default mean) and the picture");

@@ -1,12 +1,17 @@
 // jetridge demo: the main job on the embedded default example — the thesis's
-// (4,4) Bezier surface as a 60k-vertex mesh, its differential quantities, and
-// their errors against the exact values of the analytic surface.
+// (4,4) Bezier surface as a 60k-vertex mesh, its differential quantities and
+// their errors against the exact values of the analytic surface, then its
+// ridges and umbilics (ch. 5) as polylines, a JSON report and a picture.
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "summary.hpp"
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
+#include <jetridge/render.hpp>
+#include <jetridge/ridge_io.hpp>
+#include <jetridge/ridges.hpp>
 #include <jetridge/surfaces.hpp>
 
 #include <algorithm>
@@ -78,6 +83,40 @@ void run_demo(const DemoArgs& a) {
   std::printf("accuracy   against the exact surface at %zu interior vertices (curvature errors relative to max(|k|, 1)):\n", count);
   std::printf("           sin(normal angle) mean %.2e max %.2e; k1 mean %.2e max %.2e; k2 mean %.2e max %.2e\n",
               en / count, en_max, e1 / count, e1_max, e2 / count, e2_max);
+  for (const std::string& w : jetridge::fit_warnings(q, options, {})) print_warning("demo", w);
+
+  // The ridges and umbilics of the same jets (as `jetridge ridges bezier.off -o .vtk --report .json --png .png`).
+  const auto t3 = clock::now();
+  jetridge::RidgeOptions ro;
+  ro.threads = a.threads;
+  const jetridge::RidgeReport report = jetridge::extract_ridges(jetridge::view(mesh), q, ro);
+  const auto t4 = clock::now();
+  const std::string vtk = (fs::path(a.dir) / "bezier-ridges.vtk").string();
+  const std::string json = (fs::path(a.dir) / "bezier-ridges.json").string();
+  const std::string png = (fs::path(a.dir) / "bezier-ridges.png").string();
+  jetridge::write_ridges(vtk, report);
+  jetridge::RenderOptions render;
+  render.threads = a.threads;
+  jetridge::write_png(png, jetridge::render_ridges(jetridge::view(mesh), report, render));
+  jetridge::RidgeRunInfo info;
+  info.input = off;
+  info.vertices = mesh.num_vertices();
+  info.faces = mesh.num_faces();
+  info.fit = options;
+  info.fit.progress = nullptr;
+  info.warnings = jetridge::fit_warnings(q, options, {});
+  info.ridges = ro;
+  info.timings_s_before = {{"jets", s.fit_s}};
+  info.timings_s_after = {{"write_and_render", std::chrono::duration<double>(clock::now() - t4).count()}};
+  jetridge::write_ridge_report(json, report, info);
+  std::size_t three = 0, blue = 0;
+  for (const jetridge::Umbilic& u : report.umbilics) three += u.ridges == 3;
+  for (const jetridge::RidgeLine& l : report.lines) blue += l.color == jetridge::RidgeColor::blue;
+  std::printf("ridges     %zu umbilics (%zu 3-ridge), %zu lines (%zu blue, %zu red), %zu turning, %zu purple points, %.3fs\n",
+              report.umbilics.size(), three, report.lines.size(), blue, report.lines.size() - blue,
+              report.turning_points.size(), report.purple_points.size(), std::chrono::duration<double>(t4 - t3).count());
+  std::printf("output     %s, %s, %s\n", vtk.c_str(), json.c_str(), png.c_str());
+  for (const std::string& w : report.warnings) print_warning("demo", w);
 }
 
 }  // namespace
@@ -87,9 +126,10 @@ void register_demo_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "Run the main job on the embedded example: mesh the thesis's (4,4) Bezier surface (60k vertices), estimate "
-      "its differential quantities (degree 4), write CSV and PLY, and report the accuracy against the exact surface");
-  cmd->add_option("-o,--output-dir", args->dir, "Folder for the outputs")->capture_default_str();
-  cmd->add_option("-n,--resolution", args->n, "Grid cells per side")->check(CLI::Range(4, 5000))->capture_default_str();
-  cmd->add_option("--threads,-t", args->threads, "Threads (0: all cores)")->check(CLI::Range(0, 1024));
+      "its differential quantities (degree 4), write CSV and PLY, report the accuracy against the exact surface, "
+      "then extract its ridges and umbilics (ch. 5): bezier-ridges.vtk, .json (the report) and .png");
+  cmd->add_option("-o,--output-dir", args->dir, "Folder for the outputs")->check(cli_checks::directory())->capture_default_str();
+  cmd->add_option("-n,--resolution", args->n, "Grid cells per side")->check(cli_checks::integer(4, 5000))->capture_default_str();
+  cmd->add_option("--threads,-t", args->threads, "Threads (0: all cores)")->check(cli_checks::integer(0, 1024, "threads"));
   cmd->callback([args] { run_demo(*args); });
 }

@@ -1,4 +1,5 @@
 // jetridge generate SURFACE [options] -o OUT.off: the thesis's test meshes.
+#include "cli_checks.hpp"
 #include "commands.hpp"
 
 #include <jetridge/io.hpp>
@@ -77,8 +78,8 @@ void add_noise_options(CLI::App* cmd, ImperfectArgs& a) {
   cmd->add_option("--noise", a.noise,
                   "Move every vertex along the exact normal by Gaussian noise of this standard deviation, as a "
                   "fraction of the mean edge length (0.01: 1 %)")
-      ->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--noise-seed", a.noise_seed, "Seed of the noise")->capture_default_str();
+      ->check(cli_checks::number(0, 10, "mean edge lengths"));
+  cmd->add_option("--noise-seed", a.noise_seed, "Seed of the noise")->check(cli_checks::seed())->capture_default_str();
 }
 
 // The noise of --noise on a mesh of the surface, with its exact normals.
@@ -89,20 +90,8 @@ void apply_noise(jetridge::TriMesh& mesh, const Surface& surface, const Imperfec
   jetridge::perturb_along_normals(mesh, normals, a.noise, a.noise_seed);
 }
 
-// A finite number > 0 (kPositive's message prints DBL_MAX in full).
-const CLI::Validator kPositive(
-    [](std::string& text) {
-      double v = 0;
-      try {
-        std::size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) return "not a number: " + text;
-      } catch (const std::exception&) {
-        return "not a number: " + text;
-      }
-      return v > 0 && std::isfinite(v) ? std::string() : "must be a positive number: " + text;
-    },
-    "POSITIVE");
+// A finite length > 0 in model units (the surfaces are of size about 1).
+const CLI::Validator kPositive = cli_checks::number(0, 1e6, "model units", true);
 
 // Peak memory per vertex of each generator: maximum resident size over vertices measured with
 // /usr/bin/time (torus, grid 58 MB and ellipsoid 146 MB at 1e6 vertices, blend 104 MB at 4e4),
@@ -122,7 +111,7 @@ void add_cloud_options(CLI::App* cmd, CloudArgs& cloud) {
   cmd->add_option("--points", cloud.points,
                   "Write a point cloud instead: N random points, area-uniform on the surface (no mesh), as XYZ "
                   "(*.xyz), from --seed")
-      ->check(CLI::Range(4, 100000000));
+      ->check(cli_checks::integer(4, 100000000));
   cmd->add_flag("--normals", cloud.normals, "With --points: write the exact unit normals too (x y z nx ny nz)");
 }
 
@@ -178,7 +167,9 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 
 CLI::App* add_output(CLI::App* cmd, std::string& output) {
-  cmd->add_option("-o,--output", output, "Output mesh, OFF (*.off), written atomically")->required();
+  cmd->add_option("-o,--output", output, "Output mesh, OFF (*.off), or with --points the point cloud, XYZ (*.xyz); written atomically")
+      ->check(cli_checks::output({".off", ".xyz"}))
+      ->required();
   return cmd;
 }
 
@@ -192,11 +183,11 @@ void add_grid_command(CLI::App* generate, const std::string& name, const std::st
   cmd->add_option("-n,--resolution", args->n,
                   "Grid cells per side (default " + std::to_string(g.n) + ", i.e. " +
                       std::to_string((g.n + 1) * (g.n + 1)) + " vertices)")
-      ->check(CLI::Range(1, 20000));
+      ->check(cli_checks::integer(1, 20000));
   cmd->add_option("--perturb", args->perturbation,
                   "Move each grid point by (delta h, delta' h), delta, delta' uniform in [0, P] (the thesis uses 0.9)")
-      ->check(CLI::Range(0.0, 0.99));
-  cmd->add_option("--seed", args->seed, "Random seed of the perturbation or of --points")->capture_default_str();
+      ->check(cli_checks::number(0, 0.99, "grid steps"));
+  cmd->add_option("--seed", args->seed, "Random seed of the perturbation or of --points")->check(cli_checks::seed())->capture_default_str();
   cmd->add_flag("--irregular", imperfect->irregular,
                 "An irregular mesh instead of the grid: CGAL's 2D Delaunay refinement of the domain with about as "
                 "many vertices as the grid, lifted onto the surface");
@@ -248,18 +239,18 @@ void add_ellipsoid_command(CLI::App* generate, const std::shared_ptr<std::string
       ->capture_default_str();
   cmd->add_option("--vertices", args->vertices,
                   "About this many vertices: the frequency n whose 10 n^2 + 2 is nearest")
-      ->check(CLI::Range(12, 100000000))
+      ->check(cli_checks::integer(12, 100000000))
       ->capture_default_str();
   cmd->add_option("--frequency", args->frequency, "The frequency n itself (overrides --vertices)")
-      ->check(CLI::Range(1, 3000));
+      ->check(cli_checks::integer(1, 3000));
   cmd->add_option("--relax", args->relax,
                   "Relaxation steps on the surface (default 8 n, converged; 0: the scaled geodesic sphere)")
-      ->check(CLI::Range(0, 1000000));
+      ->check(cli_checks::integer(0, 1000000));
   cmd->add_flag("--irregular", imperfect->irregular,
                 "An irregular mesh instead: CGAL's Surface_mesher (Delaunay refinement) with about --vertices "
                 "vertices and its default error bound, vertices left off the surface by a few % of an edge");
   cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points (--irregular) and of --points")
-      ->capture_default_str();
+      ->check(cli_checks::seed())->capture_default_str();
   add_noise_options(cmd, *imperfect);
   add_cloud_options(cmd, args->cloud);
   cmd->callback([args, imperfect, output] {
@@ -306,11 +297,11 @@ void add_torus_command(CLI::App* generate, const std::shared_ptr<std::string>& o
       ->capture_default_str();
   cmd->add_option("--vertices", args->vertices,
                   "About this many vertices, the grid chosen for near-equilateral triangles on top of the tube")
-      ->check(CLI::Range(12, 100000000))
+      ->check(cli_checks::integer(12, 100000000))
       ->capture_default_str();
   cmd->add_option("--around", args->around, "Points per ring around the z axis (with --tube, overrides --vertices)")
-      ->check(CLI::Range(3, 1000000));
-  cmd->add_option("--tube", args->tube, "Rings around the tube, even (with --around)")->check(CLI::Range(4, 1000000));
+      ->check(cli_checks::integer(3, 1000000));
+  cmd->add_option("--tube", args->tube, "Rings around the tube, even (with --around)")->check(cli_checks::integer(4, 1000000));
   add_noise_options(cmd, *imperfect);
   cmd->callback([args, imperfect, output] {
     check_output(*output);
@@ -341,10 +332,10 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
   add_output(cmd, *output);
   cmd->add_option("--vertices", args->vertices,
                   "About this many vertices (sets --radius and --distance from a measured density; within a few %)")
-      ->check(CLI::Range(100, 50000000))
+      ->check(cli_checks::integer(100, 50000000))
       ->capture_default_str();
   cmd->add_option("--angle", args->angle, "Lower bound on facet angles, degrees (Surface_mesh_default_criteria_3)")
-      ->check(CLI::Range(1.0, 30.0))
+      ->check(cli_checks::number(1, 30, "degrees"))
       ->capture_default_str();
   cmd->add_option("--radius", args->radius,
                   "Upper bound on the radii of surface Delaunay balls (default from --vertices: 0.0045 at 40000)")
@@ -355,9 +346,9 @@ void add_blend_command(CLI::App* generate, const std::shared_ptr<std::string>& o
       ->check(kPositive);
   cmd->add_option("--error-bound", args->error_bound,
                   "Precision of the mesher's surface intersections, relative to the bounding radius")
-      ->check(CLI::Range(1e-15, 1e-2))
+      ->check(cli_checks::number(1e-15, 1e-2))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points, and of --points")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of CGAL's random initial points, and of --points")->check(cli_checks::seed())->capture_default_str();
   auto* irregular = cmd->add_flag("--irregular", imperfect->irregular,
                                   "Leave the vertices where the mesher puts them with CGAL's default error bound "
                                   "1e-3 (off the surface by a few % of an edge, like a scan) instead of moving them "

@@ -32,19 +32,23 @@ void add_common_options(CLI::App* cmd, CurveArgs& a, const char* what) {
   cmd->add_option("SURFACE", a.surface,
                   "Surface file: 'domain u0 u1 v0 v1' and 'height <poly>', or 'x/y/z <poly>', or 'bezier M N' "
                   "and its control points (examples/*.surf)")
+      ->check(polysurf_cli::surface_file())
       ->required();
   cmd->add_option(
          "-o,--output", a.output,
-         std::string(what) + " as one line 'c*u^i*v^j + ...' (readable by Singular, Maple, PARI/GP); - for stdout")
+         std::string(what) + " as one line 'c*u^i*v^j + ...' in OUT.txt (readable by Singular, Maple, PARI/GP); - for stdout")
+      ->check(cli_checks::output({".txt"}, true))
       ->required();
-  cmd->add_option("--stats", a.stats, "JSON: terms, total_degree, degree_u, degree_v, max_coeff_digits, seconds");
+  cmd->add_option("--stats", a.stats, "JSON: terms, total_degree, degree_u, degree_v, max_coeff_digits, seconds")
+      ->check(cli_checks::output({".json"}));
   cmd->add_option("--check", a.check,
                   "Self-check of the identities: exact (as polynomials), modular (random points mod a prime), none")
-      ->check(CLI::IsMember({"exact", "modular", "none"}))
+      ->check(cli_checks::choice({"exact", "modular", "none"}))
       ->capture_default_str();
   cmd->add_option("--time-limit", a.time_limit,
                   "Stop with an error after this many seconds, greater than 0 and at most 1e7, wherever the "
-                  "computation is; nothing is written. Default none");
+                  "computation is; nothing is written. Default none")
+      ->check(polysurf_cli::time_limit());
 }
 
 void summary(const std::string& name, const ps::ZPoly& p, double seconds, const std::string& output) {
@@ -119,7 +123,9 @@ void run_turning(const CurveArgs& a) {
 CLI::App* register_polysurf_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "polysurf",
-      "Exact ridges of polynomial parametric surfaces (thesis ch. 6-7): the ridge polynomial P, turning points");
+      "Exact ridges of polynomial parametric surfaces (thesis ch. 6-7): the ridge polynomial P (curve), the "
+      "turning-point polynomial Q (turning), the exact umbilics (umbilics), the certified plot of P = 0 (plot), the "
+      "study points (study) and the certified topology graph of the ridge curve (topology)");
   cmd->require_subcommand(1);
 
   auto curve = std::make_shared<CurveArgs>();

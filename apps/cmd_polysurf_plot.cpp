@@ -7,6 +7,7 @@
 #include <jetridge/polysurf_plot.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 #include <jetridge/render.hpp>
+#include <jetridge/warnings.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -233,8 +234,7 @@ void run_plot(const PlotArgs& a) {
     if (umbilic_error.empty())
       marks = umbilic_marks(umbilics, surface.domain, plot.resolution);
     else
-      std::fprintf(stderr, "jetridge polysurf plot: %s: umbilics not overlaid: %s\n", a.surface.c_str(),
-                   umbilic_error.c_str());
+      print_warning("polysurf plot", jetridge::warning("umbilics-not-overlaid", a.surface + ": " + umbilic_error));
   }
   const double seconds_umbilics = umbilics.seconds;
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
@@ -263,7 +263,7 @@ void run_plot(const PlotArgs& a) {
         {"grid_roots", plot.grid_roots},
         {"descartes_tests", plot.descartes_tests},
         {"refined_roots", plot.refined_roots},
-        {"threads", a.threads},
+        {"threads", plot.threads},  // used (--threads 0: all cores)
         {"counts",
          {{"lit", plot.lit_pixels().size()},
           {"blue", plot.count(ps::PixelColour::blue)},
@@ -318,24 +318,32 @@ void register_polysurf_plot_command(CLI::App* polysurf) {
       std::to_string(ps::max_plot_resolution) +
       "; a component of P = 0 inside one pixel, meeting no grid line, is not seen (Def. 19's n > n'). "
       "The JSON's seconds: ridge_curve (P), then the plot's stages summed over threads, plot_wall and total elapsed.");
-  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
-  c->add_option("-n,--resolution", a->resolution, "N: N x N pixels over the domain")->capture_default_str();
-  c->add_option("-o,--output", a->png, "PNG picture: white background, u to the right, v upward");
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->check(polysurf_cli::surface_file())->required();
+  c->add_option("-n,--resolution", a->resolution, "N: N x N pixels over the domain")
+      ->check(cli_checks::integer(1, ps::max_plot_resolution, "pixels"))
+      ->capture_default_str();
+  c->add_option("-o,--output", a->png, "PNG picture: white background, u to the right, v upward")
+      ->check(cli_checks::output({".png"}));
   c->add_option("--json", a->json,
                 "JSON: resolution, domain, fibres, roots, counts per colour, seconds per stage, and lit pixels as "
-                "[i, j, colour], pixel (i, j) = [i/N, (i+1)/N] x [j/N, (j+1)/N], i along u");
+                "[i, j, colour], pixel (i, j) = [i/N, (i+1)/N] x [j/N, (j+1)/N], i along u")
+      ->check(cli_checks::output({".json"}));
   c->add_option("--threads", a->threads, "Threads (0: all cores); the plot does not depend on it")
+      ->check(polysurf_cli::threads())
       ->capture_default_str();
-  c->add_option("--pixel-size", a->pixel_size, "Picture pixels per plot pixel (0: max(1, 512 / N))")
+  c->add_option("--pixel-size", a->pixel_size,
+                "Picture pixels per plot pixel, 0..8192 (0: max(1, 512 / N)); the picture at most 8192^2 pixels")
+      ->check(cli_checks::integer(0, 8192, "picture pixels"))
       ->capture_default_str();
   c->add_option("--refinements", a->refinements,
                 "Bisections of a root's interval when its colour is undecided, before reporting it undecided")
+      ->check(cli_checks::integer(0, 1000))
       ->capture_default_str();
   c->add_flag("--umbilics", a->umbilics,
               "Overlay the exact umbilics (as 'polysurf umbilics'): rings on the PNG, green 3-ridge, yellow 1-ridge; "
               "in the JSON with their exact boxes and the pixels the boxes meet");
   c->add_option("--check", a->check, "Self-check of P's identities: exact, modular (default, fast), none")
-      ->check(CLI::IsMember({"exact", "modular", "none"}))
+      ->check(cli_checks::choice({"exact", "modular", "none"}))
       ->capture_default_str();
   c->callback([a] { run_plot(*a); });
 }

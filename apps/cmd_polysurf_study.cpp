@@ -105,12 +105,16 @@ void register_polysurf_study_command(CLI::App* polysurf) {
       "(P on u = u0 and u = u1); distinct complex, real and in-domain solutions, certified boxes");
   c->footer("Each box contains exactly one solution of its system (exact elimination: modular subresultants with "
             "certified bounds, gcds, Descartes isolation; Arb balls for u). The study fibres are the lines v = const.");
-  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->check(polysurf_cli::surface_file())->required();
   c->add_option("--json", a->json, "Output JSON: systems {S_u, S_p, S_c, S_b} {complex, real, in_domain, points}, seconds")
+      ->check(cli_checks::output({".json"}))
       ->required();
   c->add_option("--width", a->width, "Largest box width in u and in v (exact decimal or fraction, > 0)")
+      ->check(polysurf_cli::box_width())
       ->capture_default_str();
   c->add_flag("--no-critical", a->no_critical, "Skip S_c (the largest system)");
-  c->add_option("--threads", a->threads, "Threads for the modular subresultants (0: all cores)")->capture_default_str();
+  c->add_option("--threads", a->threads, "Threads for the modular subresultants (0: all cores)")
+      ->check(polysurf_cli::threads())
+      ->capture_default_str();
   c->callback([a] { run_study(*a); });
 }

@@ -9,6 +9,7 @@
 #include <jetridge/polysurf_topology.hpp>
 #include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
+#include <jetridge/warnings.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -110,7 +111,7 @@ void run_topology(const TopologyArgs& a) {
               g.vertices.size(), n[int(ps::VertexKind::umbilic3)], n[int(ps::VertexKind::umbilic1)],
               n[int(ps::VertexKind::purple)], n[int(ps::VertexKind::critical)], n[int(ps::VertexKind::border)],
               g.edges.size(), ps::connected_components(g), since(start));
-  for (const std::string& v : ps::degree_violations(g)) std::fprintf(stderr, "jetridge polysurf topology: warning: %s\n", v.c_str());
+  for (const std::string& v : ps::degree_violations(g)) print_warning("polysurf topology", jetridge::warning("graph-degree", v));
   std::printf("-> %s\n", a.json.c_str());
 }
 
@@ -131,14 +132,21 @@ void register_polysurf_topology_command(CLI::App* polysurf) {
       "color}, systems {S_u, S_p, S_c, S_b} {complex, real, in_domain}, counts, degree_violations, seconds per stage. "
       "With --time-limit the clock is checked between stages; when it runs out the command stops with an error and "
       "GRAPH.json holds what was certified, with \"complete\": false.");
-  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
-  c->add_option("--json", a->json, "Output JSON (the graph, the systems' counts, seconds)")->required();
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->check(polysurf_cli::surface_file())->required();
+  c->add_option("--json", a->json, "Output JSON (the graph, the systems' counts, seconds)")
+      ->check(cli_checks::output({".json"}))
+      ->required();
   c->add_option("--svg", a->svg, "Output SVG: G over the domain (blue/red edges; 3-ridge umbilics green, 1-ridge "
-                                 "yellow, purple points pink, critical points black)");
-  c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)");
+                                 "yellow, purple points pink, critical points black)")
+      ->check(cli_checks::output({".svg"}));
+  c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)")
+      ->check(cli_checks::output({".obj"}));
   c->add_option("--time-limit", a->time_limit,
                 "Stop cleanly after this many seconds, greater than 0 and at most 1e7 (checked between stages); "
-                "default none");
-  c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants (0: all cores)")->capture_default_str();
+                "default none")
+      ->check(polysurf_cli::time_limit());
+  c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants (0: all cores)")
+      ->check(polysurf_cli::threads())
+      ->capture_default_str();
   c->callback([a] { run_topology(*a); });
 }

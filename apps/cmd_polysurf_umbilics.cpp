@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 #include <stdexcept>
 
 namespace {
@@ -40,11 +41,14 @@ void run_umbilics(const UmbilicArgs& a) {
   ticker.step("writing " + a.json);
   jetridge::write_file_atomic(a.json, ps::umbilics_json(u, surface, a.surface, *width));
   ticker.step("");
-  long three = 0;
-  for (const ps::Umbilic& m : u.umbilics) three += m.ridges == 3;
-  std::printf("S_u: %ld complex solutions, %ld real, %ld in the domain (%ld 3-ridge, %ld 1-ridge), %.3f s -> %s\n",
-              u.complex_solutions, u.real_solutions, u.in_domain, three,
-              static_cast<long>(u.umbilics.size()) - three, u.seconds, a.json.c_str());
+  // ridges 0: the sign of the Monge cubic's discriminant could not be certified (delta(P3) = 0).
+  long three = 0, one = 0, unclassified = 0;
+  for (const ps::Umbilic& m : u.umbilics) (m.ridges == 3 ? three : m.ridges == 1 ? one : unclassified) += 1;
+  std::string kinds = std::to_string(three) + " 3-ridge, " + std::to_string(one) + " 1-ridge";
+  if (unclassified > 0)
+    kinds += ", " + std::to_string(unclassified) + " unclassified (delta(P3) = 0: neither 1- nor 3-ridge is certain)";
+  std::printf("S_u: %ld complex solutions, %ld real, %ld in the domain (%s), %.3f s -> %s\n", u.complex_solutions,
+              u.real_solutions, u.in_domain, kinds.c_str(), u.seconds, a.json.c_str());
 }
 
 }  // namespace
@@ -60,12 +64,14 @@ void register_polysurf_umbilics_command(CLI::App* polysurf) {
       "Each box [u_box] x [v_box] contains exactly one umbilic (proved by exact elimination, "
       "subresultants and Descartes isolation; Arb balls for v), and is at most --width wide in u and v. "
       "u_box/v_box are doubles rounded outward; u_box_exact/v_box_exact the exact rational box.");
-  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->check(polysurf_cli::surface_file())->required();
   c->add_option("--json", a->json,
                 "Output JSON: complex, real, in_domain, umbilics [{u_box, v_box, u, v, ridges, u_box_exact, "
                 "v_box_exact}], method, seconds")
+      ->check(cli_checks::output({".json"}))
       ->required();
   c->add_option("--width", a->width, "Largest box width in u and in v (exact decimal or fraction, > 0)")
+      ->check(polysurf_cli::box_width())
       ->capture_default_str();
   c->callback([a] { run_umbilics(*a); });
 }

@@ -4,6 +4,7 @@
 #include "fit_options.hpp"
 #include "progress.hpp"
 #include "render_options.hpp"
+#include "summary.hpp"
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
@@ -79,56 +80,6 @@ class StageTicker {
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::string lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
-// An output path whose directory exists, checked before the long stages.
-void check_output(const std::string& path, const char* option) {
-  const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw std::invalid_argument(std::string(option) + " " + path + ": no directory " + dir.string());
-  if (std::filesystem::is_directory(p, ec)) throw std::invalid_argument(std::string(option) + " " + path + ": is a directory");
-}
-
-double parse_number(const std::string& s, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(v)) throw std::invalid_argument(what);
-  return v;
-}
-
-jetridge::ViewAngles parse_view(const std::string& s) {
-  const std::string what = "--view " + s + ": expected AZ,EL in degrees (elevation -90..90), e.g. 30,35";
-  const auto comma = s.find(',');
-  if (comma == std::string::npos) throw std::invalid_argument(what);
-  jetridge::ViewAngles v;
-  v.azimuth = parse_number(s.substr(0, comma), what);
-  v.elevation = parse_number(s.substr(comma + 1), what);
-  if (v.elevation < -90 || v.elevation > 90) throw std::invalid_argument(what);
-  return v;
-}
-
-void parse_size(const std::string& s, int& w, int& h) {
-  const std::string what = "--size " + s + ": expected WxH, each 16..16384 pixels, at most 64 megapixels, e.g. 1200x900";
-  const auto x = s.find_first_of("xX");
-  if (x == std::string::npos) throw std::invalid_argument(what);
-  const double a = parse_number(s.substr(0, x), what), b = parse_number(s.substr(x + 1), what);
-  if (a != std::floor(a) || b != std::floor(b) || a < 16 || b < 16 || a > 16384 || b > 16384 ||
-      a * b > static_cast<double>(jetridge::max_picture_pixels))
-    throw std::invalid_argument(what);
-  w = static_cast<int>(a), h = static_cast<int>(b);
-}
-
 void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jetridge::EstimateOptions& fit,
                    const jetridge::ScaleChoice& scale, const jetridge::RidgeReport& r,
                    const std::vector<std::pair<std::string, double>>& timings,
@@ -178,7 +129,9 @@ void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jet
               r.lines.size(), count[0][0], count[0][1], count[0][2], count[1][0], count[1][1], count[1][2], closed, crest,
               points);
   std::printf("points     %zu turning, %zu purple", r.turning_points.size(), r.purple_points.size());
-  if (r.odd_triangles) std::printf("; %zu triangles with an odd number of crossings (mesh not compliant)", r.odd_triangles);
+  if (r.odd_triangles)
+    std::printf("; %zu triangles with 1 or 3 crossings, no segment drawn (mesh not compliant there: docs/warnings.md)",
+                r.odd_triangles);
   std::printf("\ntime      ");
   double total = 0;
   for (const auto& [stage, s] : timings) {
@@ -197,22 +150,13 @@ void run_ridges(const RidgesArgs& a) {
   // Everything that can be refused is refused before the long stages.
   if (a.output.empty() && a.report.empty() && a.png.empty())
     throw std::invalid_argument("nothing to write: give -o RIDGES.{vtk,obj,ply}, --report REPORT.json or --png PICTURE.png");
-  if (!a.output.empty()) {
-    ridge_format_of(a.output);
-    check_output(a.output, "-o");
-  }
-  if (!a.report.empty()) {
-    if (lower_extension(a.report) != ".json") throw std::invalid_argument("--report " + a.report + ": must end in .json");
-    check_output(a.report, "--report");
-  }
+  // The outputs' names and folders, --size and --view are checked when parsed (cli_checks.hpp).
   RenderOptions render;
   if (!a.png.empty()) {
-    if (lower_extension(a.png) != ".png") throw std::invalid_argument("--png " + a.png + ": must end in .png");
-    check_output(a.png, "--png");
-    parse_size(a.size, render.width, render.height);
+    parse_picture_size(a.size, render.width, render.height);
     if (!a.view.empty()) {
       render.automatic_view = false;
-      render.view = parse_view(a.view);
+      render.view = parse_view_angles(a.view);
     }
     render.white_background = a.white;
     render.legend = !a.no_legend;
@@ -343,8 +287,8 @@ void run_ridges(const RidgesArgs& a) {
     print_summary(a, mesh, fit, scale, report, all, sample.is_mesh ? nullptr : &cloud);
   }
   if (!a.quiet) {
-    for (const std::string& w : fit_warns) std::fprintf(stderr, "jetridge ridges: warning: %s\n", w.c_str());
-    for (const std::string& w : report.warnings) std::fprintf(stderr, "jetridge ridges: warning: %s\n", w.c_str());
+    for (const std::string& w : fit_warns) print_warning("ridges", w);
+    for (const std::string& w : report.warnings) print_warning("ridges", w);
   }
 }
 
@@ -359,18 +303,23 @@ void register_ridges_command(CLI::App& app) {
       "sharpness; as polylines, a JSON report and a picture. A point cloud's jets are fitted on its points, and "
       "the lines are traced on a surface through them (advancing-front reconstruction)");
   cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL) or point cloud (XYZ, PLY without faces)")
+      ->check(cli_checks::input("mesh or point cloud"))
       ->required();
   cmd->add_option("-o,--output", args->output,
                   "Ridge polylines by extension: .vtk (VTK legacy polydata, ParaView), .obj (v/l lines with vertex "
-                  "colours, MeshLab), .ply (vertices and edges with colours)");
+                  "colours, MeshLab), .ply (vertices and edges with colours)")
+      ->check(cli_checks::output({".vtk", ".obj", ".ply"}));
   cmd->add_option("--report", args->report,
-                  "JSON report: umbilics, ridge lines with their points, turning and purple points, timings, options");
-  auto* png = cmd->add_option("--png", args->png, "Picture of the shaded mesh with the ridges and umbilics (PNG)");
+                  "JSON report: umbilics, ridge lines with their points, turning and purple points, timings, options")
+      ->check(cli_checks::output({".json"}));
+  auto* png = cmd->add_option("--png", args->png, "Picture of the shaded mesh with the ridges and umbilics (PNG)")
+                  ->check(cli_checks::output({".png"}));
   cmd->add_option("--view", args->view,
                   "Viewing direction AZ,EL in degrees (azimuth around +z from +x, elevation above the xy plane). "
                   "Default: 30,35; a height field is seen from above (-60,55)")
+      ->check(view_check())
       ->needs(png);
-  cmd->add_option("--size", args->size, "Picture size WxH in pixels")->needs(png)->capture_default_str();
+  cmd->add_option("--size", args->size, "Picture size WxH in pixels")->check(size_check())->needs(png)->capture_default_str();
   cmd->add_flag("--white", args->white, "White background in the picture (default dark)")->needs(png);
   cmd->add_flag("--no-legend", args->no_legend, "No legend in the picture")->needs(png);
   args->picture.add_to(*cmd, png, true);
@@ -378,19 +327,19 @@ void register_ridges_command(CLI::App& app) {
   cmd->add_option("--tag", args->tag,
                   "Elliptic/hyperbolic tag: 3, the third-order rule on each triangle (§5.4.4); 4, the sign of P1 "
                   "(blue) or P2 (red), which needs degree 4")
-      ->check(CLI::IsMember({3, 4}))
+      ->check(cli_checks::choice({"3", "4"}))
       ->capture_default_str();
   cmd->add_option("--umbilic-patch", args->umbilic_patch,
                   "Umbilic patch size, a multiple of the largest 1-ring grade (§5.4.2)")
-      ->check(CLI::Range(0.5, 100.0))
+      ->check(cli_checks::number(0.5, 100, "times the largest 1-ring grade"))
       ->capture_default_str();
   auto* filter = cmd->add_option("--filter", args->filter,
                                  "Drop ridge lines below --threshold of: strength (integral of |k|), sharpness "
                                  "(integral of |P/(k1-k2)| times the squared model size, needs degree 4) (§5.5)")
-                     ->check(CLI::IsMember({"none", "strength", "sharpness"}))
+                     ->check(cli_checks::choice({"none", "strength", "sharpness"}))
                      ->capture_default_str();
-  auto* threshold = cmd->add_option("--threshold", args->threshold, "Threshold of --filter (scale independent)")
-                        ->check(CLI::NonNegativeNumber)
+  auto* threshold = cmd->add_option("--threshold", args->threshold, "Threshold of --filter, 0..1e15 (scale independent)")
+                        ->check(cli_checks::number(0, 1e15))
                         ->needs(filter);
   filter->needs(threshold);
   cmd->add_option("--umbilic-method", args->umbilics,
@@ -398,7 +347,7 @@ void register_ridges_command(CLI::App& app) {
                   "contour), regions (the index of every triangle from a discrete connection, summing to the Euler "
                   "characteristic; singular triangles the data cannot resolve taken together), auto (regions when the "
                   "automatic scale found noise, with the line significance test; else thesis)")
-      ->check(CLI::IsMember({"auto", "thesis", "regions"}))
+      ->check(cli_checks::choice({"auto", "thesis", "regions"}))
       ->capture_default_str();
   cmd->add_flag("--crest", args->crest, "Keep crest lines only (elliptic ridges of max(|k1|, |k2|))");
   cmd->add_flag("--binary", args->binary, "Binary VTK or PLY (default ASCII)");

@@ -1,4 +1,5 @@
 // jetridge study convergence: the convergence experiments of thesis §4.7.1 (Figs. 4.6–4.23).
+#include "cli_checks.hpp"
 #include "commands.hpp"
 
 #include <jetridge/study.hpp>
@@ -24,14 +25,17 @@ struct StudyArgs {
   bool no_fixed = false;
 };
 
-// "a-b" or "a" -> [a, b].
-std::pair<int, int> parse_range(const std::string& s, const char* what) {
-  int a = 0, b = 0;
-  char dash = 0, extra = 0;
-  const int got = std::sscanf(s.c_str(), "%d%c%d%c", &a, &dash, &b, &extra);
-  if (got == 1) return {a, a};
-  if (got == 3 && dash == '-' && a <= b) return {a, b};
-  throw std::invalid_argument(std::string(what) + ": expected N or A-B with A <= B, got '" + s + "'");
+// "a-b" or "a" -> [a, b], within [lo, hi].
+std::pair<int, int> parse_range(const std::string& s, const char* what, int lo, int hi) {
+  const std::string bad =
+      std::string(what) + " " + s + ": expected N or A-B with " + std::to_string(lo) + " <= A <= B <= " + std::to_string(hi);
+  const auto dash = s.find('-', 1);
+  long long a = 0, b = 0;
+  if (!cli_checks::parse_integer(s.substr(0, dash), a)) throw std::invalid_argument(bad);
+  b = a;
+  if (dash != std::string::npos && !cli_checks::parse_integer(s.substr(dash + 1), b)) throw std::invalid_argument(bad);
+  if (a < lo || b > hi || a > b) throw std::invalid_argument(bad);
+  return {static_cast<int>(a), static_cast<int>(b)};
 }
 
 // One line per (surface, scheme, quantity); a column per degree: slope [Theorem 12 order].
@@ -65,8 +69,8 @@ void print_slopes(std::FILE* out, const std::vector<jetridge::ConvergenceSlope>&
 void run_study(const StudyArgs& a) {
   jetridge::ConvergenceSpec spec;
   spec.surfaces = a.surfaces;
-  std::tie(spec.degree_min, spec.degree_max) = parse_range(a.degrees, "--degrees");
-  std::tie(spec.h_exponent_min, spec.h_exponent_max) = parse_range(a.h_exponents, "--h-exponents");
+  std::tie(spec.degree_min, spec.degree_max) = parse_range(a.degrees, "--degrees", 1, 9);
+  std::tie(spec.h_exponent_min, spec.h_exponent_max) = parse_range(a.h_exponents, "--h-exponents", 1, 10);
   spec.frame = a.frame == "axis" ? jetridge::FitFrame::axis : jetridge::FitFrame::pca;
   spec.samples = a.samples;
   spec.seed = a.seed;
@@ -120,25 +124,33 @@ void register_study_command(CLI::App& app) {
       "[-0.5,0.5]^2, by interpolation and approximation, against the exact values. Theorem 12 predicts errors "
       "O(h^n) for the normal and O(h^(n-1)) for the curvatures. Besides the h sweep, runs h = 2^-5 (exp) and "
       "2^-7 (poly) for the error-vs-degree figures.");
-  cmd->add_option("-o,--output", args->output, "CSV of errors per (surface, scheme, degree, h)")->required();
-  cmd->add_option("--plots", args->plots, "Directory for SVG figures (Figs. 4.6-4.23) and slopes.csv");
+  cmd->add_option("-o,--output", args->output, "CSV of errors per (surface, scheme, degree, h)")
+      ->check(cli_checks::output({".csv"}))
+      ->required();
+  cmd->add_option("--plots", args->plots, "Directory for SVG figures (Figs. 4.6-4.23) and slopes.csv")
+      ->check(cli_checks::directory());
   cmd->add_option("--surfaces", args->surfaces, "Comma-separated height fields: exp, poly")
       ->delimiter(',')
-      ->check(CLI::IsMember({"exp", "poly"}))
+      ->check(cli_checks::choice({"exp", "poly"}))
       ->capture_default_str();
-  cmd->add_option("--degrees", args->degrees, "Fitting degrees, N or A-B within 1-9")->capture_default_str();
-  cmd->add_option("--h-exponents", args->h_exponents, "Grid steps h = 2^-e of the sweep, e as N or A-B")
+  cmd->add_option("--degrees", args->degrees, "Fitting degrees, N or A-B within 1-9")
+      ->check(cli_checks::format("N|A-B", [](const std::string& t) { parse_range(t, "--degrees", 1, 9); }))
+      ->capture_default_str();
+  cmd->add_option("--h-exponents", args->h_exponents, "Grid steps h = 2^-e of the sweep, e as N or A-B within 1-10")
+      ->check(cli_checks::format("N|A-B", [](const std::string& t) { parse_range(t, "--h-exponents", 1, 10); }))
       ->capture_default_str();
   cmd->add_option("--samples", args->samples,
                   "Sample vertices per run: grid vertices of the central square [-1/4,1/4]^2 whose rings fit in "
                   "the grid, a seeded random subset over as many independently perturbed grids as needed; 0: "
                   "those of a single grid")
-      ->check(CLI::NonNegativeNumber)
+      ->check(cli_checks::integer(0, 1000000, "vertices"))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the grid perturbations and sample subsets")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "Seed of the grid perturbations and sample subsets")
+      ->check(cli_checks::seed())
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->check(cli_checks::integer(0, 1024, "threads"));
   cmd->add_option("--frame", args->frame, "Fitting frame: pca or axis (the thesis's, §4.6.2)")
-      ->check(CLI::IsMember({"pca", "axis"}))
+      ->check(cli_checks::choice({"pca", "axis"}))
       ->capture_default_str();
   cmd->add_flag("--no-fixed", args->no_fixed, "Skip the fixed-h runs of Figs. 4.12-4.23");
   cmd->callback([args] { run_study(*args); });

@@ -1,5 +1,6 @@
 // jetridge view INPUT [--ridges REPORT.json] [--curvature CSV|PLY] -o VIEW.html: an interactive
 // viewer in one self-contained HTML file (no network, no server).
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "fit_options.hpp"
 
@@ -58,13 +59,16 @@ void register_view_command(CLI::App& app) {
       "Write an interactive viewer: one self-contained HTML file (WebGL, no network, no server) with the mesh "
       "coloured by any curvature quantity, the ridges by class with strength/sharpness filters, umbilics, turning "
       "and purple points, principal directions, and the values of a clicked vertex");
-  cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL)")->required();
-  cmd->add_option("-o,--output", args->output, "VIEW.html")->required();
-  cmd->add_option("--ridges", args->ridges, "The JSON report of jetridge ridges --report (of the same mesh)");
+  cmd->add_option("INPUT", args->input, "Triangle mesh (OFF, OBJ, PLY, STL)")->check(cli_checks::input("mesh"))->required();
+  cmd->add_option("-o,--output", args->output, "VIEW.html")->check(cli_checks::output({".html", ".htm"}))->required();
+  cmd->add_option("--ridges", args->ridges, "The JSON report of jetridge ridges --report (of the same mesh)")
+      ->check(cli_checks::input("ridge report"));
   auto* curv = cmd->add_option("--curvature", args->curvature,
                                "Per-vertex quantities: the CSV or PLY of jetridge curvature (of the same mesh). "
-                               "Default: fitted here with the options below");
-  cmd->add_option("--up", args->up, "World axis up at first: x, y, z, -x, -y, -z (default z)");
+                               "Default: fitted here with the options below")
+                   ->check(cli_checks::input("quantities"));
+  cmd->add_option("--up", args->up, "World axis up at first: x, y, z, -x, -y, -z (default z)")
+      ->check(cli_checks::choice({"x", "y", "z", "-x", "-y", "-z"}));
   cmd->add_flag("--no-jets", args->no_jets, "No quantities (shading and ridges only)")->excludes(curv);
   cmd->add_flag("--no-deflate", args->no_deflate, "Arrays not deflated: a larger file (about 1.6 times) that opens faster");
   args->fit.add_to(*cmd);

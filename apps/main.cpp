@@ -1,4 +1,5 @@
 // jetridge — differential geometry of surfaces: jets, ridges and umbilics.
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "huge_pages.hpp"
 
@@ -18,6 +19,19 @@ int main(int argc, char** argv) {
   app.name("jetridge");
   app.require_subcommand(1);
   app.set_version_flag("--version", "jetridge 0.1.0");
+  // Parse errors in one line, naming the subcommand (subcommands inherit it: set before they are added).
+  app.failure_message(cli_checks::failure_line);
+  // Every option with what it accepts, from the definitions below (for the tests; not in --help).
+  app.add_flag_callback(
+         "--dump-options",
+         [&app] {
+           std::string out;
+           cli_checks::dump_options(app, "jetridge", out);
+           std::fputs(out.c_str(), stdout);
+           throw CLI::Success();
+         },
+         "List every option of every subcommand and what it accepts")
+      ->group("");
   register_curvature_command(app);
   register_ridges_command(app);
   register_view_command(app);

@@ -2,6 +2,9 @@
 // reading a surface, progress lines for long steps, atomic outputs, stats JSON.
 #pragma once
 
+#include "cli_checks.hpp"
+#include "summary.hpp"
+
 #include <jetridge/io.hpp>
 #include <jetridge/polysurf.hpp>
 
@@ -115,8 +118,21 @@ inline std::optional<std::chrono::steady_clock::time_point> parse_time_limit(
 inline jetridge::polysurf::Surface read_surface(const std::string& path) {
   jetridge::polysurf::Surface s = jetridge::polysurf::read_surface_file(path);
   for (const std::string& w : jetridge::polysurf::parametrization_warnings(s))
-    std::fprintf(stderr, "jetridge polysurf: warning: %s: %s\n", path.c_str(), w.c_str());
+    print_warning("polysurf", w + " (" + path + ")");
   return s;
+}
+
+// The checks of the options every polysurf subcommand shares.
+inline CLI::Validator surface_file() { return cli_checks::input("surface"); }
+inline CLI::Validator time_limit() { return cli_checks::number(0, 1e7, "seconds", true); }
+inline CLI::Validator threads() { return cli_checks::integer(0, 1024, "threads"); }
+// --width: an exact decimal or fraction in (0, 1e9].
+inline CLI::Validator box_width() {
+  return cli_checks::format("WIDTH", [](const std::string& t) {
+    const std::optional<jetridge::polysurf::Rational> w = jetridge::polysurf::Rational::parse(t);
+    if (!w || w->sign() <= 0 || (*w - jetridge::polysurf::Rational(1000000000)).sign() > 0)
+      throw std::invalid_argument("expected an exact decimal or fraction greater than 0 and at most 1e9, e.g. 1e-6 or 1/1024");
+  });
 }
 
 inline jetridge::polysurf::SelfCheck parse_check(const std::string& s) {

@@ -6,6 +6,8 @@
 #include <jetridge/palette.hpp>
 #include <jetridge/render.hpp>
 
+#include "cli_checks.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -50,6 +52,16 @@ inline jetridge::ViewAngles parse_view_angles(const std::string& s) {
   return v;
 }
 
+inline CLI::Validator size_check() {
+  return cli_checks::format("WxH", [](const std::string& t) {
+    int w = 0, h = 0;
+    parse_picture_size(t, w, h);
+  });
+}
+inline CLI::Validator view_check() {
+  return cli_checks::format("AZ,EL", [](const std::string& t) { parse_view_angles(t); });
+}
+
 struct PictureCliOptions {
   std::string color, range, up;
   std::string umbilics = "auto";
@@ -62,16 +74,19 @@ struct PictureCliOptions {
     needs(cmd.add_option("--color", color,
                    "Colour " + color_target + " by a per-vertex quantity: " + jetridge::quantity_names() +
                        " (signed ones on a blue-white-red map symmetric about 0, unsigned ones on viridis; a colour "
-                       "bar in the picture)"));
+                       "bar in the picture)")
+              ->check(cli_checks::format("QUANTITY", [](const std::string& t) { jetridge::parse_quantity(t); })));
     cmd.add_option("--range", range,
                    "Colour range LO,HI of --color. Default: +-(98th percentile of |value|) for signed quantities, "
-                   "2nd to 98th percentile otherwise, [-1, 1] for the shape index");
-    needs(cmd.add_option("--up", up, "World axis drawn upward in the picture: x, y, z, -x, -y, -z (default z; y for most scans)"));
+                   "2nd to 98th percentile otherwise, [-1, 1] for the shape index")
+        ->check(cli_checks::format("LO,HI", [](const std::string& t) { jetridge::parse_range(t); }));
+    needs(cmd.add_option("--up", up, "World axis drawn upward in the picture: x, y, z, -x, -y, -z (default z; y for most scans)")
+              ->check(cli_checks::choice({"x", "y", "z", "-x", "-y", "-z"})));
     if (!markers) return;
     cmd.add_option("--umbilics", umbilics,
                    "Umbilic markers: all, lines (only umbilics at an end of a drawn ridge line), none, auto (all "
                    "when at most 100, else lines)")
-        ->check(CLI::IsMember({"auto", "all", "lines", "none"}))
+        ->check(cli_checks::choice({"auto", "all", "lines", "none"}))
         ->needs(png)
         ->capture_default_str();
     cmd.add_flag("--no-turning", no_turning, "No turning-point markers in the picture")->needs(png);

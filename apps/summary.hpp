@@ -15,4 +15,11 @@ struct RunSummary {
   jetridge::EstimateOptions options;
 };
 
+// Vertices whose fit gave finite k1, k2.
+std::size_t fitted_vertices(std::span<const jetridge::MongeForm> q);
+
 void print_summary(std::FILE* out, const RunSummary& s, std::span<const jetridge::MongeForm> q);
+
+// The one place the CLI prints a warning: "jetridge COMMAND: warning [ID]: text" on stderr, ID from
+// jetridge/warnings.hpp (docs/warnings.md says what each means and what to do).
+void print_warning(const char* command, const std::string& warning);

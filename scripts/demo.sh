@@ -6,6 +6,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-build/bin/jetridge demo -o jetridge-demo "$@"
-build/bin/jetridge ridges jetridge-demo/bezier.off -o jetridge-demo/bezier-ridges.vtk \
-  --report jetridge-demo/bezier-ridges.json --png jetridge-demo/bezier-ridges.png
+build/bin/jetridge demo -o jetridge-demo "$@"  # curvature, then ridges and umbilics

@@ -71,6 +71,7 @@ struct LitPixel {
 
 struct CertifiedPlot {
   int resolution = 0;
+  int threads = 0;            // the number of threads used (PlotOptions::threads 0: all cores)
   // Per pixel i + n j: bit 0 lit, bit 1 a blue root, bit 2 a red root, bit 3 an undecided root.
   std::vector<std::uint8_t> flags;
   long fibres = 0;            // 2 (n + 1)

@@ -76,6 +76,7 @@ struct RidgeReport {
   std::size_t cancelled_groups = 0;    // regions: groups of total index 0 (not umbilics)
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> timings_s;  // per stage
+  int threads = 0;  // the number of threads the extraction used (RidgeOptions::threads 0: all cores)
 };
 
 // ---------------------------------------------------------------- options

@@ -81,6 +81,14 @@ std::string overshared_edge_example(std::span<const index_t> triangles) {
   return "";
 }
 
+// The first triangle with a repeated vertex, as "triangle 0 1 1".
+std::string degenerate_face_example(std::span<const index_t> t) {
+  for (std::size_t i = 0; i + 2 < t.size(); i += 3)
+    if (t[i] == t[i + 1] || t[i + 1] == t[i + 2] || t[i] == t[i + 2])
+      return "triangle " + str(t[i]) + " " + str(t[i + 1]) + " " + str(t[i + 2]);
+  return "";
+}
+
 std::size_t first_isolated_vertex(const TriMesh& mesh) {
   std::vector<unsigned char> used(mesh.num_vertices(), 0);
   for (index_t v : mesh.triangles) used[v] = 1;
@@ -110,6 +118,10 @@ SurfaceSample build_sample(PolygonSoup&& soup, const ExpectedCounts& expected, c
   sample.mesh.positions = std::move(soup.positions);
   sample.diagnostics = diagnose(view(sample.mesh));
   if (options.lenient) return sample;
+  // First: a face with a repeated vertex also counts its one edge twice, which would read as non-manifold.
+  if (sample.diagnostics.degenerate_faces > 0)
+    throw Problem(str(sample.diagnostics.degenerate_faces) + " degenerate face(s) with a repeated vertex, e.g. " +
+                  degenerate_face_example(sample.mesh.triangles) + ": a face needs 3 distinct vertices");
   if (sample.diagnostics.non_manifold_edges > 0)
     throw Problem(str(sample.diagnostics.non_manifold_edges) + " non-manifold edge(s): " +
                   overshared_edge_example(sample.mesh.triangles) + " (accepted in lenient mode)");

@@ -231,6 +231,7 @@ std::string ridge_report_json(const RidgeReport& report, const RidgeRunInfo& inf
   timings["total"] = total;
   j["timings_s"] = std::move(timings);
   j["options"] = options_json(info);
+  if (report.threads > 0) j["options"]["threads"] = report.threads;  // used, not asked (0: all cores)
 
   std::string out;
   pretty(out, j, 0);

@@ -1,6 +1,7 @@
 // The surface text format (see polysurf_parse.hpp): a line-oriented lexer and a
 // recursive-descent parser of polynomial expressions with exact rational coefficients.
 #include <jetridge/polysurf_parse.hpp>
+#include <jetridge/warnings.hpp>
 
 #include <flint/fmpz_vec.h>
 
@@ -653,7 +654,8 @@ std::vector<std::string> parametrization_warnings(const Surface& s) {
     for (int j = 0; j <= steps; ++j) {
       const Rational u = d.u0 + du * Rational(i), v = d.v0 + dv * Rational(j);
       if (w.evaluate(u, v).is_zero())
-        return {"the parametrization is singular at " + point_text(u, v) + " (Phi_u x Phi_v = 0: no tangent plane)"};
+        return {warning("singular-parametrization",
+                        "the parametrization is singular at " + point_text(u, v) + " (Phi_u x Phi_v = 0: no tangent plane)")};
       if (!g.is_constant()) {
         const int sign = g.evaluate(u, v).sign();
         if (sign > 0 && !positive) positive.emplace(u, v);
@@ -661,8 +663,10 @@ std::vector<std::string> parametrization_warnings(const Surface& s) {
       }
     }
   if (positive && negative)
-    return {"the parametrization is singular along the curve " + g.str() + " = 0, which crosses the domain between " +
-            point_text(positive->first, positive->second) + " and " + point_text(negative->first, negative->second)};
+    return {warning("singular-parametrization", "the parametrization is singular along the curve " + g.str() +
+                                                    " = 0, which crosses the domain between " +
+                                                    point_text(positive->first, positive->second) + " and " +
+                                                    point_text(negative->first, negative->second))};
   return {};
 }
 

@@ -430,6 +430,7 @@ CertifiedPlot run_plot(const ZPoly& P, const ZPoly* sign_polys, const PlotOption
 
   std::vector<FibreResult> results(static_cast<std::size_t>(plot.fibres));
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  plot.threads = threads;
   std::atomic<long> done{0};
   std::exception_ptr error;
   std::mutex error_mutex;

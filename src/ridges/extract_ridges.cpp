@@ -2,6 +2,8 @@
 #include "ridges/ridge_detail.hpp"
 #include "ridges/umbilic_detail.hpp"
 
+#include <jetridge/warnings.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -45,15 +47,24 @@ void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::s
     flat_gap += m.k1 - m.k2 <= floor || k * report.model_size < 1e-6;
   }
   if (usable > 0 && flat_gap > usable / 2)
-    report.warnings.push_back(format(
+    report.warnings.push_back(warning("umbilic-everywhere", format(
         "the surface is umbilic almost everywhere (k1 - k2 within 2%% of the curvature or the noise at %.0f%% of "
         "the vertices, like a sphere or a plane): principal directions, umbilics and ridges there are not "
         "determined by the data",
-        100.0 * static_cast<double>(flat_gap) / static_cast<double>(usable)));
+        100.0 * static_cast<double>(flat_gap) / static_cast<double>(usable))));
   if (regions.largest_region_share > 0.25)
-    report.warnings.push_back(format("k1 - k2 is within the noise over a connected %.0f%% of the triangles: the "
+    report.warnings.push_back(warning("umbilic-region", format("k1 - k2 is within the noise over a connected %.0f%% of the triangles: the "
                                      "umbilics there are one region, not points",
-                                     100 * regions.largest_region_share));
+                                     100 * regions.largest_region_share)));
+  // A compliant triangle has 0 or 2 crossings of each colour (§5.3.2); a few odd ones are normal
+  // (near umbilics, where a ridge crosses a triangle twice), many mean the mesh is too coarse.
+  const double odd_share = mesh.num_faces() ? static_cast<double>(report.odd_triangles) / mesh.num_faces() : 0.0;
+  if (odd_share > 0.005)
+    report.warnings.push_back(warning(
+        "odd-crossings", format("%.0f triangles (%.2g%% of the mesh) have 1 or 3 crossings of one ridge colour: the "
+                                "mesh is not compliant there (Sec. 5.3), no segment is drawn in them and ridge "
+                                "lines break; a finer mesh, or a larger neighbourhood on noisy data, helps",
+                                static_cast<double>(report.odd_triangles), 100 * odd_share)));
   if (!report.closed) return;
   double sum = 0;
   for (const Umbilic& u : report.umbilics) sum += u.index;
@@ -67,10 +78,10 @@ void consistency_warnings(const MeshView& mesh, const EdgeTopology& topo, std::s
                  static_cast<double>(regions.unresolved));
   else
     why = "rounding in the triangle indices";
-  report.warnings.push_back(format("the umbilics' indices sum to %+g, not to the Euler characteristic %.0f of this closed "
+  report.warnings.push_back(warning("poincare-hopf", format("the umbilics' indices sum to %+g, not to the Euler characteristic %.0f of this closed "
                                    "mesh (Poincare-Hopf): ",
                                    sum, static_cast<double>(report.euler_characteristic)) +
-                            why);
+                                                     why));
 }
 
 }  // namespace
@@ -94,6 +105,7 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
   using clock = std::chrono::steady_clock;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   RidgeReport report;
+  report.threads = threads;
   report.model_size = bounding_box_diagonal(mesh.positions);
   auto t0 = clock::now();
   auto lap = [&](const char* stage) {

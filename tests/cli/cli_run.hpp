@@ -16,10 +16,16 @@ struct CliRun {
   std::string out, err;
 };
 
+// The CLI under test: the build's, or $JETRIDGE_TEST_CLI (to check that a test fails on another build).
+inline std::string cli_path() {
+  const char* other = std::getenv("JETRIDGE_TEST_CLI");
+  return other && *other ? other : JETRIDGE_CLI;
+}
+
 // Runs the CLI with `args` (paths already quoted) in a shell.
 inline CliRun run_cli(const TempDir& dir, const std::string& args) {
   const std::string out = dir.path("stdout.txt"), err = dir.path("stderr.txt");
-  const std::string command = "'" + std::string(JETRIDGE_CLI) + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const std::string command = "'" + cli_path() + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int status = std::system(command.c_str());
   CliRun r;
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -1,0 +1,226 @@
+// What a new user trips over: summaries that say when nothing usable came out (and fail when
+// nothing at all could be computed), output formats checked against the file name, bounds in the
+// option's own units, combinations that make no sense refused, reports that record what was used.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "cli/cli_run.hpp"
+#include "io/temp_dir.hpp"
+
+namespace jetridge {
+namespace {
+
+using testing::CliRun;
+using testing::example;
+using testing::run_cli;
+using testing::shell_quoted;
+using testing::TempDir;
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+// The longest run of digits: a bound printed in full (DBL_MAX) has 309.
+std::size_t longest_digit_run(const std::string& s) {
+  std::size_t run = 0, longest = 0;
+  for (char c : s) run = std::isdigit(static_cast<unsigned char>(c)) ? run + 1 : 0, longest = std::max(longest, run);
+  return longest;
+}
+
+// A small grid mesh of a curved height field (z = x^2 - y^2 / 2 + x^3 / 3).
+std::string grid_mesh(const TempDir& dir, int n = 12) {
+  std::string off = "OFF\n" + std::to_string((n + 1) * (n + 1)) + " " + std::to_string(2 * n * n) + " 0\n";
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double x = -0.5 + double(i) / n, y = -0.5 + double(j) / n;
+      off += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(x * x - y * y / 2 + x * x * x / 3) + "\n";
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      off += "3 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(d) + "\n";
+      off += "3 " + std::to_string(a) + " " + std::to_string(d) + " " + std::to_string(c) + "\n";
+    }
+  return dir.write("grid.off", off);
+}
+
+TEST(cli_honest, CurvatureOfUnfittableInputFailsAndSaysSo) {
+  TempDir dir;
+  const std::string same = dir.write("same.xyz", "1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n");
+  const std::string out = dir.path("q.csv");
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(same) + " -o " + shell_quoted(out));
+  EXPECT_NE(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;  // not "k2 min inf, k1 max -inf"
+  EXPECT_NE(r.out.find("no vertex could be fitted"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("none of the 5 vertices could be fitted"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(cli_honest, CurvatureSummaryCountsTheFittedVertices) {
+  TempDir dir;
+  const std::string mesh = grid_mesh(dir);
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("q.csv")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("over 169 of 169 vertices"), std::string::npos) << r.out;
+}
+
+TEST(cli_honest, OutputFormatsCheckedAgainstTheFileName) {
+  TempDir dir;
+  const std::string surf = example("bezier44_height.surf");
+  const std::string mesh = grid_mesh(dir);
+  struct Case {
+    std::string args, option;
+  };
+  const std::string jpg = shell_quoted(dir.path("x.jpg"));
+  for (const Case& c : {Case{"polysurf plot " + shell_quoted(surf) + " -n 8 -o " + jpg, "--output"},
+                        Case{"polysurf plot " + shell_quoted(surf) + " -n 8 --json " + shell_quoted(dir.path("p.txt")), "--json"},
+                        Case{"polysurf curve " + shell_quoted(surf) + " -o " + shell_quoted(dir.path("P.json")), "--output"},
+                        Case{"polysurf umbilics " + shell_quoted(surf) + " --json " + shell_quoted(dir.path("u.txt")), "--json"},
+                        Case{"polysurf topology " + shell_quoted(surf) + " --json " + shell_quoted(dir.path("g.json")) +
+                                 " --svg " + shell_quoted(dir.path("g.png")), "--svg"},
+                        Case{"ridges " + shell_quoted(mesh) + " --png " + jpg, "--png"},
+                        Case{"curvature " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("q.txt")), "--output"},
+                        Case{"view " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("v.png")), "--output"},
+                        Case{"study convergence -o " + shell_quoted(dir.path("s.json")), "--output"},
+                        Case{"generate bezier -o " + shell_quoted(dir.path("b.ply")), "--output"}}) {
+    const CliRun r = run_cli(dir, c.args);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_EQ(lines(r.err), 1u) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("must end in"), std::string::npos) << r.err;
+  }
+  for (const std::string& name : dir.entries()) EXPECT_TRUE(name == "grid.off") << name << " left behind";
+}
+
+TEST(cli_honest, PixelSizeAndThresholdBoundsReadable) {
+  TempDir dir;
+  const std::string mesh = grid_mesh(dir);
+  const CliRun p = run_cli(dir, "polysurf plot " + shell_quoted(example("bezier44_height.surf")) + " -n 8 --pixel-size -1 -o " +
+                                    shell_quoted(dir.path("p.png")));
+  EXPECT_NE(p.status, 0) << p.out;
+  EXPECT_NE(p.err.find("--pixel-size"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("0..8192"), std::string::npos) << p.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path("p.png")));
+  const CliRun t = run_cli(dir, "ridges " + shell_quoted(mesh) + " --report " + shell_quoted(dir.path("r.json")) +
+                                    " --filter strength --threshold -1");
+  EXPECT_NE(t.status, 0);
+  EXPECT_EQ(lines(t.err), 1u) << t.err;
+  EXPECT_LE(t.err.size(), 200u) << t.err;
+  EXPECT_LE(longest_digit_run(t.err), 3u) << t.err;
+  EXPECT_NE(t.err.find("[0, 1e+15]"), std::string::npos) << t.err;
+}
+
+TEST(cli_honest, InterpolationWithRingsRefusedWithTheReason) {
+  TempDir dir;
+  const std::string mesh = grid_mesh(dir);
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("q.csv")) +
+                                    " --degree 2 --fit interp --rings 2");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.err.find("exactly N_n = 6 points"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path("q.csv")));
+  // Interpolation alone, and the number of points it uses, are fine.
+  for (const char* ok : {" --fit interp", " --fit interp --neighbors 15", " --fit approx --rings 2"}) {
+    const CliRun g = run_cli(dir, "curvature " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("q.csv")) + ok);
+    EXPECT_EQ(g.status, 0) << ok << "\n" << g.err;
+  }
+  const CliRun k = run_cli(dir, "curvature " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("k.csv")) +
+                                    " --fit interp --neighbors 20");
+  EXPECT_NE(k.status, 0);
+  EXPECT_NE(k.err.find("exactly N_n = 15 points"), std::string::npos) << k.err;
+}
+
+TEST(cli_honest, DegenerateFaceIsNotANonManifoldEdge) {
+  TempDir dir;
+  const std::string off =
+      dir.write("d.off", "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 1 1\n");
+  const CliRun r = run_cli(dir, "curvature " + shell_quoted(off) + " -o " + shell_quoted(dir.path("q.csv")));
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("degenerate face"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0 1 1"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("non-manifold"), std::string::npos) << r.err;
+}
+
+TEST(cli_honest, PolysurfHelpNamesEverySubcommand) {
+  TempDir dir;
+  const CliRun r = run_cli(dir, "polysurf --help");
+  ASSERT_EQ(r.status, 0);
+  // The description (before the subcommand list) names them all.
+  const std::string head = r.out.substr(0, r.out.find("SUBCOMMANDS"));
+  for (const char* word : {"curve", "turning", "umbilics", "plot", "study", "topology"})
+    EXPECT_NE(head.find(word), std::string::npos) << word << "\n" << head;
+}
+
+TEST(cli_honest, ReadmeListsEverySubcommand) {
+  const std::string readme = testing::read_file(std::string(JETRIDGE_SOURCE_DIR) + "/README.md");
+  for (const char* cmd : {"jetridge curvature", "jetridge ridges", "jetridge view", "jetridge generate",
+                          "jetridge demo", "jetridge study convergence", "jetridge polysurf curve",
+                          "jetridge polysurf turning", "jetridge polysurf umbilics", "jetridge polysurf plot",
+                          "jetridge polysurf study", "jetridge polysurf topology", "docs/warnings.md"})
+    EXPECT_NE(readme.find(cmd), std::string::npos) << cmd;
+  // The README's examples are accepted: no --fit interp with --rings.
+  EXPECT_EQ(readme.find("--fit interp --frame axis --rings"), std::string::npos);
+}
+
+TEST(cli_honest, DemoDoesWhatTheScriptSays) {
+  TempDir dir;
+  const std::string out = dir.path("demo");
+  const CliRun r = run_cli(dir, "demo -n 40 --threads 1 -o " + shell_quoted(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"bezier.off", "bezier-curvature.csv", "bezier-curvature.ply", "bezier-ridges.vtk",
+                        "bezier-ridges.json", "bezier-ridges.png"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(out + "/bezier-ridges.json"));
+  EXPECT_GT(j.at("ridge_lines").size(), 0u);
+  EXPECT_NE(r.out.find("ridges "), std::string::npos) << r.out;
+  // scripts/demo.sh runs exactly the demo command.
+  const std::string script = testing::read_file(std::string(JETRIDGE_SOURCE_DIR) + "/scripts/demo.sh");
+  EXPECT_NE(script.find("jetridge demo"), std::string::npos);
+  EXPECT_EQ(script.find("jetridge ridges"), std::string::npos);
+}
+
+TEST(cli_honest, ReportsRecordTheThreadsUsed) {
+  TempDir dir;
+  const std::string mesh = grid_mesh(dir);
+  const std::string json = dir.path("r.json");
+  for (const char* t : {"0", "2"}) {
+    const CliRun r = run_cli(dir, "ridges " + shell_quoted(mesh) + " -q --report " + shell_quoted(json) + " --threads " + t);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const int used = nlohmann::json::parse(testing::read_file(json)).at("options").at("threads");
+    if (std::string(t) == "0") EXPECT_GE(used, 1);
+    else EXPECT_EQ(used, 2);
+  }
+  const std::string pj = dir.path("p.json");
+  const CliRun p = run_cli(dir, "polysurf plot " + shell_quoted(example("bezier44_height.surf")) + " -n 8 --threads 0 --json " +
+                                    shell_quoted(pj));
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_GE(nlohmann::json::parse(testing::read_file(pj)).at("threads").get<int>(), 1);
+}
+
+TEST(cli_honest, OddCrossingsExplained) {
+  TempDir dir;
+  const std::string mesh = grid_mesh(dir, 8);
+  const CliRun r = run_cli(dir, "ridges " + shell_quoted(mesh) + " --report " + shell_quoted(dir.path("r.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(dir.path("r.json")));
+  const std::size_t odd = j.at("odd_triangles");
+  if (odd > 0) {
+    EXPECT_NE(r.out.find("no segment drawn"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("docs/warnings.md"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("(mesh not compliant)"), std::string::npos) << r.out;
+  }
+  // Every warning printed carries its id, which docs/warnings.md explains.
+  const std::string doc = testing::read_file(std::string(JETRIDGE_SOURCE_DIR) + "/docs/warnings.md");
+  for (std::size_t at = r.err.find("warning ["); at != std::string::npos; at = r.err.find("warning [", at + 1)) {
+    const std::string id = r.err.substr(at + 9, r.err.find(']', at) - at - 9);
+    EXPECT_NE(doc.find("### `" + id + "`"), std::string::npos) << id;
+  }
+  EXPECT_NE(doc.find("### `odd-crossings`"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace jetridge

@@ -49,7 +49,7 @@ inline bool parse_integer(const std::string& s, long long& v) {
   return end == s.c_str() + s.size() && errno != ERANGE;
 }
 
-inline std::string quoted(const std::string& s) { return "'" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "'"; }
+inline std::string shown(const std::string& s) { return "'" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "'"; }
 
 // An integer in [lo, hi]; `unit` names what it counts ("threads", "pixels").
 inline CLI::Validator integer(long long lo, long long hi, const std::string& unit = "") {
@@ -57,7 +57,7 @@ inline CLI::Validator integer(long long lo, long long hi, const std::string& uni
   return CLI::Validator(
       [lo, hi, range](std::string& s) -> std::string {
         long long v = 0;
-        if (!parse_integer(s, v) || v < lo || v > hi) return quoted(s) + " is not an integer in " + range;
+        if (!parse_integer(s, v) || v < lo || v > hi) return shown(s) + " is not an integer in " + range;
         return {};
       },
       "INT in " + range, "integer:" + std::to_string(lo) + ":" + std::to_string(hi));
@@ -73,7 +73,7 @@ inline CLI::Validator seed() {
           (void)std::strtoull(s.c_str(), &end, 10);
           if (end == s.c_str() + s.size() && errno != ERANGE) return {};
         }
-        return quoted(s) + " is not an integer in 0..18446744073709551615";
+        return shown(s) + " is not an integer in 0..18446744073709551615";
       },
       "UINT", "integer:0:18446744073709551615");
 }
@@ -86,7 +86,7 @@ inline CLI::Validator number(double lo, double hi, const std::string& unit = "",
       [lo, hi, open_low, range](std::string& s) -> std::string {
         double v = 0;
         if (!parse_finite(s, v) || (open_low ? !(v > lo) : !(v >= lo)) || !(v <= hi))
-          return quoted(s) + " is not a number in " + range;
+          return shown(s) + " is not a number in " + range;
         return {};
       },
       "FLOAT in " + range,
@@ -101,7 +101,7 @@ inline CLI::Validator choice(const std::vector<std::string>& names) {
       [names, list](std::string& s) -> std::string {
         for (const std::string& n : names)
           if (s == n) return {};
-        return quoted(s) + " is not one of " + list;
+        return shown(s) + " is not one of " + list;
       },
       "{" + list + "}", "choice:" + bars);
 }
@@ -118,7 +118,7 @@ inline CLI::Validator format(const std::string& what, std::function<void(const s
           std::string m = e.what();
           const auto colon = m.find(": ");
           if (m.rfind("--", 0) == 0 && colon != std::string::npos) m = m.substr(colon + 2);
-          return quoted(s) + ": " + m;
+          return shown(s) + ": " + m;
         }
         return {};
       },
@@ -158,7 +158,7 @@ inline CLI::Validator output(const std::vector<std::string>& extensions, bool st
         const std::string ext = lower_extension(s);
         bool known = false;
         for (const std::string& e : extensions) known |= ext == e;
-        if (!known) return quoted(s) + ": the file name must end in " + words + " (the format written)";
+        if (!known) return shown(s) + ": the file name must end in " + words + " (the format written)";
         const std::filesystem::path p(s);
         const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
         std::error_code ec;
@@ -207,11 +207,11 @@ inline std::string failure_line(const CLI::App* app, const CLI::Error& e) {
 // KIND from the validators' names ("flag" for options without a value, "unchecked" when none).
 inline void dump_options(const CLI::App& app, const std::string& path, std::string& out) {
   for (const CLI::Option* o : app.get_options()) {
-    if (o == app.get_help_ptr() || o == app.get_help_all_ptr() || o->get_name() == "--version" ||
+    if (o == app.get_help_ptr() || o == app.get_help_all_ptr() || o->get_group().empty() || o->get_name() == "--version" ||
         o->get_name() == "--dump-options")
       continue;
     std::string kind;
-    if (o->get_type_size() == 0) kind = "flag";
+    if (o->get_expected_max() == 0) kind = "flag";
     for (int i = 0;; ++i) {
       const CLI::Validator* v = nullptr;
       try {

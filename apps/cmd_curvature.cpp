@@ -78,9 +78,14 @@ void run_curvature(const CurvatureArgs& a) {
   if (fitted == 0) {
     s.output = "none written";
     if (!a.quiet) print_summary(stdout, s, q);
-    throw std::runtime_error(a.input + ": none of the " + std::to_string(q.size()) +
-                             " vertices could be fitted (each needs at least 3 usable points around it, not all on "
-                             "a line); nothing written");
+    std::size_t failed = 0;
+    for (const jetridge::MongeForm& m : q) failed += (m.flags & jetridge::monge_flag::failed) != 0;
+    if (failed == q.size())
+      throw std::runtime_error(a.input + ": none of the " + std::to_string(q.size()) +
+                               " vertices could be fitted (each needs at least 3 usable points around it, not all on "
+                               "a line); nothing written");
+    throw std::runtime_error(a.input + ": no curvature at any of the " + std::to_string(q.size()) +
+                             " vertices: too few points around each for a degree-2 jet (at least 6); nothing written");
   }
 
   static const std::vector<jetridge::index_t> no_faces;

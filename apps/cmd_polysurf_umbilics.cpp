@@ -46,7 +46,7 @@ void run_umbilics(const UmbilicArgs& a) {
   for (const ps::Umbilic& m : u.umbilics) (m.ridges == 3 ? three : m.ridges == 1 ? one : unclassified) += 1;
   std::string kinds = std::to_string(three) + " 3-ridge, " + std::to_string(one) + " 1-ridge";
   if (unclassified > 0)
-    kinds += ", " + std::to_string(unclassified) + " unclassified (delta(P3) = 0: neither 1- nor 3-ridge is certain)";
+    kinds += ", " + std::to_string(unclassified) + " unclassified, delta(P3) = 0: neither 1- nor 3-ridge is certain";
   std::printf("S_u: %ld complex solutions, %ld real, %ld in the domain (%s), %.3f s -> %s\n", u.complex_solutions,
               u.real_solutions, u.in_domain, kinds.c_str(), u.seconds, a.json.c_str());
 }

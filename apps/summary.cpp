@@ -44,7 +44,8 @@ void print_summary(std::FILE* out, const RunSummary& s, std::span<const jetridge
                s.options.jet.monge_degree, s.options.jet.scheme == FitScheme::interpolation ? "interpolation" : "approximation",
                s.options.jet.frame == FitFrame::axis ? "axis" : "pca", kind, amount);
   if (ok == 0)
-    std::fprintf(out, "curvature  none: no vertex could be fitted (%zu failed)\n", failed);
+    std::fprintf(out, "curvature  none: no vertex has curvatures (%zu failed, %zu with a plane fit: a normal only)\n",
+                 failed, q.size() - failed - isolated);
   else
     std::fprintf(out, "curvature  k2 min %.6g, k1 max %.6g, mean condition %.3g, over %zu of %zu vertices\n", kmin, kmax,
                  cond_sum / ok, ok, q.size());

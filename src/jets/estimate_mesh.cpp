@@ -207,6 +207,7 @@ void apply_radius_option(const std::string& text, EstimateOptions& o) {
   }
   if (used == 0 || used != num.size() || !std::isfinite(value) || !(value > 0)) throw std::invalid_argument(what);
   if (relative && value > 64) throw std::invalid_argument("--radius " + text + ": at most 64x mean edge lengths");
+  if (!relative && value > 1e300) throw std::invalid_argument("--radius " + text + ": at most 1e300 (model units)");
   if (relative) o.relative_radius = value;
   else o.neighborhood = {NeighborhoodRule::Kind::radius, 0, 0, value};
 }

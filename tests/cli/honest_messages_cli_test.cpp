@@ -53,9 +53,17 @@ TEST(cli_honest, CurvatureOfUnfittableInputFailsAndSaysSo) {
   const CliRun r = run_cli(dir, "curvature " + shell_quoted(same) + " -o " + shell_quoted(out));
   EXPECT_NE(r.status, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;  // not "k2 min inf, k1 max -inf"
-  EXPECT_NE(r.out.find("no vertex could be fitted"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no vertex has curvatures (5 failed"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("none of the 5 vertices could be fitted"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // A tetrahedron: 4 points per vertex, a plane (a normal) but no curvature anywhere.
+  const std::string tetra = dir.write("t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  const CliRun t = run_cli(dir, "curvature " + shell_quoted(tetra) + " -o " + shell_quoted(out));
+  EXPECT_NE(t.status, 0) << t.out << t.err;
+  EXPECT_EQ(t.out.find("inf"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("no vertex has curvatures (0 failed, 4 with a plane fit"), std::string::npos) << t.out;
+  EXPECT_NE(t.err.find("no curvature at any of the 4 vertices"), std::string::npos) << t.err;
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
@@ -113,6 +121,25 @@ TEST(cli_honest, PixelSizeAndThresholdBoundsReadable) {
   EXPECT_NE(t.err.find("[0, 1e+15]"), std::string::npos) << t.err;
 }
 
+TEST(cli_honest, UnclassifiedUmbilicNotCountedAsOneRidge) {
+  TempDir dir;
+  // The umbilic at the origin has the Monge cubic u^3: a triple root, delta(P3) = 0.
+  const std::string surf = dir.write("u3.surf", "domain -1/2 1/2 -1/2 1/2\nheight u^2 + v^2 + u^3\n");
+  const std::string json = dir.path("u.json");
+  const CliRun r = run_cli(dir, "polysurf umbilics " + shell_quoted(surf) + " --json " + shell_quoted(json));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
+  int one = 0, three = 0, unclassified = 0;
+  for (const nlohmann::json& m : j.at("umbilics")) {
+    if (m.at("ridges").is_null()) ++unclassified;
+    else (m.at("ridges") == 3 ? three : one) += 1;
+  }
+  ASSERT_GE(unclassified, 1);
+  const std::string expected = "(" + std::to_string(three) + " 3-ridge, " + std::to_string(one) + " 1-ridge, " +
+                               std::to_string(unclassified) + " unclassified";
+  EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
+}
+
 TEST(cli_honest, InterpolationWithRingsRefusedWithTheReason) {
   TempDir dir;
   const std::string mesh = grid_mesh(dir);
@@ -150,7 +177,7 @@ TEST(cli_honest, PolysurfHelpNamesEverySubcommand) {
   const CliRun r = run_cli(dir, "polysurf --help");
   ASSERT_EQ(r.status, 0);
   // The description (before the subcommand list) names them all.
-  const std::string head = r.out.substr(0, r.out.find("SUBCOMMANDS"));
+  const std::string head = r.out.substr(0, r.out.find("Subcommands:"));
   for (const char* word : {"curve", "turning", "umbilics", "plot", "study", "topology"})
     EXPECT_NE(head.find(word), std::string::npos) << word << "\n" << head;
 }

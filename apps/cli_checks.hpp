@@ -60,7 +60,7 @@ inline CLI::Validator integer(long long lo, long long hi, const std::string& uni
         if (!parse_integer(s, v) || v < lo || v > hi) return shown(s) + " is not an integer in " + range;
         return {};
       },
-      "INT in " + range, "integer:" + std::to_string(lo) + ":" + std::to_string(hi));
+      range, "integer:" + std::to_string(lo) + ":" + std::to_string(hi));
 }
 
 // A seed: any integer 0..2^64-1.
@@ -89,7 +89,7 @@ inline CLI::Validator number(double lo, double hi, const std::string& unit = "",
           return shown(s) + " is not a number in " + range;
         return {};
       },
-      "FLOAT in " + range,
+      range,
       "number:" + number_text(lo) + ":" + number_text(hi) + (open_low ? ":open" : ""));
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <climits>
 #include <cstdio>
 #include <map>
@@ -149,8 +151,9 @@ TEST(cli_option_walk, BadValuesRefusedInOneLine) {
   Inputs in;
   std::map<std::string, std::vector<const OptionSpec*>> by_path;
   for (const OptionSpec& o : options) by_path[o.path].push_back(&o);
-  std::size_t runs = 0;
-  for (const auto& [path, opts] : by_path) {
+  std::atomic<std::size_t> runs{0};
+  // One subcommand per task, three at a time: each run is mostly process start-up.
+  auto walk = [&](const std::string& path, const std::vector<const OptionSpec*>& opts) {
     TempDir out;
     const std::string a_file = out.write("a-file.txt", "not a folder\n");
     // The base command line: the required options with valid values.
@@ -194,8 +197,16 @@ TEST(cli_option_walk, BadValuesRefusedInOneLine) {
         EXPECT_EQ(after, before) << what << ": left a file behind";
       }
     }
-  }
-  EXPECT_GT(runs, 500u);
+  };
+  std::vector<std::pair<std::string, std::vector<const OptionSpec*>>> work(by_path.begin(), by_path.end());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  for (int t = 0; t < 3; ++t)
+    workers.emplace_back([&] {
+      for (std::size_t i; (i = next++) < work.size();) walk(work[i].first, work[i].second);
+    });
+  for (std::thread& w : workers) w.join();
+  EXPECT_GT(runs.load(), 500u);
 }
 
 }  // namespace

@@ -130,9 +130,10 @@ inline CLI::Validator input(const std::string& what) {
   return CLI::Validator(
       [](std::string& s) -> std::string {
         std::error_code ec;
-        if (s.empty()) return "no file name given";
-        if (std::filesystem::is_directory(s, ec)) return s + " is a directory, not a file";
-        if (!std::filesystem::exists(s, ec)) return s + ": no such file";
+        // As the readers say it: "PATH: cannot read: ..." (the failure line drops the positional's name).
+        if (s.empty()) return "'': cannot read: no file name given";
+        if (std::filesystem::is_directory(s, ec)) return s + ": cannot read: is a directory, not a file";
+        if (!std::filesystem::exists(s, ec)) return s + ": cannot read: no such file";
         return {};
       },
       "FILE", "input:" + what);
@@ -185,22 +186,23 @@ inline CLI::Validator directory() {
       "DIR", "directory");
 }
 
-// The failure line of a parse error: one line, the subcommand named, the help pointed to.
+// The failure line of a parse error: "jetridge: WHAT (see jetridge SUBCOMMAND --help)", one line like
+// every other error of the CLI. A positional input's name is dropped: its message starts with the path.
 inline std::string failure_line(const CLI::App* app, const CLI::Error& e) {
   std::string path;
-  const CLI::App* deepest = app;
   for (const CLI::App* a = app; a;) {
     path += (path.empty() ? "" : " ") + a->get_name();
-    deepest = a;
     const std::vector<CLI::App*> parsed = a->get_subcommands();
     a = parsed.empty() ? nullptr : parsed.back();
   }
-  (void)deepest;
   std::string what = e.what();
   for (char& c : what)
     if (c == '\n') c = ' ';
   while (!what.empty() && what.back() == ' ') what.pop_back();
-  return path + ": " + what + " (" + path + " --help)\n";
+  for (const char* positional : {"INPUT: ", "SURFACE: "})
+    if (what.rfind(positional, 0) == 0 && what.find(": cannot read: ") != std::string::npos)
+      what = what.substr(std::string(positional).size());
+  return "jetridge: " + what + " (see " + path + " --help)\n";
 }
 
 // Every option of `app` and its subcommands, one per line: "PATH<TAB>NAME<TAB>KIND<TAB>required|optional",

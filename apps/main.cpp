@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 1;  // --help, --version: 0; bad options: 1, like every other error
   } catch (const jetridge::InputError& e) {
     std::fprintf(stderr, "jetridge: %s\n", e.what());
     return 1;

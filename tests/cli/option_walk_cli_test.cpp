@@ -187,7 +187,10 @@ TEST(cli_option_walk, BadValuesRefusedInOneLine) {
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << what << ": not one line:\n" << r.err;
         std::string line = r.err.substr(0, r.err.find('\n'));
         EXPECT_LE(line.size(), 200u) << what << ": too long:\n" << line;
-        EXPECT_NE(line.find(o->name), std::string::npos) << what << ": the option is not named:\n" << line;
+        // An option is named; a positional input's message starts with the path, as the readers' do.
+        EXPECT_NE(line.find(o->positional() ? ": cannot read: " : o->name), std::string::npos)
+            << what << ": the option is not named:\n" << line;
+        EXPECT_EQ(line.rfind("jetridge: ", 0), 0u) << line;
         // No bound written out in hundreds of digits.
         std::size_t digits = 0, longest = 0;
         for (char ch : line) digits = std::isdigit(static_cast<unsigned char>(ch)) ? digits + 1 : 0, longest = std::max(longest, digits);

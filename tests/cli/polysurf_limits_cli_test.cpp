@@ -32,8 +32,7 @@ TEST(cli_polysurf_limits, AbsurdTimeLimitsAreRefused) {
       const CliRun r = run_cli(dir, command + " --time-limit=" + limit);
       EXPECT_EQ(r.status, 1) << command << " --time-limit " << limit << ": " << r.err;
       EXPECT_EQ(lines(r.err), 1) << r.err;
-      EXPECT_NE(r.err.find("--time-limit must be a number of seconds greater than 0 and at most 1e7, not '" +
-                           std::string(limit) + "'"),
+      EXPECT_NE(r.err.find("--time-limit: '" + std::string(limit) + "' is not a number in (0, 1e+07] seconds"),
                 std::string::npos)
           << r.err;
       EXPECT_FALSE(std::filesystem::exists(out));

@@ -290,7 +290,7 @@ TEST_F(CliRidges, NoiseIsMeasuredReportedAndWarnedAbout) {
   // The thesis's neighbourhood and patches on the same file.
   r = run_cli(out, "ridges " + shell_quoted(noisy) + " --report " + shell_quoted(plain) + " --radius off");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: the positions carry noise"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning [neighbourhood-below-noise]: the positions carry noise"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Euler characteristic 2"), std::string::npos) << r.err;
   const nlohmann::json p = nlohmann::json::parse(read_file(plain));
   EXPECT_GE(p["warnings"].size(), 2u);

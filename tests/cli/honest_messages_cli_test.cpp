@@ -230,23 +230,27 @@ TEST(cli_honest, ReportsRecordTheThreadsUsed) {
 
 TEST(cli_honest, OddCrossingsExplained) {
   TempDir dir;
-  const std::string mesh = grid_mesh(dir, 8);
-  const CliRun r = run_cli(dir, "ridges " + shell_quoted(mesh) + " --report " + shell_quoted(dir.path("r.json")));
+  // A noisy torus fitted on the default rings: many triangles with 1 or 3 crossings.
+  const std::string mesh = dir.path("t.off"), json = dir.path("r.json");
+  ASSERT_EQ(run_cli(dir, "generate torus --vertices 2000 --noise 0.05 -o " + shell_quoted(mesh)).status, 0);
+  const CliRun r = run_cli(dir, "ridges " + shell_quoted(mesh) + " --radius off --report " + shell_quoted(json));
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(testing::read_file(dir.path("r.json")));
-  const std::size_t odd = j.at("odd_triangles");
-  if (odd > 0) {
-    EXPECT_NE(r.out.find("no segment drawn"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("docs/warnings.md"), std::string::npos) << r.out;
-    EXPECT_EQ(r.out.find("(mesh not compliant)"), std::string::npos) << r.out;
-  }
+  const nlohmann::json j = nlohmann::json::parse(testing::read_file(json));
+  ASSERT_GT(j.at("odd_triangles").get<std::size_t>(), 0.005 * j.at("faces").get<double>());
+  EXPECT_NE(r.out.find("no segment drawn"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("docs/warnings.md"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("warning [odd-crossings]: "), std::string::npos) << r.err;
+  bool in_report = false;
+  for (const std::string w : j.at("warnings")) in_report |= w.rfind("odd-crossings: ", 0) == 0;
+  EXPECT_TRUE(in_report) << j.at("warnings").dump();
   // Every warning printed carries its id, which docs/warnings.md explains.
   const std::string doc = testing::read_file(std::string(JETRIDGE_SOURCE_DIR) + "/docs/warnings.md");
-  for (std::size_t at = r.err.find("warning ["); at != std::string::npos; at = r.err.find("warning [", at + 1)) {
+  std::size_t printed = 0;
+  for (std::size_t at = r.err.find("warning ["); at != std::string::npos; at = r.err.find("warning [", at + 1), ++printed) {
     const std::string id = r.err.substr(at + 9, r.err.find(']', at) - at - 9);
     EXPECT_NE(doc.find("### `" + id + "`"), std::string::npos) << id;
   }
-  EXPECT_NE(doc.find("### `odd-crossings`"), std::string::npos);
+  EXPECT_EQ(printed, j.at("warnings").size()) << r.err;
 }
 
 }  // namespace

@@ -209,6 +209,10 @@ TEST(cli_option_walk, BadValuesRefusedInOneLine) {
       for (std::size_t i; (i = next++) < work.size();) walk(work[i].first, work[i].second);
     });
   for (std::thread& w : workers) w.join();
+  std::size_t valued = 0;
+  for (const OptionSpec& o : options) valued += o.kind != "flag";
+  std::printf("%zu bad values refused over %zu options with a value, in %zu subcommands\n", runs.load(), valued,
+              by_path.size());
   EXPECT_GT(runs.load(), 500u);
 }
 

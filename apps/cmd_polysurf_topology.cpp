@@ -10,6 +10,7 @@
 #include <jetridge/polysurf_topology.hpp>
 #include <jetridge/polysurf_io.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
+#include <jetridge/warnings.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -188,7 +189,7 @@ void run_topology(const TopologyArgs& a) {
               g.vertices.size(), n[int(ps::VertexKind::umbilic3)], n[int(ps::VertexKind::umbilic1)],
               n[int(ps::VertexKind::purple)], n[int(ps::VertexKind::critical)], n[int(ps::VertexKind::border)],
               g.edges.size(), ps::connected_components(g), since(start));
-  for (const std::string& v : ps::degree_violations(g)) std::fprintf(stderr, "jetridge polysurf topology: warning: %s\n", v.c_str());
+  for (const std::string& v : ps::degree_violations(g)) print_warning("polysurf topology", jetridge::warning("graph-degree", v));
   std::printf("-> %s\n", a.json.c_str());
 }
 
@@ -210,18 +211,26 @@ void register_polysurf_topology_command(CLI::App* polysurf) {
       "With --time-limit and --memory the limits are checked inside every stage; when one is reached the command stops "
       "with an error and GRAPH.json holds what was certified (the study points of the systems computed), with "
       "\"complete\": false, \"stopped\" and \"missing\".");
-  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->required();
-  c->add_option("--json", a->json, "Output JSON (the graph, the systems' counts, seconds)")->required();
+  c->add_option("SURFACE", a->surface, "Surface file (examples/*.surf)")->check(polysurf_cli::surface_file())->required();
+  c->add_option("--json", a->json, "Output JSON (the graph, the systems' counts, seconds)")
+      ->check(cli_checks::output({".json"}))
+      ->required();
   c->add_option("--svg", a->svg, "Output SVG: G over the domain (blue/red edges; 3-ridge umbilics green, 1-ridge "
-                                 "yellow, purple points pink, critical points black)");
-  c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)");
+                                 "yellow, purple points pink, critical points black)")
+      ->check(cli_checks::output({".svg"}));
+  c->add_option("--obj", a->obj, "Output OBJ: G lifted onto the surface (v lines, l lines)")
+      ->check(cli_checks::output({".obj"}));
   c->add_option("--time-limit", a->time_limit,
                 "Stop cleanly after this many seconds, greater than 0 and at most 1e7 (checked inside every stage); "
-                "default none");
+                "default none")
+      ->check(polysurf_cli::time_limit());
   c->add_option("--memory", a->memory,
                 "Memory limit, e.g. 800M, 1G (at least 64M): a step whose estimate (degrees x coefficient bits) "
                 "would not fit is refused, and the resident size is checked as it runs; default three quarters of "
-                "the available memory");
-  c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants (0: all cores)")->capture_default_str();
+                "the available memory")
+      ->check(cli_checks::format("SIZE", [](const std::string& s) { cli_memory::parse_limit(s); }));
+  c->add_option("--threads", a->threads, "Threads for the study points' modular subresultants (0: all cores)")
+      ->check(polysurf_cli::threads())
+      ->capture_default_str();
   c->callback([a] { run_topology(*a); });
 }

@@ -49,7 +49,7 @@ void run_curvature(const CurvatureArgs& a) {
     if (ext != ".csv") throw std::invalid_argument("--memory writes CSV: name the output *.csv");
     if (!a.png.empty()) throw std::invalid_argument("--memory: no --png (the picture needs the whole mesh)");
     if (a.parts > 1) throw std::invalid_argument("--memory cuts the mesh itself: no --parts");
-    if (lower_extension(a.input) != ".ply") throw std::invalid_argument(a.input + ": --memory reads binary PLY (*.ply)");
+    if (cli_checks::lower_extension(a.input) != ".ply") throw std::invalid_argument(a.input + ": --memory reads binary PLY (*.ply)");
     jetridge::OutOfCoreOptions limits;
     limits.memory = memory;
     limits.lenient = a.lenient;

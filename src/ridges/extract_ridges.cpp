@@ -78,7 +78,7 @@ void ridge_detail::consistency_warnings(const MeshCounts& counts, const RidgeOpt
                                      100 * regions.largest_region_share)));
   // A compliant triangle has 0 or 2 crossings of each colour (§5.3.2); a few odd ones are normal
   // (near umbilics, where a ridge crosses a triangle twice), many mean the mesh is too coarse.
-  const double odd_share = mesh.num_faces() ? static_cast<double>(report.odd_triangles) / mesh.num_faces() : 0.0;
+  const double odd_share = counts.faces ? static_cast<double>(report.odd_triangles) / static_cast<double>(counts.faces) : 0.0;
   if (odd_share > 0.005)
     report.warnings.push_back(warning(
         "odd-crossings", format("%.0f triangles (%.2g%% of the mesh) have 1 or 3 crossings of one ridge colour: the "

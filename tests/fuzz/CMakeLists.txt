@@ -1,5 +1,5 @@
 # libFuzzer harnesses for the readers and the surface parser, built with clang on their own
-# (scripts/fuzz.sh): the sources they exercise are compiled here with coverage and ASan+UBSan.
+# (scripts/fuzz.sh): the sources they exercise are compiled here with coverage and the sanitizers.
 cmake_minimum_required(VERSION 3.25)
 project(jetridge_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -13,7 +13,9 @@ find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly.h REQUIRED)
 find_library(FLINT_LIBRARY flint REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 
-set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -g -O1)
+# ASan + UBSan by default; the long runs may use UBSan alone (about twice the executions per second).
+set(FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the harnesses (-fsanitize=)")
+set(SANITIZE -fsanitize=${FUZZ_SANITIZERS} -fno-sanitize-recover=undefined -g -O1)
 add_library(fuzz_targets STATIC
   ${ROOT}/src/io/build_sample.cpp ${ROOT}/src/io/check_obj_stl.cpp ${ROOT}/src/io/check_ply.cpp
   ${ROOT}/src/io/openmesh_read.cpp ${ROOT}/src/io/read_off.cpp ${ROOT}/src/io/read_surface.cpp

@@ -17,6 +17,7 @@ ExpectedCounts check_obj(std::string_view bytes) {
   LineScanner lines(bytes);
   std::string_view line;
   std::size_t vertices = 0;
+  FloatScale scale;
   while (lines.next(line)) {
     const auto t = tokens(line);
     if (t.empty()) continue;
@@ -24,7 +25,10 @@ ExpectedCounts check_obj(std::string_view bytes) {
     if (t[0] == "v") {
       if (t.size() < 4)
         throw Problem("line " + std::to_string(n) + ": vertex with fewer than 3 coordinates");
-      for (std::size_t i = 1; i < t.size(); ++i) require_float_token(t[i], n);
+      for (std::size_t i = 1; i < t.size(); ++i) {
+        const double m = require_float_token(t[i], n);
+        if (i <= 3) scale.add(m, n);  // x y z; then w or a colour
+      }
       ++vertices;
     } else if (t[0] == "f") {
       if (t.size() < 4)
@@ -45,6 +49,7 @@ ExpectedCounts check_obj(std::string_view bytes) {
       }
     }
   }
+  scale.check();
   return {vertices, std::nullopt};
 }
 
@@ -72,6 +77,7 @@ ExpectedCounts check_ascii_stl(std::string_view bytes) {
   LineScanner lines(bytes, /*strip_comments=*/false);
   std::string_view line;
   std::size_t facets = 0, corners = 0;
+  FloatScale scale;
   while (lines.next(line)) {
     const auto t = tokens(line);
     if (t.empty()) continue;
@@ -82,12 +88,13 @@ ExpectedCounts check_ascii_stl(std::string_view bytes) {
       ++facets;
     } else if (t[0] == "vertex") {
       if (t.size() != 4) throw Problem("line " + std::to_string(n) + ": vertex needs 3 coordinates");
-      for (std::size_t i = 1; i < 4; ++i) require_float_token(t[i], n);
+      for (std::size_t i = 1; i < 4; ++i) scale.add(require_float_token(t[i], n), n);
       ++corners;
     }
   }
   if (corners != 3 * facets)
     throw Problem("file ends inside facet " + std::to_string(facets - 1) + " (truncated STL)");
+  scale.check();
   return {};
 }
 

@@ -169,6 +169,7 @@ void walk_ascii(std::string_view body, std::size_t first_line, const Header& h) 
   std::vector<std::string_view> toks;
   std::size_t next_tok = 0;
   std::string_view line;
+  FloatScale scale;
   auto next_token = [&](const Element& e, std::size_t done) -> std::pair<std::string_view, std::size_t> {
     while (next_tok == toks.size()) {
       if (!lines.next(line))
@@ -190,10 +191,12 @@ void walk_ascii(std::string_view body, std::size_t first_line, const Header& h) 
         }
         for (long long k = 0; k < items; ++k) {
           auto [tok, ln] = next_token(e, i);
-          if (p.is_float) require_float_token(tok, ln);
-          else require_integer_token(tok, ln, "integer value");
+          if (!p.is_float) require_integer_token(tok, ln, "integer value");
+          else if (const double m = require_float_token(tok, ln); e.name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z"))
+            scale.add(m, ln);
         }
       }
+  scale.check();
 }
 
 std::uint64_t read_uint(const unsigned char* p, int size, bool big_endian) {

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace jetridge::io_detail {
@@ -84,11 +85,27 @@ double require_finite_token(std::string_view token, std::size_t line) {
   return v;
 }
 
-void require_float_token(std::string_view token, std::size_t line) {
+double require_float_token(std::string_view token, std::size_t line) {
   const double v = require_finite_token(token, line);
   if (std::abs(v) > std::numeric_limits<float>::max())
     throw Problem("line " + std::to_string(line) + ": value '" + excerpt(token) +
                   "' overflows single precision, which the reader uses");
+  if (v == 0) {  // a double underflow ("1e-400") reads as 0: not a zero in the file
+    const std::string_view mantissa = token.substr(0, token.find_first_of("eE"));
+    if (mantissa.find_first_of("123456789") != std::string_view::npos) return std::numeric_limits<double>::denorm_min();
+  }
+  return std::abs(v);
+}
+
+void FloatScale::check() const {
+  constexpr double smallest = 0x1p-100;
+  if (max_ > 0 && max_ < smallest) {
+    char about[32];
+    std::snprintf(about, sizeof about, "%.3g", max_);
+    throw Problem("every coordinate is below 2^-100 (the largest, line " + std::to_string(line_) +
+                  ", is about " + about + "): too small for single precision, which the reader "
+                  "uses; scale the model or write it as OFF");
+  }
 }
 
 long long require_integer_token(std::string_view token, std::size_t line, const char* what) {

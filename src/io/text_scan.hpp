@@ -41,7 +41,22 @@ bool to_integer(std::string_view token, long long& value);
 
 // A token as a finite number representable in single precision, which is
 // what OpenMesh's readers store; otherwise throws Problem naming the line.
-void require_float_token(std::string_view token, std::size_t line);
+// Returns its magnitude (the smallest double when it underflows a double).
+double require_float_token(std::string_view token, std::size_t line);
+
+// The largest magnitude of a file's coordinates read in single precision. A model whose
+// coordinates are all below 2^-100 (about 8e-31) would reach the reader as zeros and
+// subnormals, its shape lost (at 1e-300 every vertex becomes the origin): refused.
+class FloatScale {
+ public:
+  void add(double magnitude, std::size_t line) {
+    if (magnitude > max_) max_ = magnitude, line_ = line;
+  }
+  void check() const;  // throws Problem
+ private:
+  double max_ = 0;
+  std::size_t line_ = 0;
+};
 // A token as a finite double; otherwise throws Problem naming the line.
 double require_finite_token(std::string_view token, std::size_t line);
 // A token as an integer; otherwise throws Problem naming the line.

@@ -156,6 +156,13 @@ inline std::vector<BadInput> bad_inputs() {
        "non-finite"},
       {"StlBinaryInf", "inf.stl", BadInput::file, binary_stl({{0, 0, 0, inf, 0, 0, 0, 1, 0}}, 1), "non-finite"},
       {"XyzNan", "nan.xyz", BadInput::file, "0 0 0\n1 nan 0\n", "non-finite"},
+      // Read in single precision, a model at 1e-300 would become one point at the origin.
+      {"ObjTinyModel", "tiny.obj", BadInput::file, "v 0 0 0\nv 1e-300 0 0\nv 0 2e-300 0\nf 1 2 3\n", "2^-100"},
+      {"ObjBelowDoubleModel", "tiny2.obj", BadInput::file, "v 0 0 0\nv 1e-400 0 0\nv 0 1e-400 0\nf 1 2 3\n", "2^-100"},
+      {"PlyAsciiTinyModel", "tiny.ply", BadInput::file, ply_ascii_header(3, 1) + "0 0 0\n1e-300 0 0\n0 1e-35 0\n3 0 1 2\n", "2^-100"},
+      {"StlAsciiTinyModel", "tiny.stl", BadInput::file,
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1e-300 0 0\nvertex 0 1e-300 0\nendloop\nendfacet\nendsolid t\n",
+       "2^-100"},
       // Face indices out of range.
       {"OffIndexTooLarge", "oor.off", BadInput::file, "OFF\n3 1 0\n" + tri + "3 0 1 5\n", "out of range"},
       {"OffIndexNegative", "negidx.off", BadInput::file, "OFF\n3 1 0\n" + tri + "3 0 -1 2\n", "out of range"},

@@ -123,5 +123,21 @@ TEST(io_bad_input, ReadMeshRefusesPointCloud) {
   EXPECT_THROW(read_mesh(dir.write("c.xyz", "0 0 0\n1 0 0\n")), InputError);
 }
 
+// Tiny coordinates among ordinary ones are read (as zeros or subnormals); only a model that is
+// tiny as a whole, whose shape single precision would lose, is refused.
+TEST(io_float_scale, TinyCoordinatesInAnOrdinaryModelAreRead) {
+  testing::TempDir dir;
+  const std::string obj = dir.write("noise.obj", "v 1e-300 0 0\nv 1 1e-45 0\nv 0 1 1e-400\nf 1 2 3\n");
+  const SurfaceSample s = read_surface(obj);
+  ASSERT_TRUE(s.is_mesh);
+  ASSERT_EQ(s.mesh.num_vertices(), 3u);
+  EXPECT_EQ(s.mesh.positions[3], 1.0);
+  EXPECT_EQ(s.mesh.positions[0], 0.0);  // 1e-300 in single precision
+  const std::string stl = dir.write("small.stl",
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1e-30 0 0\nvertex 0 1e-30 0\n"
+      "endloop\nendfacet\nendsolid t\n");
+  EXPECT_EQ(read_surface(stl).mesh.num_vertices(), 3u);  // above 2^-100: three distinct corners
+}
+
 }  // namespace
 }  // namespace jetridge

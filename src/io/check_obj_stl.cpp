@@ -78,10 +78,12 @@ ExpectedCounts check_ascii_stl(std::string_view bytes) {
   std::string_view line;
   std::size_t facets = 0, corners = 0;
   FloatScale scale;
+  bool ended = false;  // the last statement is "endsolid": a file cut between two facets is not
   while (lines.next(line)) {
     const auto t = tokens(line);
     if (t.empty()) continue;
     const std::size_t n = lines.line_number();
+    ended = t[0] == "endsolid";
     if (t[0] == "facet") {
       if (corners != 3 * facets)
         throw Problem("line " + std::to_string(n) + ": the previous facet does not have 3 vertices");
@@ -94,6 +96,8 @@ ExpectedCounts check_ascii_stl(std::string_view bytes) {
   }
   if (corners != 3 * facets)
     throw Problem("file ends inside facet " + std::to_string(facets - 1) + " (truncated STL)");
+  if (!ended)
+    throw Problem("file ends after " + std::to_string(facets) + " facets without 'endsolid' (truncated STL)");
   scale.check();
   return {};
 }

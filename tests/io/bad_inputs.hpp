@@ -156,6 +156,12 @@ inline std::vector<BadInput> bad_inputs() {
        "non-finite"},
       {"StlBinaryInf", "inf.stl", BadInput::file, binary_stl({{0, 0, 0, inf, 0, 0, 0, 1, 0}}, 1), "non-finite"},
       {"XyzNan", "nan.xyz", BadInput::file, "0 0 0\n1 nan 0\n", "non-finite"},
+      // Cut between two facets: every facet read is whole, the rest of the mesh is missing.
+      {"StlAsciiNoEndsolid", "cut.stl", BadInput::file,
+       "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n",
+       "endsolid"},
+      {"StlAsciiCutAfterCorners", "cut2.stl", BadInput::file,
+       "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nend", "endsolid"},
       // Read in single precision, a model at 1e-300 would become one point at the origin.
       {"ObjTinyModel", "tiny.obj", BadInput::file, "v 0 0 0\nv 1e-300 0 0\nv 0 2e-300 0\nf 1 2 3\n", "2^-100"},
       {"ObjBelowDoubleModel", "tiny2.obj", BadInput::file, "v 0 0 0\nv 1e-400 0 0\nv 0 1e-400 0\nf 1 2 3\n", "2^-100"},

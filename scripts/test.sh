@@ -8,3 +8,5 @@ ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 bash scripts/fuzz.sh 20
 # The Python package's tests (python/tests), on the build tree's package, with Debian's Python.
 /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
+# The whole suite again under ASan + UBSan + LeakSanitizer, in build-asan (docs/robustness.md).
+bash scripts/sanitize.sh

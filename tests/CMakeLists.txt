@@ -35,3 +35,6 @@ endif()
 
 # The HTML viewer in a headless browser (tests/viewer/).
 add_subdirectory(viewer)
+
+# The bad-input catalogue of the CLI (tests/robustness/).
+add_subdirectory(robustness)

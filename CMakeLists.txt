@@ -32,6 +32,13 @@ endif()
 # GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics (via Eigen).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized "$<$<CONFIG:Release>:${JETRIDGE_OPT_FLAGS}>")
 
+# The sanitizer build (scripts/sanitize.sh, -DCMAKE_BUILD_TYPE=Sanitize): ASan + UBSan, LeakSanitizer
+# with ASan. -O1 and line tables only (-g1): the stacks name file and line, and a cold build stays short.
+set(JETRIDGE_SANITIZE_FLAGS "-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined")
+set(CMAKE_CXX_FLAGS_SANITIZE "${JETRIDGE_SANITIZE_FLAGS}" CACHE STRING "C++ flags of the Sanitize build type")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "Linker flags of the Sanitize build type")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "Linker flags of the Sanitize build type")
+
 # One static library, built layer by layer; each layer is a folder of src/.
 # Layers (see docs/architecture.md): mesh -> jets -> surfaces/io -> study.
 file(GLOB JETRIDGE_SOURCES CONFIGURE_DEPENDS

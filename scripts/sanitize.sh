@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, LeakSanitizer on:
+# builds build-asan (CMAKE_BUILD_TYPE=Sanitize, GCC, ccache shared with build/) and runs ctest there.
+# Any report (a leak, a bad access, undefined behaviour) fails its test. docs/robustness.md.
+#   bash scripts/sanitize.sh [ctest arguments, e.g. -R io_]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+LAUNCHER=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+# No benchmarks and no Python module: neither is part of the suite's tests (the module would need
+# the ASan runtime preloaded into Python).
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Sanitize -DJETRIDGE_BUILD_BENCH=OFF -DJETRIDGE_BUILD_PYTHON=OFF \
+  "${LAUNCHER[@]}" >/dev/null
+cmake --build build-asan --parallel "$(nproc)"
+supp=$PWD/tests/sanitizers
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0:check_initialization_order=1
+export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp
+# Sanitized programs are slower (about 3x): the slow tests read JETRIDGE_SANITIZED and take a smaller input.
+export JETRIDGE_SANITIZED=1
+ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" "$@"

@@ -20,6 +20,14 @@ supp=$PWD/tests/sanitizers
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0:check_initialization_order=1
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp
-# Sanitized programs are slower (about 3x): the slow tests read JETRIDGE_SANITIZED and take a smaller input.
+# Sanitized programs are slower: the bad-input catalogue allows each run 4 times as long.
 export JETRIDGE_SANITIZED=1
-ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" "$@"
+# Not run here, each for a reason (all of them run in the normal suite):
+# - cli_memory.*: runs the CLI under `ulimit -v`, and ASan cannot start there (it reserves terabytes
+#   of address space for its shadow memory);
+# - viewer_browser: the page is checked in Chromium, which is not instrumented; the sanitized CLI
+#   writes the same pages in the render and cli tests and in robustness_bad_inputs;
+# - RidgeTopology.ThesisBezierPatchFigure74: 5 minutes on one core without sanitizers, most of it
+#   FLINT's (not instrumented); its code runs here in StudyPoints.* and the other RidgeTopology tests.
+EXCLUDE='^(cli_memory\.|viewer_browser$|RidgeTopology\.ThesisBezierPatchFigure74$)'
+ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" -E "$EXCLUDE" "$@"

@@ -151,6 +151,13 @@ void check_semantics(const Header& h) {
     if (p.is_list) throw Problem("PLY list property '" + excerpt(p.name) + "' in the 'vertex' element is not supported");
   if (find_element(h, "face") && find_element(h, "face") < vertex)
     throw Problem("PLY 'face' element before the 'vertex' element is not supported");
+  // OpenMesh takes the body's first values for the vertices whatever comes first: an element
+  // before them was read as vertices and faces (a 324-byte file made it allocate 2.4 GB).
+  if (vertex != &h.elements.front())
+    throw Problem("PLY element '" + excerpt(h.elements.front().name) + "' before the 'vertex' element is not supported");
+  for (const auto& e : h.elements)
+    if ((e.name == "vertex" || e.name == "face") && &e != find_element(h, e.name))
+      throw Problem("PLY element '" + e.name + "' appears twice in the header");
   if (const Element* face = find_element(h, "face")) {
     bool indices = false;
     for (const auto& p : face->properties)

@@ -156,6 +156,15 @@ inline std::vector<BadInput> bad_inputs() {
        "non-finite"},
       {"StlBinaryInf", "inf.stl", BadInput::file, binary_stl({{0, 0, 0, inf, 0, 0, 0, 1, 0}}, 1), "non-finite"},
       {"XyzNan", "nan.xyz", BadInput::file, "0 0 0\n1 nan 0\n", "non-finite"},
+      // OpenMesh reads the body's first values as the vertices whatever element comes first.
+      {"PlyElementBeforeVertex", "first.ply", BadInput::file,
+       "ply\nformat ascii 1.0\nelement junk 2\nproperty list uchar int v\n" + ply_ascii_header(3, 1).substr(21) +
+           "0\n1 7\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "before the 'vertex'"},
+      {"PlyVertexTwice", "twice.ply", BadInput::file,
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n" +
+           ply_ascii_header(3, 1).substr(21) + "0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "twice"},
       // Cut between two facets: every facet read is whole, the rest of the mesh is missing.
       {"StlAsciiNoEndsolid", "cut.stl", BadInput::file,
        "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n",

@@ -151,6 +151,13 @@ void check_semantics(const Header& h) {
     if (p.is_list) throw Problem("PLY list property '" + excerpt(p.name) + "' in the 'vertex' element is not supported");
   if (find_element(h, "face") && find_element(h, "face") < vertex)
     throw Problem("PLY 'face' element before the 'vertex' element is not supported");
+  // OpenMesh takes the body's first values for the vertices whatever comes first: an element
+  // before them was read as vertices and faces (a 324-byte file made it allocate 2.4 GB).
+  if (vertex != &h.elements.front())
+    throw Problem("PLY element '" + excerpt(h.elements.front().name) + "' before the 'vertex' element is not supported");
+  for (const auto& e : h.elements)
+    if ((e.name == "vertex" || e.name == "face") && &e != find_element(h, e.name))
+      throw Problem("PLY element '" + e.name + "' appears twice in the header");
   if (const Element* face = find_element(h, "face")) {
     bool indices = false;
     for (const auto& p : face->properties)
@@ -169,6 +176,7 @@ void walk_ascii(std::string_view body, std::size_t first_line, const Header& h) 
   std::vector<std::string_view> toks;
   std::size_t next_tok = 0;
   std::string_view line;
+  FloatScale scale;
   auto next_token = [&](const Element& e, std::size_t done) -> std::pair<std::string_view, std::size_t> {
     while (next_tok == toks.size()) {
       if (!lines.next(line))
@@ -190,10 +198,12 @@ void walk_ascii(std::string_view body, std::size_t first_line, const Header& h) 
         }
         for (long long k = 0; k < items; ++k) {
           auto [tok, ln] = next_token(e, i);
-          if (p.is_float) require_float_token(tok, ln);
-          else require_integer_token(tok, ln, "integer value");
+          if (!p.is_float) require_integer_token(tok, ln, "integer value");
+          else if (const double m = require_float_token(tok, ln); e.name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z"))
+            scale.add(m, ln);
         }
       }
+  scale.check();
 }
 
 std::uint64_t read_uint(const unsigned char* p, int size, bool big_endian) {

@@ -198,7 +198,8 @@ def mesh_variants(fmt, ext, write):
         yield "a face index 2^31", write(v, f[:-1] + [(0, 1, 2**31)]) if fmt != "PLY binary" else write(v, f[:-1] + [(0, 1, -2**31)]), "refused", None, None
         yield "a face with 2 corners", write(v, f + [(0, 1)]), "refused", None, None
         # a face of no area whose corners are in other faces
-        yield "a face with a repeated corner (a, a, b)", write(v, f + [(0, 0, 12)]), "accepted", len(v), None
+        # OFF and PLY refuse it by name; OBJ's reader (OpenMesh) drops the face
+        yield "a face with a repeated corner (a, a, b)", write(v, f + [(0, 0, 12)]), "accepted" if ext == "obj" else "refused", len(v), None
         yield "an isolated vertex", write(v + [(5, 5, 5)], f), "refused", None, None
         yield "non-manifold edge (3 faces on one edge)", write(v + [(-1.0, -1.0, 1.0)], f + [(0, 6, len(v))]), "refused", None, None
         yield "a quad face (4 corners)", write(v + [(2, -1, 0), (2, 1, 0)], f + [(4, len(v), len(v) + 1, 24)]), "accepted", len(v) + 2, None
@@ -234,11 +235,20 @@ def cloud_variants():
     yield "all points at one position", b"1 2 3\n" * 20, "accepted", 20, None
 
 
+# Inputs read whole where no vertex can get curvatures (too few points around each, all on a line or
+# at one point, or beyond double range once centred): curvature refuses them, saying so (ridges and
+# view still draw what there is: nothing, or the shading).
+UNFITTABLE = ("a closed octahedron", "a degenerate triangle (3 collinear corners)", "a single triangle",
+              "all vertices at one point", "a coordinate 1e308 (finite, huge)", "valid header, then random bytes",
+              "1 point", "2 points", "3 collinear points", "all points at one position")
+
+
 def mesh_cases():
     for fmt, (ext, write) in MESH_FORMATS.items():
         for what, data, verdict, vertices, word in mesh_variants(fmt, ext, write):
             name = "in." + ext
-            yield Case(fmt, what, {name: data}, ["curvature", name, "-o", "out.csv", "-q"], verdict, ["out.csv"], vertices, word)
+            cverdict = "refused" if what in UNFITTABLE else verdict
+            yield Case(fmt, what, {name: data}, ["curvature", name, "-o", "out.csv", "-q"], cverdict, ["out.csv"], vertices, word)
             # a one-point "mesh" has no surface for ridges, and view needs faces
             one_point = (ext == "stl" and what == "all vertices at one point") or (ext == "obj" and "random bytes" in what)
             rverdict = "refused" if one_point else verdict
@@ -247,7 +257,8 @@ def mesh_cases():
             if fmt in ("OFF", "OBJ"):  # view reads with the same reader as the others: two formats are enough
                 yield Case(fmt, what, {name: data}, ["view", name, "-o", "view.html", "-q"], rverdict, ["view.html"], vertices, word)
     for what, data, verdict, vertices, word in cloud_variants():
-        yield Case("XYZ", what, {"in.xyz": data}, ["curvature", "in.xyz", "-o", "out.csv", "-q"], verdict, ["out.csv"], vertices, word)
+        yield Case("XYZ", what, {"in.xyz": data}, ["curvature", "in.xyz", "-o", "out.csv", "-q"],
+                   "refused" if what in UNFITTABLE else verdict, ["out.csv"], vertices, word)
         # ridges needs a surface through the points: 4 points at least, not all on a plane
         flat = what.startswith(("1 point", "2 points", "3 collinear", "a coplanar", "all points"))
         yield Case("XYZ", what, {"in.xyz": data}, ["ridges", "in.xyz", "--report", "report.json", "-q"],
@@ -303,7 +314,7 @@ def file_cases():
 def output_cases():
     v, f = grid()
     good = {"in.off": write_off(v, f)}
-    yield Case("outputs", "-o in a missing directory", good, ["curvature", "in.off", "-o", "no/such/dir/out.csv"], "refused", word="cannot write")
+    yield Case("outputs", "-o in a missing directory", good, ["curvature", "in.off", "-o", "no/such/dir/out.csv"], "refused", word="no directory")
     yield Case("outputs", "-o under /proc", good, ["curvature", "in.off", "-o", "/proc/out.csv"], "refused")
     yield Case("outputs", "-o an existing directory", dict(good, **{"out.csv/x": b""}), ["curvature", "in.off", "-o", "out.csv"], "refused")
     yield Case("outputs", "-o with an unknown extension", good, ["curvature", "in.off", "-o", "out.txt"], "refused")

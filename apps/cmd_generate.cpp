@@ -152,8 +152,10 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 
 CLI::App* add_output(CLI::App* cmd, std::string& output) {
-  cmd->add_option("-o,--output", output, "Output mesh, OFF (*.off), or with --points the point cloud, XYZ (*.xyz); written atomically")
-      ->check(cli_checks::output({".off", ".xyz"}))
+  cmd->add_option("-o,--output", output,
+                  "Output mesh, OFF (*.off) or, for the grids, binary PLY written as it is generated (*.ply: meshes "
+                  "larger than memory), or with --points the point cloud, XYZ (*.xyz); written atomically")
+      ->check(cli_checks::output({".off", ".ply", ".xyz"}))
       ->required();
   return cmd;
 }

@@ -93,7 +93,7 @@ TEST(cli_honest, OutputFormatsCheckedAgainstTheFileName) {
                         Case{"curvature " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("q.txt")), "--output"},
                         Case{"view " + shell_quoted(mesh) + " -o " + shell_quoted(dir.path("v.png")), "--output"},
                         Case{"study convergence -o " + shell_quoted(dir.path("s.json")), "--output"},
-                        Case{"generate bezier -o " + shell_quoted(dir.path("b.ply")), "--output"}}) {
+                        Case{"generate bezier -o " + shell_quoted(dir.path("b.stl")), "--output"}}) {
     const CliRun r = run_cli(dir, c.args);
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_EQ(lines(r.err), 1u) << c.args << "\n" << r.err;

@@ -8,6 +8,7 @@
 
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/io.hpp>
+#include <jetridge/out_of_core.hpp>
 #include <jetridge/reconstruct.hpp>
 #include <jetridge/render.hpp>
 #include <jetridge/ridge_io.hpp>
@@ -40,6 +41,7 @@ struct RidgesArgs {
   double threshold = 0;
   std::string umbilics = "auto";
   int parts = 1;
+  std::string memory;  // out of core: a size such as 4G
   bool crest = false, binary = false, white = false, no_legend = false, lenient = false, quiet = false;
 };
 
@@ -81,7 +83,7 @@ class StageTicker {
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jetridge::EstimateOptions& fit,
+void print_summary(const RidgesArgs& a, std::size_t vertices, std::size_t faces, const jetridge::EstimateOptions& fit,
                    const jetridge::ScaleChoice& scale, const jetridge::RidgeReport& r,
                    const std::vector<std::pair<std::string, double>>& timings,
                    const jetridge::Reconstruction* cloud = nullptr) {
@@ -89,10 +91,10 @@ void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jet
   if (cloud)
     std::printf("input      %s: %zu points (cloud)\nsurface    advancing front: %zu points used, %zu faces (%zu folded "
                 "removed), %zu boundary edges, %zu components (%zu closed), %zu normals turned to the faces, %.3fs\n",
-                a.input.c_str(), mesh.num_vertices(), cloud->points_used, mesh.num_faces(), cloud->folded_faces,
+                a.input.c_str(), vertices, cloud->points_used, faces, cloud->folded_faces,
                 cloud->boundary_edges, cloud->components, cloud->closed_components, cloud->normals_flipped, cloud->seconds);
   else
-    std::printf("input      %s: %zu vertices, %zu faces\n", a.input.c_str(), mesh.num_vertices(), mesh.num_faces());
+    std::printf("input      %s: %zu vertices, %zu faces\n", a.input.c_str(), vertices, faces);
   std::printf("jets       degree %d, Monge order %d, %s; tag %d, umbilic patch %g", fit.jet.degree,
               fit.jet.monge_degree, fit.jet.scheme == FitScheme::interpolation ? "interpolation" : "approximation",
               a.tag, a.umbilic_patch);
@@ -146,6 +148,86 @@ void print_summary(const RidgesArgs& a, const jetridge::TriMesh& mesh, const jet
   std::printf("output     %s\n", outs.c_str());
 }
 
+// --memory: the file read part by part, the jets kept on disk, the ridges traced by
+// parts and stitched (out_of_core.hpp); the same outputs as in memory but the picture.
+void run_ridges_out_of_core(const RidgesArgs& a, jetridge::EstimateOptions fit, jetridge::RidgeOptions ro) {
+  using namespace jetridge;
+  const std::size_t memory = parse_memory_size(a.memory);
+  if (!a.png.empty()) throw std::invalid_argument("--memory: no --png (the picture needs the whole mesh)");
+  if (a.parts > 1) throw std::invalid_argument("--memory cuts the mesh itself: no --parts");
+  if (cli_checks::lower_extension(a.input) != ".ply") throw std::invalid_argument(a.input + ": --memory reads binary PLY (*.ply)");
+  if (a.umbilics == "regions")
+    throw std::invalid_argument("--memory: --umbilic-method regions needs the whole mesh in memory (use thesis)");
+  std::vector<std::pair<std::string, double>> before, after;
+  auto t = Clock::now();
+  OutOfCoreOptions limits;
+  limits.memory = memory;
+  limits.lenient = a.lenient;
+  std::unique_ptr<OutOfCoreMesh> mesh;
+  {
+    StageTicker ticker("reading " + a.input, !a.quiet);
+    mesh = std::make_unique<OutOfCoreMesh>(a.input, limits);
+  }
+  before.emplace_back("read", seconds_since(t));
+  t = Clock::now();
+  ScaleChoice scale;
+  {
+    ProgressBar bar("jets", !a.quiet);
+    StageTicker ticker("jets", !a.quiet && !isatty(STDERR_FILENO));
+    fit.progress = [&](std::size_t done, std::size_t total) { bar.update(done, total); };
+    fit = mesh->estimate(fit, &scale);
+  }
+  fit.progress = nullptr;
+  fit.parts = 1;
+  before.emplace_back("jets", seconds_since(t));
+  const std::vector<std::string> fit_warns = fit_warnings(mesh->fit_tally(), fit, scale);
+  if (a.umbilics == "auto") ro = noise_aware(ro, scale, fit);
+  if (ro.umbilics == UmbilicMethod::regions)
+    throw std::invalid_argument(a.input + ": noise found, and --umbilic-method auto would take the regions method, which "
+                                          "needs the whole mesh in memory; with --memory give --umbilic-method thesis");
+  ro.parts = 1;
+  RidgeReport report;
+  PartStats parts;
+  {
+    StageTicker ticker("umbilics and ridges", !a.quiet);
+    report = ridges_by_parts(*mesh, ro, &parts);
+  }
+  OutputSet outputs;  // all of -o, --report appear, or none
+  if (!a.output.empty()) {
+    t = Clock::now();
+    RidgeFileOptions fo;
+    fo.binary = a.binary;
+    write_ridges(a.output, report, fo);
+    after.emplace_back("write", seconds_since(t));
+  }
+  const OutOfCoreStats& st = mesh->stats();
+  if (!a.report.empty()) {
+    RidgeRunInfo info;
+    info.input = a.input;
+    info.vertices = mesh->num_vertices();
+    info.faces = mesh->num_faces();
+    info.fit = fit;
+    info.scale = scale;
+    info.warnings = fit_warns;
+    info.ridges = ro;
+    info.timings_s_before = before;
+    info.timings_s_after = after;
+    write_ridge_report(a.report, report, info);
+  }
+  outputs.commit();
+  if (!a.quiet) {
+    std::vector<std::pair<std::string, double>> all = before;
+    all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());
+    all.insert(all.end(), after.begin(), after.end());
+    print_summary(a, mesh->num_vertices(), mesh->num_faces(), fit, scale, report, all);
+    std::printf("out of core %d parts of %zu vertices, largest with its halo %zu, halo depth %d, %.3g MB of sorted faces "
+                "on disk\n",
+                st.parts, st.part_vertices, st.largest_region, st.max_depth, static_cast<double>(st.temp_bytes) / 1048576.0);
+    for (const std::string& w : fit_warns) print_warning("ridges", w);
+    for (const std::string& w : report.warnings) print_warning("ridges", w);
+  }
+}
+
 void run_ridges(const RidgesArgs& a) {
   using namespace jetridge;
   // Everything that can be refused is refused before the long stages.
@@ -185,6 +267,7 @@ void run_ridges(const RidgesArgs& a) {
   ro.crest = a.crest;
   ro.threads = a.fit.threads;
   fit.parts = ro.parts = a.parts;
+  if (!a.memory.empty()) return run_ridges_out_of_core(a, fit, ro);
 
   std::vector<std::pair<std::string, double>> before, after;
   auto t = Clock::now();
@@ -288,7 +371,7 @@ void run_ridges(const RidgesArgs& a) {
     std::vector<std::pair<std::string, double>> all = before;
     all.insert(all.end(), report.timings_s.begin(), report.timings_s.end());
     all.insert(all.end(), after.begin(), after.end());
-    print_summary(a, mesh, fit, scale, report, all, sample.is_mesh ? nullptr : &cloud);
+    print_summary(a, mesh.num_vertices(), mesh.num_faces(), fit, scale, report, all, sample.is_mesh ? nullptr : &cloud);
   }
   if (!a.quiet) {
     for (const std::string& w : fit_warns) print_warning("ridges", w);
@@ -358,6 +441,11 @@ void register_ridges_command(CLI::App& app) {
                   "needs, the lines joined across the parts: the same results as one part")
       ->check(cli_checks::integer(1, 1 << 20, "parts"))
       ->capture_default_str();
+  cmd->add_option("--memory", args->memory,
+                  "Out of core: read a binary PLY mesh part by part within about this much memory (e.g. 4G), the jets "
+                  "kept on disk, the lines traced by parts and joined; the same outputs as in memory (no --png)")
+      ->type_name("SIZE")
+      ->check(cli_checks::format("SIZE", [](const std::string& s) { jetridge::parse_memory_size(s); }));
   cmd->add_flag("--crest", args->crest, "Keep crest lines only (elliptic ridges of max(|k1|, |k2|))");
   cmd->add_flag("--binary", args->binary, "Binary VTK or PLY (default ASCII)");
   cmd->add_flag("--lenient", args->lenient, "Accept isolated vertices and non-manifold edges instead of refusing the file");

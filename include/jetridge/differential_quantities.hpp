@@ -72,6 +72,12 @@ EstimateOptions estimate_mesh_at_scale(const MeshView& mesh, const Csr& adjacenc
 // neighbourhood `used` is too small for.
 std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const EstimateOptions& used,
                                       const ScaleChoice& scale);
+// What fit_warnings counts, summed part by part when the fit is (out_of_core.hpp).
+struct FitTally {
+  std::size_t vertices = 0, lowered = 0, ill = 0, failed = 0, unoriented = 0;
+  void add(std::span<const MongeForm> monge);
+};
+std::vector<std::string> fit_warnings(const FitTally& tally, const EstimateOptions& used, const ScaleChoice& scale);
 // Default K for point clouds: approximation 2 N_n, interpolation N_n.
 int default_point_cloud_k(const JetOptions& jet);
 

@@ -12,8 +12,12 @@
 #pragma once
 
 #include <jetridge/differential_quantities.hpp>
+#include <jetridge/ridges.hpp>
 
 #include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
 #include <string>
 
 namespace jetridge {
@@ -22,6 +26,7 @@ struct OutOfCoreOptions {
   std::size_t memory = std::size_t{4} << 30;  // bytes the parts may take
   std::string temp_dir;                       // for the sorted faces ("": the system's)
   bool lenient = false;                       // ReadOptions::lenient
+  std::size_t part_vertices = 0;              // vertices per part; 0: from the memory
 };
 
 struct OutOfCoreStats {
@@ -45,5 +50,47 @@ std::size_t parse_memory_size(const std::string& text);
 EstimateOptions curvature_out_of_core(const std::string& input, const std::string& output,
                                       const EstimateOptions& options, const OutOfCoreOptions& limits,
                                       OutOfCoreStats* stats = nullptr);
+
+// A binary PLY mesh held by parts: the file's header read and its faces sorted
+// into one temporary file per part (runs of consecutive vertex numbers) when
+// made; estimate() fits the jets part by part, keeping the Monge forms in a
+// temporary file, after which it hands parts with their halos and Monge forms to
+// ridges_by_parts (RidgePartSource). Temporaries are removed with the object.
+// Errors as curvature_out_of_core; a part whose halo the memory cannot hold
+// while its ridges are traced: std::runtime_error.
+class OutOfCoreMesh final : public RidgePartSource {
+ public:
+  // `ridges`: parts small enough for their ridges too (else for the jets only).
+  OutOfCoreMesh(const std::string& input, const OutOfCoreOptions& limits, bool ridges = true);
+  ~OutOfCoreMesh() override;
+  OutOfCoreMesh(const OutOfCoreMesh&) = delete;
+  OutOfCoreMesh& operator=(const OutOfCoreMesh&) = delete;
+
+  // Each part's own positions and Monge forms, in input order; begin() before the
+  // first part (again when the parts had to be cut smaller and the fit restarts).
+  struct Rows {
+    std::function<void()> begin;
+    std::function<void(std::span<const double> positions, std::span<const MongeForm> monge)> append;
+  };
+  // The jets at every vertex as estimate_mesh_at_scale gives them on the whole
+  // mesh (`scale`: what it measured); kept for load() when `keep`. Returns the options used.
+  EstimateOptions estimate(const EstimateOptions& options, ScaleChoice* scale = nullptr, const Rows& rows = {},
+                           bool keep = true);
+  const FitTally& fit_tally() const;  // of the last estimate, for fit_warnings
+  const OutOfCoreStats& stats() const;
+  std::size_t num_vertices() const;
+
+  int parts() const override;
+  int part_of(index_t vertex) const override;
+  std::size_t num_faces() const override;
+  double model_size() const override;
+  void load(int part, int depth, MeshPart& out, std::vector<MongeForm>& monge) override;
+  void prepare(int depth) override;  // parts cut smaller when some with this halo exceed the memory
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace jetridge

@@ -17,6 +17,7 @@
 #include <jetridge/differential_quantities.hpp>
 #include <jetridge/mesh.hpp>
 #include <jetridge/monge_form.hpp>
+#include <jetridge/parts.hpp>
 
 #include <array>
 #include <cstdint>
@@ -138,6 +139,28 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
 // With UmbilicMethod::regions the umbilics are found on the whole mesh.
 RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options,
                             PartStats* stats = nullptr);
+
+// Where ridges_by_parts takes its parts from: the mesh in memory, or a file read
+// part by part (out_of_core.hpp). A part is a MeshPart (parts.hpp) whose
+// `vertices` and `faces` are numbers of the whole mesh, with the Monge forms at
+// its vertices; parts are asked for in increasing order, each maybe several
+// times with a deeper halo.
+class RidgePartSource {
+ public:
+  virtual ~RidgePartSource() = default;
+  virtual int parts() const = 0;
+  virtual int part_of(index_t vertex) const = 0;  // the part owning a vertex of the whole mesh
+  virtual std::size_t num_faces() const = 0;
+  virtual double model_size() const = 0;          // bounding_box_diagonal of the whole mesh
+  virtual void load(int part, int depth, MeshPart& out, std::vector<MongeForm>& monge) = 0;
+  // Called once before any part is loaded, with the first halo depth (a source may cut its parts smaller).
+  virtual void prepare(int /*depth*/) {}
+};
+
+// ridges_by_parts on the parts of `source`: memory for one part with its halo at
+// a time, and for the ridge graph (crossings and segments). The umbilics by
+// patches only: UmbilicMethod::regions needs the whole mesh (std::invalid_argument).
+RidgeReport ridges_by_parts(RidgePartSource& source, const RidgeOptions& options, PartStats* stats = nullptr);
 
 // The options for jets fitted at the automatic scale (scale.hpp): when `used` is
 // the radius that `scale` chose for noisy data, umbilics by regions with the

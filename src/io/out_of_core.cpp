@@ -252,17 +252,22 @@ class FaceBuckets {
     dir_ = name.data();
     files_.resize(static_cast<std::size_t>(parts));
     buffers_.resize(static_cast<std::size_t>(parts));
+    // Unlinked as soon as open, and the directory removed: nothing is left on disk
+    // whatever ends the process (a signal, a crash), the space freed when it exits.
     for (int p = 0; p < parts; ++p) {
       files_[p] = std::fopen(path(p).c_str(), "w+b");
-      if (!files_[p]) throw std::runtime_error(path(p) + ": cannot create: " + std::strerror(errno));
+      if (!files_[p]) {
+        const std::string why = path(p) + ": cannot create: " + std::strerror(errno);
+        close_all();
+        throw std::runtime_error(why);
+      }
+      ::unlink(path(p).c_str());
     }
+    ::rmdir(dir_.c_str());
   }
-  ~FaceBuckets() {
-    for (std::FILE* f : files_)
-      if (f) std::fclose(f);
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
+  ~FaceBuckets() { close_all(); }
+  FaceBuckets(const FaceBuckets&) = delete;
+  FaceBuckets& operator=(const FaceBuckets&) = delete;
   void add(int part, const FaceRecord& r) {
     auto& b = buffers_[part];
     b.push_back(r);
@@ -288,6 +293,12 @@ class FaceBuckets {
   std::size_t bytes() const { return bytes_; }
 
  private:
+  void close_all() {
+    for (std::FILE*& f : files_)
+      if (f) std::fclose(f), f = nullptr;
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
   std::string path(int p) const { return dir_ + "/" + std::to_string(p) + ".faces"; }
   void flush(int p) {
     auto& b = buffers_[p];
@@ -385,6 +396,9 @@ Region load_region(PlyFile& ply, FaceBuckets& buckets, const Layout& layout, con
 // on grids: the region's arrays, the part's copy, adjacency, fitting scratch).
 constexpr std::size_t region_bytes_per_vertex = 700;
 constexpr std::size_t owned_bytes_per_vertex = 300;  // the Monge forms and rows of the part's own
+// The same while a part's umbilics and ridges are traced: its Monge forms, edge
+// topology, patches and crossings besides.
+constexpr std::size_t ridge_bytes_per_vertex = 1600;
 
 // A region larger than the memory: the halo it measured, to choose smaller parts.
 struct RegionTooLarge {
@@ -401,11 +415,11 @@ struct Piece {
 };
 
 Piece piece_of(PlyFile& ply, FaceBuckets& buckets, const Layout& layout, int p, int depth, std::set<int>& parts,
-               std::size_t memory, int threads) {
+               std::size_t memory, int threads, std::size_t bytes_per_vertex = region_bytes_per_vertex) {
   for (;;) {
     Piece pc;
     pc.region = load_region(ply, buckets, layout, parts);
-    const std::size_t need = pc.region.vertices.size() * region_bytes_per_vertex + layout.count(p) * owned_bytes_per_vertex;
+    const std::size_t need = pc.region.vertices.size() * bytes_per_vertex + layout.count(p) * owned_bytes_per_vertex;
     if (need > memory) {
       char text[256];
       std::snprintf(text, sizeof text,
@@ -437,66 +451,180 @@ Piece piece_of(PlyFile& ply, FaceBuckets& buckets, const Layout& layout, int p, 
   }
 }
 
-EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, const std::string& output,
-                                    const EstimateOptions& options, const OutOfCoreOptions& limits,
-                                    std::size_t part_size, OutOfCoreStats* stats);
-
 }  // namespace
 
-EstimateOptions curvature_out_of_core(const std::string& input, const std::string& output,
-                                      const EstimateOptions& options, const OutOfCoreOptions& limits,
-                                      OutOfCoreStats* stats) {
-  PlyFile ply(input);
-  // Parts of half what the memory holds at first; smaller when a halo turns out larger.
-  const std::size_t budget = limits.memory / region_bytes_per_vertex;
-  std::size_t part_size = std::max<std::size_t>(64, budget / 2);
-  for (int attempt = 0;; ++attempt) {
-    try {
-      return out_of_core_attempt(ply, input, output, options, limits, part_size, stats);
-    } catch (const RegionTooLarge& e) {
-      const double room = (static_cast<double>(budget) - static_cast<double>(e.halo)) * 0.8;
-      if (attempt >= 3 || room < 64 || room >= static_cast<double>(part_size)) throw std::runtime_error(e.what);
-      part_size = static_cast<std::size_t>(room);
-    }
-  }
-}
-
-namespace {
-
-EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, const std::string& output,
-                                    const EstimateOptions& options, const OutOfCoreOptions& limits,
-                                    std::size_t part_size, OutOfCoreStats* stats) {
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+// ---------------------------------------------------------------- the mesh of the file, by parts
+struct OutOfCoreMesh::Impl {
+  std::string input;
+  OutOfCoreOptions limits;
+  PlyFile ply;
   Layout layout;
-  layout.nv = ply.vertices();
-  layout.part_size = part_size;
-  layout.parts = static_cast<int>((layout.nv + layout.part_size - 1) / layout.part_size);
-  if (layout.parts > 4000) {
-    layout.parts = 4000;
-    layout.part_size = (layout.nv + 3999) / 4000;
-  }
+  std::unique_ptr<FaceBuckets> buckets;
   OutOfCoreStats st;
-  st.vertices = layout.nv;
-  st.parts = layout.parts;
-  st.part_vertices = layout.part_size;
+  FitTally tally;
+  int threads = 1;
+  double model_size = 0;
+  int monge_fd = -1;  // the Monge forms of every vertex, in input order, once estimated (unlinked)
+  std::string monge_path;
+  std::size_t monge_count = 0;
 
-  // The faces, sorted into the files of the parts of their corners.
-  FaceBuckets buckets(limits.temp_dir, layout.parts);
-  {
+  Impl(const std::string& in, const OutOfCoreOptions& l) : input(in), limits(l), ply(in) {}
+  ~Impl() { close_monge(); }
+  void close_monge() {
+    if (monge_fd >= 0) ::close(monge_fd);
+    monge_fd = -1;
+    monge_count = 0;
+  }
+  void open_monge() {
+    close_monge();
+    const std::string base = (limits.temp_dir.empty() ? std::filesystem::temp_directory_path()
+                                                       : std::filesystem::path(limits.temp_dir)) / "jetridge-monge-XXXXXX";
+    std::vector<char> name(base.begin(), base.end());
+    name.push_back('\0');
+    monge_fd = ::mkostemp(name.data(), O_CLOEXEC);
+    if (monge_fd < 0) throw std::runtime_error(base + ": cannot create a temporary file: " + std::strerror(errno));
+    monge_path = name.data();
+    ::unlink(monge_path.c_str());  // nothing left on disk whatever ends the process
+  }
+
+  // Parts of `part_size` vertices, the faces sorted into their files.
+  void cut(std::size_t part_size) {
+    buckets.reset();
+    layout = Layout{};
+    layout.nv = ply.vertices();
+    layout.part_size = std::max<std::size_t>(1, part_size);
+    layout.parts = static_cast<int>((layout.nv + layout.part_size - 1) / layout.part_size);
+    if (layout.parts > 4000) {
+      layout.parts = 4000;
+      layout.part_size = (layout.nv + 3999) / 4000;
+    }
+    layout.parts = std::max(layout.parts, 1);
+    st = OutOfCoreStats{};
+    st.vertices = layout.nv;
+    st.parts = layout.parts;
+    st.part_vertices = layout.part_size;
+    buckets = std::make_unique<FaceBuckets>(limits.temp_dir, layout.parts);
     index_t f = 0;
     ply.for_each_triangle([&](index_t a, index_t b, index_t c) {
       if (f == std::numeric_limits<index_t>::max()) refuse(input, "more than 2^31 - 1 triangles");
       const FaceRecord r{f++, a, b, c};
       const int pa = layout.part_of(a), pb = layout.part_of(b), pc = layout.part_of(c);
-      buckets.add(pa, r);
-      if (pb != pa) buckets.add(pb, r);
-      if (pc != pa && pc != pb) buckets.add(pc, r);
+      buckets->add(pa, r);
+      if (pb != pa) buckets->add(pb, r);
+      if (pc != pa && pc != pb) buckets->add(pc, r);
     });
     st.faces = static_cast<std::size_t>(f);
+    buckets->finish();
+    st.temp_bytes = buckets->bytes();
   }
-  buckets.finish();
-  st.temp_bytes = buckets.bytes();
 
+  EstimateOptions attempt(const EstimateOptions& options, ScaleChoice* scale, const OutOfCoreMesh::Rows& rows, bool keep);
+};
+
+namespace {
+constexpr std::size_t first_part_size(std::size_t memory) { return std::max<std::size_t>(64, memory / region_bytes_per_vertex / 2); }
+}  // namespace
+
+OutOfCoreMesh::OutOfCoreMesh(const std::string& input, const OutOfCoreOptions& limits, bool ridges)
+    : impl_(std::make_unique<Impl>(input, limits)) {
+  // Parts of half what the memory holds at first, as much as a part's ridges hold when
+  // they are traced too; smaller when a halo turns out larger.
+  impl_->cut(limits.part_vertices > 0 ? limits.part_vertices
+                                      : !ridges ? first_part_size(limits.memory)
+                                      : std::min(first_part_size(limits.memory),
+                                                 std::max<std::size_t>(64, limits.memory / ridge_bytes_per_vertex / 3)));
+}
+
+OutOfCoreMesh::~OutOfCoreMesh() = default;
+
+const OutOfCoreStats& OutOfCoreMesh::stats() const { return impl_->st; }
+const FitTally& OutOfCoreMesh::fit_tally() const { return impl_->tally; }
+std::size_t OutOfCoreMesh::num_vertices() const { return impl_->layout.nv; }
+std::size_t OutOfCoreMesh::num_faces() const { return impl_->st.faces; }
+int OutOfCoreMesh::parts() const { return impl_->layout.parts; }
+int OutOfCoreMesh::part_of(index_t v) const { return impl_->layout.part_of(v); }
+double OutOfCoreMesh::model_size() const { return impl_->model_size; }
+
+EstimateOptions OutOfCoreMesh::estimate(const EstimateOptions& options, ScaleChoice* scale, const Rows& rows, bool keep) {
+  Impl& m = *impl_;
+  const std::size_t budget = m.limits.memory / region_bytes_per_vertex;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return m.attempt(options, scale, rows, keep);
+    } catch (const RegionTooLarge& e) {
+      const double room = (static_cast<double>(budget) - static_cast<double>(e.halo)) * 0.8;
+      if (attempt >= 3 || room < 64 || room >= static_cast<double>(m.layout.part_size)) throw std::runtime_error(e.what);
+      m.cut(static_cast<std::size_t>(room));
+    }
+  }
+}
+
+void OutOfCoreMesh::load(int part, int depth, MeshPart& out, std::vector<MongeForm>& monge) {
+  Impl& m = *impl_;
+  if (m.monge_count != m.layout.nv) throw std::logic_error("OutOfCoreMesh::load before estimate(..., keep = true)");
+  std::set<int> parts{part};
+  Piece pc;
+  try {
+    pc = piece_of(m.ply, *m.buckets, m.layout, part, depth, parts, m.limits.memory, m.threads, ridge_bytes_per_vertex);
+  } catch (const RegionTooLarge& e) {
+    throw std::runtime_error(e.what);
+  }
+  m.st.max_depth = std::max(m.st.max_depth, pc.part.depth);
+  m.st.largest_region = std::max(m.st.largest_region, pc.region.vertices.size());
+  out = std::move(pc.part);
+  out.vertices = std::move(pc.global);
+  for (index_t& f : out.faces) f = pc.region.faces[static_cast<std::size_t>(f)];
+  // The Monge forms of the part's vertices, runs of consecutive numbers read at once.
+  const std::size_t nl = out.vertices.size();
+  monge.resize(nl);
+  for (std::size_t i = 0; i < nl;) {
+    std::size_t j = i + 1;
+    while (j < nl && out.vertices[j] == out.vertices[j - 1] + 1) ++j;
+    const std::size_t bytes = (j - i) * sizeof(MongeForm);
+    const off_t at = static_cast<off_t>(static_cast<std::size_t>(out.vertices[i]) * sizeof(MongeForm));
+    for (std::size_t done = 0; done < bytes;) {
+      const ssize_t r = ::pread(m.monge_fd, reinterpret_cast<char*>(&monge[i]) + done, bytes - done, at + static_cast<off_t>(done));
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) throw std::runtime_error(m.monge_path + ": read error");
+      done += static_cast<std::size_t>(r);
+    }
+    i = j;
+  }
+}
+
+void OutOfCoreMesh::prepare(int depth) {
+  Impl& m = *impl_;
+  if (m.limits.part_vertices > 0) return;  // parts of the size asked for
+  // A few parts spread over the file with their halo `depth` rings deep: the
+  // largest halo tells how large the parts may be.
+  const std::size_t budget = m.limits.memory / ridge_bytes_per_vertex;
+  for (int attempt = 0;; ++attempt) {
+    std::size_t halo = 0;
+    std::string what;
+    const int probes = std::min(m.layout.parts, 8);
+    for (int k = 0; k < probes; ++k) {
+      const int p = probes > 1 ? static_cast<int>(static_cast<long>(k) * (m.layout.parts - 1) / (probes - 1)) : 0;
+      std::set<int> parts{p};
+      try {
+        piece_of(m.ply, *m.buckets, m.layout, p, depth, parts, m.limits.memory, m.threads, ridge_bytes_per_vertex);
+      } catch (const RegionTooLarge& e) {
+        if (e.halo >= halo) halo = e.halo, what = e.what;
+      }
+    }
+    if (what.empty()) return;
+    const double room = (static_cast<double>(budget) - static_cast<double>(halo)) * 0.8;
+    if (attempt >= 3 || room < 64 || room >= static_cast<double>(m.layout.part_size)) throw std::runtime_error(what);
+    m.cut(static_cast<std::size_t>(room));
+  }
+}
+
+EstimateOptions OutOfCoreMesh::Impl::attempt(const EstimateOptions& options, ScaleChoice* scale_out,
+                                             const OutOfCoreMesh::Rows& rows, bool keep) {
+  threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  tally = FitTally{};
+  st.max_depth = 0;
+  st.largest_region = 0;
+  FaceBuckets& buckets = *this->buckets;
   // Pass 1, each part alone (its own vertices are complete): the orientation, the
   // mean edge length in the whole mesh's order, isolated vertices, non-manifold edges.
   bool closed = true;
@@ -504,18 +632,30 @@ EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, cons
   std::size_t edge_count = 0;
   std::vector<unsigned char> has_edges;  // per vertex of the part
   std::vector<index_t> samples;
-  const std::size_t sample_target = static_cast<std::size_t>(std::max(0, options.scale.samples));
+  // The scale's samples: those of the automatic scale, or of the noise measured all the
+  // same for the warnings (estimate_mesh_at_scale: 400 samples).
+  const bool measure_scale = options.automatic_scale || scale_out;
+  const std::size_t sample_target =
+      !measure_scale ? 0 : static_cast<std::size_t>(std::max(0, options.automatic_scale ? options.scale.samples : 400));
   const std::size_t stride = std::max<std::size_t>(1, layout.nv / std::max<std::size_t>(1, sample_target));
   std::size_t next_sample = stride / 2;
   const double unit = [&] {  // unit_scale of the whole mesh, from the parts' largest coordinate
     double m = 0;
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // the bounding box, as bounding_box_diagonal goes
     std::vector<double> pos;
     for (int p = 0; p < layout.parts; ++p) {
       pos.resize(3 * layout.count(p));
       ply.positions(layout.first(p), layout.count(p), pos.data());
       for (const double x : pos)
         if (std::isfinite(x)) m = std::max(m, std::abs(x));
+      if (p == 0 && !pos.empty())
+        for (int k = 0; k < 3; ++k) lo[k] = hi[k] = pos[k];
+      for (std::size_t i = 0; i + 2 < pos.size(); i += 3)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], pos[i + k]), hi[k] = std::max(hi[k], pos[i + k]);
     }
+    model_size = layout.nv == 0 ? 0.0
+                                : std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                            (hi[2] - lo[2]) * (hi[2] - lo[2]));
     return m > 0 ? std::ldexp(1.0, -std::ilogb(m)) : 1.0;
   }();
   for (int p = 0; p < layout.parts; ++p) {
@@ -568,7 +708,8 @@ EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, cons
   o.orientation = closed && volume < 0 ? EstimateOptions::Orientation::flipped : EstimateOptions::Orientation::as_faces;
 
   // The scale, as resolve_scale gives it on the whole mesh.
-  if (o.automatic_scale) {
+  ScaleChoice measured;
+  if (measure_scale) {
     // Pass 2: the samples' neighbourhoods at the largest radius tried, with every
     // face around their vertices, gathered into one mesh.
     const double largest = [&] {
@@ -634,7 +775,12 @@ EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, cons
     const Csr adjacency = vertex_adjacency(m.triangles, m.num_vertices(), threads);
     ScaleOptions so = o.scale;
     so.threads = options.threads;
+    if (!o.automatic_scale) so.samples = 400;
     const ScaleChoice c = choose_scale(view(m), adjacency, o.jet, so, local_samples, samples, mean_edge);
+    measured = c;
+  }
+  if (o.automatic_scale) {
+    const ScaleChoice& c = measured;
     o.automatic_scale = false;
     if (c.radius > 0) {
       o.neighborhood = {NeighborhoodRule::Kind::radius, 0, 0, c.radius};
@@ -645,8 +791,11 @@ EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, cons
     o.relative_radius = 0;
   }
 
-  // Pass 3: the jets, part by part, the rows out in input order.
-  QuantityCsvStream out(output);
+  // Pass 3: the jets, part by part, the rows out in input order (and kept for the ridges).
+  if (rows.begin) rows.begin();
+  close_monge();
+  if (keep) open_monge();
+  std::size_t monge_at = 0;
   const NeighborhoodRule rule = resolved_neighborhood(o);
   int depth = detail::first_depth(rule, mean_edge);
   std::vector<MongeForm> q;
@@ -669,15 +818,39 @@ EstimateOptions out_of_core_attempt(PlyFile& ply, const std::string& input, cons
     own_positions.resize(3 * q.size());
     for (std::size_t i = 0; i < q.size(); ++i)
       for (int k = 0; k < 3; ++k) own_positions[3 * i + k] = pc.part.mesh.positions[3 * pc.part.owned[i] + k];
-    out.append(own_positions, q);
+    tally.add(q);
+    if (rows.append) rows.append(own_positions, q);
+    if (keep) {
+      const char* bytes = reinterpret_cast<const char*>(q.data());
+      const std::size_t n = q.size() * sizeof(MongeForm);
+      for (std::size_t w = 0; w < n;) {
+        const ssize_t r = ::pwrite(monge_fd, bytes + w, n - w, static_cast<off_t>(monge_at + w));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) throw std::runtime_error(monge_path + ": write error (disk full?)");
+        w += static_cast<std::size_t>(r);
+      }
+      monge_at += n;
+    }
     done += q.size();
     if (options.progress) options.progress(done, layout.nv);
   }
-  out.commit();
-  if (stats) *stats = st;
+  if (keep) monge_count = layout.nv;
+  if (scale_out) *scale_out = measured;
   return o;
 }
 
-}  // namespace
+EstimateOptions curvature_out_of_core(const std::string& input, const std::string& output,
+                                      const EstimateOptions& options, const OutOfCoreOptions& limits,
+                                      OutOfCoreStats* stats) {
+  OutOfCoreMesh mesh(input, limits, false);
+  std::unique_ptr<QuantityCsvStream> out;
+  OutOfCoreMesh::Rows rows;
+  rows.begin = [&] { out = std::make_unique<QuantityCsvStream>(output); };  // again after a new cut
+  rows.append = [&](std::span<const double> positions, std::span<const MongeForm> q) { out->append(positions, q); };
+  const EstimateOptions used = mesh.estimate(options, nullptr, rows, false);
+  out->commit();
+  if (stats) *stats = mesh.stats();
+  return used;
+}
 
 }  // namespace jetridge

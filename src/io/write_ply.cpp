@@ -2,6 +2,7 @@
 #include <jetridge/io.hpp>
 
 #include "atomic_file.hpp"
+#include "little_endian.hpp"
 #include "quantity_row.hpp"
 
 #include <bit>
@@ -10,16 +11,9 @@
 
 namespace jetridge {
 
-namespace {
+using io_detail::append_le;
 
-template <class T>
-void append_le(std::string& out, T value) {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big)
-    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-  out.append(reinterpret_cast<const char*>(bytes), sizeof(T));
-}
+namespace {
 
 std::string ply_header(std::size_t vertices, std::size_t faces, bool colors) {
   std::string h = "ply\nformat binary_little_endian 1.0\ncomment jetridge per-vertex quantities\n";

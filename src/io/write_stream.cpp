@@ -2,6 +2,7 @@
 #include <jetridge/io.hpp>
 
 #include "atomic_file.hpp"
+#include "little_endian.hpp"
 #include "number_text.hpp"
 #include "quantity_row.hpp"
 
@@ -11,18 +12,7 @@
 
 namespace jetridge {
 
-namespace {
-
-template <class T>
-void append_le(std::string& out, T value) {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big)
-    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-  out.append(reinterpret_cast<const char*>(bytes), sizeof(T));
-}
-
-}  // namespace
+using io_detail::append_le;
 
 struct PlyMeshStream::Impl {
   io_detail::ChunkedWriter out;

@@ -17,12 +17,8 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
 }
 }  // namespace
 
-std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const EstimateOptions& used,
-                                      const ScaleChoice& scale) {
-  std::vector<std::string> out;
-  const double n = static_cast<double>(monge.size());
-  if (monge.empty()) return out;
-  std::size_t lowered = 0, ill = 0, failed = 0, unoriented = 0;
+void FitTally::add(std::span<const MongeForm> monge) {
+  vertices += monge.size();
   for (const MongeForm& m : monge) {
     if (m.flags & monge_flag::isolated) continue;
     failed += (m.flags & monge_flag::failed) != 0;
@@ -30,6 +26,20 @@ std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const Es
     ill += (m.flags & monge_flag::ill_conditioned) != 0;
     unoriented += (m.flags & monge_flag::unoriented) != 0 && !(m.flags & monge_flag::failed);
   }
+}
+
+std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const EstimateOptions& used,
+                                      const ScaleChoice& scale) {
+  FitTally tally;
+  tally.add(monge);
+  return fit_warnings(tally, used, scale);
+}
+
+std::vector<std::string> fit_warnings(const FitTally& tally, const EstimateOptions& used, const ScaleChoice& scale) {
+  std::vector<std::string> out;
+  const double n = static_cast<double>(tally.vertices);
+  if (tally.vertices == 0) return out;
+  const std::size_t lowered = tally.lowered, ill = tally.ill, failed = tally.failed, unoriented = tally.unoriented;
   if (failed > 0)
     out.push_back(warning("fit-failed", format("%.0f vertices (%.2g%%) could not be fitted (fewer than 3 usable points): their values are "
                          "NaN and they take no part in umbilics or ridges",

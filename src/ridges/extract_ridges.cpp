@@ -10,8 +10,6 @@
 
 #include <omp.h>
 
-#include <chrono>
-
 namespace jetridge {
 
 namespace {
@@ -143,19 +141,13 @@ void ridge_detail::lines_and_points(const Crossings (&crossings)[2], const Piece
 RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options) {
   using namespace ridge_detail;
   if (options.parts > 1) return ridges_by_parts(mesh, monge, options);
-  using clock = std::chrono::steady_clock;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   RidgeReport report;
   report.threads = threads;
   report.model_size = bounding_box_diagonal(mesh.positions);
-  auto t0 = clock::now();
-  auto lap = [&](const char* stage) {
-    const auto t1 = clock::now();
-    report.timings_s.emplace_back(stage, std::chrono::duration<double>(t1 - t0).count());
-    t0 = t1;
-  };
+  StageTimer timer(report);
   const EdgeTopology topo = edge_topology(mesh);
-  lap("topology");
+  timer.lap("topology");
   std::vector<index_t> patch_of_face;
   detail::UmbilicRegionStats regions;
   if (options.umbilics == UmbilicMethod::regions)
@@ -164,20 +156,20 @@ RidgeReport extract_ridges(const MeshView& mesh, std::span<const MongeForm> mong
     report.umbilics = find_umbilics(mesh, topo, monge, options, patch_of_face);
   report.singular_triangles = regions.singular_triangles;
   report.cancelled_groups = regions.cancelled_groups;
-  lap("umbilics");
+  timer.lap("umbilics");
 
   Crossings crossings[2];
   Pieces pieces[2];
   find_crossings(mesh, topo, monge, patch_of_face, threads, crossings);
-  lap("crossings");
+  timer.lap("crossings");
   for (int c = 0; c < 2; ++c)
     triangle_pieces(mesh, topo, monge, patch_of_face, crossings[c], static_cast<RidgeColor>(c), options.tag, threads,
                     pieces[c], report.odd_triangles);
   umbilic_pieces(mesh, topo, monge, report.umbilics, patch_of_face, crossings, pieces);
-  lap("segments");
+  timer.lap("segments");
   lines_and_points(crossings, pieces, options, report);
   report.purple_points = purple_points(mesh, report.lines, patch_of_face);
-  lap("lines");
+  timer.lap("lines");
   MeshCounts counts;
   count_topology(mesh, topo, {}, counts);
   count_monge(monge, options, report.model_size, counts);

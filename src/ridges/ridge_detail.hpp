@@ -5,6 +5,8 @@
 
 #include "ridges/umbilic_detail.hpp"
 
+#include <chrono>
+#include <functional>
 #include <vector>
 
 namespace jetridge::ridge_detail {
@@ -94,6 +96,10 @@ void assemble_lines(const Crossings& crossings, std::span<const Umbilic> umbilic
 // one triangle outside the umbilic patches (at an umbilic, ridges change colour).
 std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span<const RidgeLine> lines,
                                                  std::span<const index_t> patch_of_face = {});
+// The same from what the parts give: whether a face is outside every patch, and its corners.
+std::vector<std::array<double, 3>> purple_points(std::span<const RidgeLine> lines,
+                                                 const std::function<bool(index_t)>& outside_patches,
+                                                 const std::function<void(index_t, const double* (&)[3])>& corners);
 
 // What the consistency warnings count, summed over the mesh or its parts.
 struct MeshCounts {
@@ -115,5 +121,20 @@ void lines_and_points(const Crossings (&crossings)[2], const Pieces (&pieces)[2]
 
 // Drops the lines whose strength or sharpness is below the threshold (§5.5).
 void filter_lines(std::vector<RidgeLine>& lines, const RidgeOptions& options);
+
+// The report's stage timings: lap("stage") adds the seconds since the previous lap.
+class StageTimer {
+ public:
+  explicit StageTimer(RidgeReport& report) : report_(report), t0_(std::chrono::steady_clock::now()) {}
+  void lap(const char* stage) {
+    const auto t1 = std::chrono::steady_clock::now();
+    report_.timings_s.emplace_back(stage, std::chrono::duration<double>(t1 - t0_).count());
+    t0_ = t1;
+  }
+
+ private:
+  RidgeReport& report_;
+  std::chrono::steady_clock::time_point t0_;
+};
 
 }  // namespace jetridge::ridge_detail

@@ -2,6 +2,8 @@
 // patches, and their type (§5.4.4).
 #include "ridges/ridge_detail.hpp"
 
+#include <functional>
+
 #include <omp.h>
 
 #include <algorithm>
@@ -125,46 +127,48 @@ void triangle_pieces(const MeshView& mesh, const EdgeTopology& topo, std::span<c
 
 std::vector<std::array<double, 3>> purple_points(const MeshView& mesh, std::span<const RidgeLine> lines,
                                                  std::span<const index_t> patch_of_face) {
+  return purple_points(
+      lines, [&](index_t f) { return patch_of_face.empty() || patch_of_face[f] < 0; },
+      [&](index_t f, const double* (&corner)[3]) {
+        for (int c = 0; c < 3; ++c) corner[c] = &mesh.positions[3 * static_cast<std::size_t>(mesh.triangles[3 * static_cast<std::size_t>(f) + c])];
+      });
+}
+
+std::vector<std::array<double, 3>> purple_points(std::span<const RidgeLine> lines,
+                                                 const std::function<bool(index_t)>& outside_patches,
+                                                 const std::function<void(index_t, const double* (&)[3])>& corners) {
   // Segments by face (a face holds at most a few), then blue against red in each.
   struct Seg {
     const double* a;
     const double* b;
     RidgeColor color;
   };
-  auto counted = [&](const RidgeLine& l, std::size_t i) {
-    const index_t f = l.segment_faces[i];
-    return f >= 0 && (patch_of_face.empty() || patch_of_face[f] < 0);
-  };
-  // Only faces holding segments of both colours can hold a purple point: mark the
-  // colours per face first, then sort only the segments of those faces by face
-  // (a counting sort, line order kept within a face).
-  const std::size_t nf = mesh.num_faces();
-  std::vector<unsigned char> colours(nf, 0);
+  // The segments outside the patches sorted by face, line order kept within a face;
+  // only faces holding segments of both colours can hold a purple point.
+  std::vector<std::pair<index_t, Seg>> segs;
   for (const RidgeLine& l : lines)
-    for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
-      if (counted(l, i)) colours[l.segment_faces[i]] |= l.color == RidgeColor::blue ? 1 : 2;
-  auto both = [&](const RidgeLine& l, std::size_t i) { return counted(l, i) && colours[l.segment_faces[i]] == 3; };
-  std::vector<index_t> count(nf + 1, 0);
-  for (const RidgeLine& l : lines)
-    for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
-      if (both(l, i)) ++count[l.segment_faces[i] + 1];
-  for (std::size_t f = 0; f < nf; ++f) count[f + 1] += count[f];
-  std::vector<std::pair<index_t, Seg>> segs(count.back());
-  for (const RidgeLine& l : lines)
-    for (std::size_t i = 0; i + 1 < l.num_points(); ++i)
-      if (both(l, i))
-        segs[count[l.segment_faces[i]]++] = {l.segment_faces[i], {&l.points[3 * i], &l.points[3 * i + 3], l.color}};
+    for (std::size_t i = 0; i + 1 < l.num_points(); ++i) {
+      const index_t f = l.segment_faces[i];
+      if (f >= 0 && outside_patches(f)) segs.push_back({f, {&l.points[3 * i], &l.points[3 * i + 3], l.color}});
+    }
+  std::stable_sort(segs.begin(), segs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<std::array<double, 3>> out;
   for (std::size_t i = 0; i < segs.size();) {
     std::size_t j = i;
-    while (j < segs.size() && segs[j].first == segs[i].first) ++j;
+    unsigned colours = 0;
+    while (j < segs.size() && segs[j].first == segs[i].first) colours |= segs[j].second.color == RidgeColor::blue ? 1 : 2, ++j;
+    if (colours != 3) {
+      i = j;
+      continue;
+    }
     const index_t f = segs[i].first;
+    const double* corner[3];
+    corners(f, corner);
     // Work in the triangle's plane: coordinates along two of its edges.
-    const index_t* t = &mesh.triangles[3 * f];
-    const double* o = &mesh.positions[3 * t[0]];
+    const double* o = corner[0];
     double u[3], v[3];
-    sub(&mesh.positions[3 * t[1]], o, u);
-    sub(&mesh.positions[3 * t[2]], o, v);
+    sub(corner[1], o, u);
+    sub(corner[2], o, v);
     const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), det = uu * vv - uv * uv;
     auto plane = [&](const double* x, double& a, double& c) {
       double d[3];

@@ -1,6 +1,7 @@
 // GenericRidges part by part (parts.hpp): umbilic candidates, crossings and
 // segments computed in each part with its halo, the umbilics kept disjoint and
-// the lines chained over the whole mesh, by global edges.
+// the lines chained over the whole mesh, by global edges. The parts come from a
+// RidgePartSource: the mesh in memory, or a file read part by part.
 #include "ridges/ridge_detail.hpp"
 #include "ridges/umbilic_detail.hpp"
 
@@ -9,7 +10,7 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -42,48 +43,49 @@ struct PartData {
   std::vector<MongeForm> monge;
 };
 
-PartData part_data(PartBuilder& builder, int p, int depth, std::span<const MongeForm> monge) {
+PartData part_data(RidgePartSource& source, int p, int depth) {
   PartData d;
-  d.part = builder.build(p, depth);
+  source.load(p, depth, d.part, d.monge);
   d.topo = edge_topology(view(d.part.mesh));
-  d.monge.resize(d.part.vertices.size());
-  for (std::size_t i = 0; i < d.part.vertices.size(); ++i) d.monge[i] = monge[d.part.vertices[i]];
   return d;
 }
 
-}  // namespace
+// The patches' faces over the whole mesh: (face, umbilic) sorted by face.
+struct FacePatches {
+  std::vector<std::pair<index_t, index_t>> of;
+  index_t operator()(index_t f) const {
+    const auto it = std::lower_bound(of.begin(), of.end(), std::pair<index_t, index_t>{f, std::numeric_limits<index_t>::min()});
+    return it != of.end() && it->first == f ? it->second : -1;
+  }
+};
 
-RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options,
-                            PartStats* stats) {
-  using clock = std::chrono::steady_clock;
-  const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
-  if (monge.size() != nv)
-    throw std::invalid_argument("ridges_by_parts: " + std::to_string(monge.size()) + " Monge forms for " +
-                                std::to_string(nv) + " vertices");
+// Umbilics found on the whole mesh beforehand (the regions method), with the part of each.
+struct GivenUmbilics {
+  std::vector<Umbilic> umbilics;
+  FacePatches patches;
+  std::vector<int> part;
+  detail::UmbilicRegionStats regions;
+};
+
+RidgeReport over_parts(RidgePartSource& source, const RidgeOptions& options, GivenUmbilics* given, PartStats* stats) {
   if (!(options.umbilic_patch > 0) || !std::isfinite(options.umbilic_patch))
     throw std::invalid_argument("find_umbilics: the umbilic patch size must be positive");
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  const int parts = std::max(1, options.parts);
+  const int first_depth = 2 + static_cast<int>(std::ceil(2 * options.umbilic_patch));
+  source.prepare(first_depth);
+  const int parts = source.parts();
   RidgeOptions po = options;
   po.parts = 1;
   po.threads = threads;
   RidgeReport report;
-  report.model_size = bounding_box_diagonal(mesh.positions);
-  auto t0 = clock::now();
-  auto lap = [&](const char* stage) {
-    const auto t1 = clock::now();
-    report.timings_s.emplace_back(stage, std::chrono::duration<double>(t1 - t0).count());
-    t0 = t1;
-  };
-
-  const Csr adjacency = vertex_adjacency(mesh.triangles, nv, threads);
-  const Csr faces_of_vertex = vertex_faces(mesh.triangles, nv);
-  const Partition partition = morton_partition(mesh.positions, parts);
-  PartBuilder builder(mesh, adjacency, faces_of_vertex, partition);
-  // A face, an edge, an umbilic belong to the part of their smallest vertex.
-  auto face_owner = [&](index_t f) {
-    const index_t* t = &mesh.triangles[3 * static_cast<std::size_t>(f)];
-    return partition.part_of_vertex[std::min({t[0], t[1], t[2]})];
+  report.threads = threads;
+  report.model_size = source.model_size();
+  StageTimer timer(report);
+  // A face, an edge, an umbilic belong to the part of their smallest vertex
+  // (local numbers follow the global ones: the smallest local is the smallest global).
+  auto face_owner = [&](const MeshPart& part, std::size_t f) {
+    const index_t* t = &part.mesh.triangles[3 * f];
+    return source.part_of(part.vertices[std::min({t[0], t[1], t[2]})]);
   };
   PartStats st;
   st.parts = parts;
@@ -91,31 +93,34 @@ RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> mon
     st.max_depth = std::max(st.max_depth, part.depth);
     st.largest_part = std::max(st.largest_part, part.vertices.size());
   };
-  lap("parts");
+  timer.lap("parts");
 
   // Umbilics. Thesis: each part's candidates (its own triangles), with a halo
   // deep enough for their patches; D1 over all of them at once.
-  std::vector<index_t> patch_of_face(nf, -1);
+  FacePatches patch_of_face;
   detail::UmbilicRegionStats regions;
+  std::vector<int> umbilic_part;
   // Depth of each part: a patch spans about 3 rings (umbilic_patch times the 1-ring grade).
-  std::vector<int> depth(static_cast<std::size_t>(parts), 2 + static_cast<int>(std::ceil(2 * po.umbilic_patch)));
-  if (po.umbilics == UmbilicMethod::regions) {
-    // The regions join singular triangles over the whole mesh: found on the whole.
-    const EdgeTopology topo = edge_topology(mesh);
-    report.umbilics = detail::find_umbilic_regions(mesh, topo, monge, po, patch_of_face, regions);
+  std::vector<int> depth(static_cast<std::size_t>(parts), first_depth);
+  if (given) {
+    report.umbilics = std::move(given->umbilics);
+    patch_of_face = std::move(given->patches);
+    umbilic_part = std::move(given->part);
+    regions = given->regions;
     report.singular_triangles = regions.singular_triangles;
     report.cancelled_groups = regions.cancelled_groups;
   } else {
     std::vector<detail::UmbilicCandidate> candidates;
+    std::vector<std::pair<index_t, int>> candidate_part;  // (centre triangle, part)
     std::vector<index_t> own_faces;
     for (int p = 0; p < parts; ++p) {
       int& d = depth[static_cast<std::size_t>(p)];
       for (;;) {
-        PartData pd = part_data(builder, p, d, monge);
+        PartData pd = part_data(source, p, d);
         const detail::UmbilicFaceData data = detail::umbilic_face_data(view(pd.part.mesh), pd.monge, threads);
         own_faces.clear();
         for (std::size_t f = 0; f < pd.part.faces.size(); ++f)
-          if (face_owner(pd.part.faces[f]) == p) own_faces.push_back(static_cast<index_t>(f));
+          if (face_owner(pd.part, f) == p) own_faces.push_back(static_cast<index_t>(f));
         bool outside = false;
         std::vector<detail::UmbilicCandidate> found = detail::umbilic_candidates(
             view(pd.part.mesh), pd.topo, pd.monge, po, data, own_faces, pd.part.complete, &outside);
@@ -127,32 +132,38 @@ RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> mon
         for (detail::UmbilicCandidate& c : found) {
           c.umbilic.triangle = pd.part.faces[c.umbilic.triangle];
           for (index_t& f : c.umbilic.patch) f = pd.part.faces[f];
+          candidate_part.push_back({c.umbilic.triangle, p});
           candidates.push_back(std::move(c));
         }
         break;
       }
     }
-    report.umbilics = detail::disjoint_umbilics(std::move(candidates), patch_of_face);
+    report.umbilics = detail::disjoint_umbilics(std::move(candidates), patch_of_face.of);
+    std::sort(candidate_part.begin(), candidate_part.end());
+    for (const Umbilic& u : report.umbilics)
+      umbilic_part.push_back(std::lower_bound(candidate_part.begin(), candidate_part.end(), std::pair{u.triangle, -1})->second);
   }
   std::vector<std::vector<index_t>> own_umbilics(static_cast<std::size_t>(parts));
   for (std::size_t u = 0; u < report.umbilics.size(); ++u)
-    own_umbilics[static_cast<std::size_t>(face_owner(report.umbilics[u].triangle))].push_back(static_cast<index_t>(u));
-  lap("umbilics");
+    own_umbilics[static_cast<std::size_t>(umbilic_part[u])].push_back(static_cast<index_t>(u));
+  timer.lap("umbilics");
 
   // Crossings and segments, part by part: the crossings of the edges the part
   // owns, the segments of its triangles, the paths inside its umbilics' patches.
   std::vector<std::pair<NodeKey, RidgePoint>> crossing_list[2];
   std::vector<PartPieces> triangle_parts[2], umbilic_parts[2];
   for (int c = 0; c < 2; ++c) triangle_parts[c].resize(parts), umbilic_parts[c].resize(parts);
+  // The corners of the faces holding segments outside the patches, for the purple points.
+  std::vector<std::pair<index_t, std::array<double, 9>>> segment_faces;
   MeshCounts counts;
+  std::vector<MongeForm> own_monge;
   constexpr index_t not_own = std::numeric_limits<index_t>::max();  // skipped as if in a patch
   for (int p = 0; p < parts; ++p) {
     int& d = depth[static_cast<std::size_t>(p)];
     const std::vector<index_t>& mine = own_umbilics[static_cast<std::size_t>(p)];
     PartData pd;
-    std::vector<index_t> local_face;  // global -> local for the part's umbilics' patches
     for (;;) {
-      pd = part_data(builder, p, d, monge);
+      pd = part_data(source, p, d);
       // The part's umbilics need their whole patch among complete vertices.
       bool inside = true;
       for (const index_t u : mine)
@@ -175,13 +186,15 @@ RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> mon
     const MeshView sub = view(part.mesh);
     const std::size_t lf_count = part.faces.size();
     // Patch ids in the part: its own umbilics 0.., the others after them.
-    std::vector<index_t> umbilic_slot(report.umbilics.size(), -1);
-    for (std::size_t i = 0; i < mine.size(); ++i) umbilic_slot[mine[i]] = static_cast<index_t>(i);
+    auto slot = [&](index_t g) -> index_t {
+      const auto it = std::lower_bound(mine.begin(), mine.end(), g);
+      return it != mine.end() && *it == g ? static_cast<index_t>(it - mine.begin()) : static_cast<index_t>(mine.size()) + g;
+    };
     std::vector<index_t> local_patch(lf_count), own_only(lf_count);
     for (std::size_t f = 0; f < lf_count; ++f) {
-      const index_t g = patch_of_face[part.faces[f]];
-      local_patch[f] = g < 0 ? -1 : umbilic_slot[g] >= 0 ? umbilic_slot[g] : static_cast<index_t>(mine.size()) + g;
-      own_only[f] = face_owner(part.faces[f]) == p ? local_patch[f] : not_own;
+      const index_t g = patch_of_face(part.faces[f]);
+      local_patch[f] = g < 0 ? -1 : slot(g);
+      own_only[f] = face_owner(part, f) == p ? local_patch[f] : not_own;
     }
     std::vector<Umbilic> local_umbilics;
     local_umbilics.reserve(mine.size());
@@ -204,11 +217,18 @@ RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> mon
                       tri[c], odd);
     report.odd_triangles += odd;
     umbilic_pieces(sub, pd.topo, pd.monge, local_umbilics, local_patch, crossings, umb);
+    for (int c = 0; c < 2; ++c)
+      for (const index_t f : tri[c].faces) {
+        std::array<double, 9> x;
+        for (int k = 0; k < 3; ++k)
+          for (int i = 0; i < 3; ++i) x[3 * k + i] = part.mesh.positions[3 * static_cast<std::size_t>(part.mesh.triangles[3 * f + k]) + i];
+        segment_faces.push_back({part.faces[f], x});
+      }
 
     auto global_key = [&](index_t e) {
       return edge_key(part.vertices[pd.topo.edge_vertices[2 * e]], part.vertices[pd.topo.edge_vertices[2 * e + 1]]);
     };
-    auto own_edge = [&](index_t e) { return partition.part_of_vertex[part.vertices[pd.topo.edge_vertices[2 * e]]] == p; };
+    auto own_edge = [&](index_t e) { return source.part_of(part.vertices[pd.topo.edge_vertices[2 * e]]) == p; };
     for (int c = 0; c < 2; ++c) {
       const Crossings& x = crossings[c];
       for (std::size_t i = 0; i < x.edge.size(); ++i) {
@@ -239,8 +259,11 @@ RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> mon
       for (const index_t v : part.mesh.triangles) used[v] = 1;
       for (const index_t v : part.owned) counts.used_vertices += used[v];
     }
+    own_monge.clear();
+    for (const index_t v : part.owned) own_monge.push_back(pd.monge[v]);
+    count_monge(own_monge, po, report.model_size, counts);
   }
-  lap("segments");
+  timer.lap("segments");
 
   // The ridge graph over the whole mesh: crossings in edge order, pieces of the
   // triangles in face order then those of the umbilics in their order, as the
@@ -295,13 +318,87 @@ RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> mon
     std::vector<PartPieces>().swap(umbilic_parts[c]);
   }
   lines_and_points(crossings, pieces, po, report);
-  report.purple_points = purple_points(mesh, report.lines, patch_of_face);
-  lap("lines");
-  count_monge(monge, po, report.model_size, counts);
-  counts.faces = nf;
+  std::sort(segment_faces.begin(), segment_faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  report.purple_points = purple_points(
+      report.lines, [&](index_t f) { return patch_of_face(f) < 0; },
+      [&](index_t f, const double* (&corner)[3]) {
+        const auto it = std::lower_bound(segment_faces.begin(), segment_faces.end(), f,
+                                         [](const auto& a, index_t g) { return a.first < g; });
+        if (it == segment_faces.end() || it->first != f) throw std::logic_error("ridges_by_parts: a segment in a face no part traced");
+        for (int k = 0; k < 3; ++k) corner[k] = &it->second[3 * k];
+      });
+  timer.lap("lines");
+  counts.faces = source.num_faces();
   consistency_warnings(counts, po, regions, report);
   if (stats) *stats = st;
   return report;
+}
+
+// The mesh in memory, cut by the Morton order of its positions.
+class MemoryParts final : public RidgePartSource {
+ public:
+  MemoryParts(const MeshView& mesh, std::span<const MongeForm> monge, int parts, int threads)
+      : mesh_(mesh),
+        monge_(monge),
+        adjacency_(vertex_adjacency(mesh.triangles, mesh.num_vertices(), threads)),
+        faces_(vertex_faces(mesh.triangles, mesh.num_vertices())),
+        partition_(morton_partition(mesh.positions, parts)),
+        builder_(mesh, adjacency_, faces_, partition_),
+        model_size_(bounding_box_diagonal(mesh.positions)) {}
+  int parts() const override { return partition_.parts; }
+  int part_of(index_t v) const override { return partition_.part_of_vertex[static_cast<std::size_t>(v)]; }
+  std::size_t num_faces() const override { return mesh_.num_faces(); }
+  double model_size() const override { return model_size_; }
+  void load(int part, int depth, MeshPart& out, std::vector<MongeForm>& monge) override {
+    out = builder_.build(part, depth);
+    monge.resize(out.vertices.size());
+    for (std::size_t i = 0; i < out.vertices.size(); ++i) monge[i] = monge_[out.vertices[i]];
+  }
+  int face_part(index_t f) const {
+    const index_t* t = &mesh_.triangles[3 * static_cast<std::size_t>(f)];
+    return part_of(std::min({t[0], t[1], t[2]}));
+  }
+
+ private:
+  MeshView mesh_;
+  std::span<const MongeForm> monge_;
+  Csr adjacency_, faces_;
+  Partition partition_;
+  PartBuilder builder_;
+  double model_size_;
+};
+
+}  // namespace
+
+RidgeReport ridges_by_parts(RidgePartSource& source, const RidgeOptions& options, PartStats* stats) {
+  if (options.umbilics == UmbilicMethod::regions)
+    throw std::invalid_argument("the regions method of umbilics (--umbilic-method regions, chosen by auto on noisy data) "
+                                "needs the whole mesh in memory; use --umbilic-method thesis");
+  return over_parts(source, options, nullptr, stats);
+}
+
+RidgeReport ridges_by_parts(const MeshView& mesh, std::span<const MongeForm> monge, const RidgeOptions& options,
+                            PartStats* stats) {
+  const std::size_t nv = mesh.num_vertices();
+  if (monge.size() != nv)
+    throw std::invalid_argument("ridges_by_parts: " + std::to_string(monge.size()) + " Monge forms for " +
+                                std::to_string(nv) + " vertices");
+  if (!(options.umbilic_patch > 0) || !std::isfinite(options.umbilic_patch))
+    throw std::invalid_argument("find_umbilics: the umbilic patch size must be positive");
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  MemoryParts source(mesh, monge, std::max(1, options.parts), threads);
+  if (options.umbilics != UmbilicMethod::regions) return over_parts(source, options, nullptr, stats);
+  // The regions join singular triangles over the whole mesh: found on the whole.
+  GivenUmbilics given;
+  RidgeOptions po = options;
+  po.threads = threads;
+  std::vector<index_t> patch_of_face(mesh.num_faces(), -1);
+  const EdgeTopology topo = edge_topology(mesh);
+  given.umbilics = detail::find_umbilic_regions(mesh, topo, monge, po, patch_of_face, given.regions);
+  for (std::size_t f = 0; f < patch_of_face.size(); ++f)
+    if (patch_of_face[f] >= 0) given.patches.of.push_back({static_cast<index_t>(f), patch_of_face[f]});
+  for (const Umbilic& u : given.umbilics) given.part.push_back(source.face_part(u.triangle));
+  return over_parts(source, options, &given, stats);
 }
 
 }  // namespace jetridge

@@ -80,6 +80,9 @@ std::vector<UmbilicCandidate> umbilic_candidates(const MeshView& mesh, const Edg
 // D1: the candidates by increasing rank, each kept when none of its triangles is
 // in a patch kept already; patch_of_face (sized, -1 where free) gets their ids.
 std::vector<Umbilic> disjoint_umbilics(std::vector<UmbilicCandidate>&& candidates, std::vector<index_t>& patch_of_face);
+// The same with the patches' faces as (face, umbilic) pairs sorted by face, for meshes held by parts.
+std::vector<Umbilic> disjoint_umbilics(std::vector<UmbilicCandidate>&& candidates,
+                                       std::vector<std::pair<index_t, index_t>>& face_patch);
 
 // ---------------------------------------------------------------- patches
 // Grows the patch of one triangle at a time as a topological disk (§5.4.2).

@@ -5,6 +5,7 @@
 #include "ridges/umbilic_detail.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -95,20 +96,38 @@ std::vector<detail::UmbilicCandidate> detail::umbilic_candidates(const MeshView&
   return all;
 }
 
-std::vector<Umbilic> detail::disjoint_umbilics(std::vector<UmbilicCandidate>&& all, std::vector<index_t>& patch_of_face) {
-  // D1: patches disjoint. Candidates by increasing k1 - k2 (the ranking of
-  // the criterion, then the triangle): one is kept when none of its triangles
-  // belongs to a patch already kept, so of overlapping patches the one of
-  // smaller k1 - k2 wins. The umbilics come in that order.
-  std::sort(all.begin(), all.end(), candidate_beats);
+namespace {
+// D1: patches disjoint. Candidates by increasing k1 - k2 (the ranking of the
+// criterion, then the triangle): one is kept when none of its triangles belongs
+// to a patch already kept, so of overlapping patches the one of smaller k1 - k2
+// wins. The umbilics come in that order.
+template <class Taken, class Mark>
+std::vector<Umbilic> keep_disjoint(std::vector<detail::UmbilicCandidate>& all, Taken taken, Mark mark) {
+  std::sort(all.begin(), all.end(), detail::candidate_beats);
   std::vector<Umbilic> out;
-  for (UmbilicCandidate& c : all) {
+  for (detail::UmbilicCandidate& c : all) {
     const std::vector<index_t>& pf = c.umbilic.patch;
-    if (std::any_of(pf.begin(), pf.end(), [&](index_t f) { return patch_of_face[f] >= 0; })) continue;
+    if (std::any_of(pf.begin(), pf.end(), taken)) continue;
     const index_t id = static_cast<index_t>(out.size());
-    for (const index_t f : pf) patch_of_face[f] = id;
+    for (const index_t f : pf) mark(f, id);
     out.push_back(std::move(c.umbilic));
   }
+  return out;
+}
+}  // namespace
+
+std::vector<Umbilic> detail::disjoint_umbilics(std::vector<UmbilicCandidate>&& all, std::vector<index_t>& patch_of_face) {
+  return keep_disjoint(
+      all, [&](index_t f) { return patch_of_face[f] >= 0; }, [&](index_t f, index_t id) { patch_of_face[f] = id; });
+}
+
+std::vector<Umbilic> detail::disjoint_umbilics(std::vector<UmbilicCandidate>&& all,
+                                               std::vector<std::pair<index_t, index_t>>& face_patch) {
+  std::unordered_map<index_t, index_t> of;
+  std::vector<Umbilic> out = keep_disjoint(
+      all, [&](index_t f) { return of.count(f) > 0; }, [&](index_t f, index_t id) { of.emplace(f, id); });
+  face_patch.assign(of.begin(), of.end());
+  std::sort(face_patch.begin(), face_patch.end());
   return out;
 }
 

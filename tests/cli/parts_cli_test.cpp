@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
@@ -84,6 +86,90 @@ TEST(CliParts, RefusedOnPointCloudsAndOutOfRange) {
   r = run_cli(dir, "curvature " + shell_quoted(cloud) + " -o " + shell_quoted(dir.path("q.csv")) + " --parts 0");
   EXPECT_NE(r.status, 0);
   EXPECT_FALSE(std::filesystem::exists(dir.path("q.csv")));
+}
+
+}  // namespace
+}  // namespace jetridge
+
+namespace jetridge {
+namespace {
+
+// The report without its timings (and the options' progress-free copy): what must agree.
+nlohmann::json without_timings(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("timings_s");
+  return j;
+}
+
+// ridges BIG.ply --memory: the polylines cmp-identical and the same report as in
+// memory, with a memory limit that cuts the grid into many parts; bad input in
+// this mode: one line, no output.
+TEST(CliParts, OutOfCoreRidgesWriteTheInMemoryFiles) {
+  TempDir dir;
+  const std::string ply = dir.path("b.ply");
+  CliRun r = run_cli(dir, "generate bezier -n 150 -o " + shell_quoted(ply));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string vtk = dir.path("whole.vtk"), json = dir.path("whole.json");
+  r = run_cli(dir, "ridges -q " + shell_quoted(ply) + " -o " + shell_quoted(vtk) + " --report " + shell_quoted(json));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string vtk2 = dir.path("parts.vtk"), json2 = dir.path("parts.json");
+  r = run_cli(dir, "ridges " + shell_quoted(ply) + " -o " + shell_quoted(vtk2) + " --report " + shell_quoted(json2) +
+                       " --memory 8M");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t at = r.out.find("out of core ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GE(std::stoi(r.out.substr(at + 12)), 10) << r.out;  // parts
+  EXPECT_TRUE(read_file(vtk) == read_file(vtk2));
+  EXPECT_EQ(without_timings(read_file(json)), without_timings(read_file(json2)));
+  EXPECT_FALSE(without_timings(read_file(json))["lines"].empty());
+
+  const std::string bytes = read_file(ply);
+  const std::string cut = dir.write("cut.ply", bytes.substr(0, bytes.size() - 100));
+  const std::string out = dir.path("r.vtk"), rep = dir.path("r.json");
+  const std::string outs = " -o " + shell_quoted(out) + " --report " + shell_quoted(rep);
+  for (const std::string& args : {shell_quoted(cut) + outs + " --memory 8M",            // truncated
+                                  shell_quoted(ply) + outs + " --memory 64k",           // no room for one part
+                                  shell_quoted(ply) + outs + " --memory 8M --png " + shell_quoted(dir.path("r.png")),
+                                  shell_quoted(ply) + outs + " --memory 8M --umbilic-method regions"}) {
+    r = run_cli(dir, "ridges -q " + args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    EXPECT_FALSE(std::filesystem::exists(rep)) << args;
+  }
+}
+
+}  // namespace
+}  // namespace jetridge
+
+namespace jetridge {
+namespace {
+
+using testing::cli_path;
+
+// SIGTERM in the middle of an out-of-core run: the process dies of the signal and
+// leaves nothing behind, neither its temporaries (sorted faces, Monge forms) nor
+// a partial output.
+TEST(CliParts, OutOfCoreLeavesNothingWhenKilled) {
+  TempDir dir;
+  const std::string ply = dir.path("b.ply"), tmp = dir.path("tmp");
+  std::filesystem::create_directories(tmp);
+  CliRun r = run_cli(dir, "generate bezier -n 700 -o " + shell_quoted(ply));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const std::string& args : {"curvature -q " + shell_quoted(ply) + " -o " + shell_quoted(dir.path("q.csv")) +
+                                      " --radius off --memory 4M",
+                                  "ridges -q " + shell_quoted(ply) + " -o " + shell_quoted(dir.path("r.vtk")) +
+                                      " --report " + shell_quoted(dir.path("r.json")) + " --memory 16M"}) {
+    const std::string status = dir.path("status.txt");
+    const std::string command = "TMPDIR=" + shell_quoted(tmp) + " " + shell_quoted(cli_path()) + " " + args +
+                                " >/dev/null 2>&1 & p=$!; sleep 1; kill -TERM $p; wait $p; echo $? >" +
+                                shell_quoted(status);
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_EQ(read_file(status), "143\n") << args << ": not killed during the run (finished first?)";
+    std::filesystem::remove(status);
+    for (const std::string& name : dir.entries()) EXPECT_TRUE(name == "b.ply" || name == "tmp") << args << ": " << name;
+    EXPECT_TRUE(std::filesystem::is_empty(tmp)) << args;
+  }
 }
 
 }  // namespace

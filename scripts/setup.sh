@@ -13,7 +13,6 @@ PKGS=(
   python3-dev python3-pybind11 python3-numpy python3-setuptools python3-wheel python3-pip python3-venv  # Python package
   python3-pytest python3-meshio python3-open3d python3-matplotlib  # its tests: interop and the tutorial
   clang-14 libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes (scripts/fuzz.sh)
-  libopenmpi-dev openmpi-bin  # `mpirun -n K jetridge curvature|ridges` (built only when CMake finds MPI)
 )
 # The viewer's script is bundled with npm packages (viewer/package-lock.json): node and npm,
 # from Debian when the machine has none.

@@ -114,23 +114,24 @@ TEST(CliParts, OutOfCoreRidgesWriteTheInMemoryFiles) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string vtk2 = dir.path("parts.vtk"), json2 = dir.path("parts.json");
   r = run_cli(dir, "ridges " + shell_quoted(ply) + " -o " + shell_quoted(vtk2) + " --report " + shell_quoted(json2) +
-                       " --memory 8M");
+                       " --memory 40M");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::size_t at = r.out.find("out of core ");
   ASSERT_NE(at, std::string::npos) << r.out;
-  EXPECT_GE(std::stoi(r.out.substr(at + 12)), 10) << r.out;  // parts
+  EXPECT_GE(std::stoi(r.out.substr(at + 12)), 3) << r.out;  // parts (halos of up to 36 rings on this grid)
   EXPECT_TRUE(read_file(vtk) == read_file(vtk2));
   EXPECT_EQ(without_timings(read_file(json)), without_timings(read_file(json2)));
-  EXPECT_FALSE(without_timings(read_file(json))["lines"].empty());
+  EXPECT_FALSE(without_timings(read_file(json))["ridge_lines"].empty());
+  EXPECT_FALSE(without_timings(read_file(json))["umbilics"].empty());
 
   const std::string bytes = read_file(ply);
   const std::string cut = dir.write("cut.ply", bytes.substr(0, bytes.size() - 100));
   const std::string out = dir.path("r.vtk"), rep = dir.path("r.json");
   const std::string outs = " -o " + shell_quoted(out) + " --report " + shell_quoted(rep);
-  for (const std::string& args : {shell_quoted(cut) + outs + " --memory 8M",            // truncated
-                                  shell_quoted(ply) + outs + " --memory 64k",           // no room for one part
-                                  shell_quoted(ply) + outs + " --memory 8M --png " + shell_quoted(dir.path("r.png")),
-                                  shell_quoted(ply) + outs + " --memory 8M --umbilic-method regions"}) {
+  for (const std::string& args : {shell_quoted(cut) + outs + " --memory 40M",           // truncated
+                                  shell_quoted(ply) + outs + " --memory 8M",            // no room for one part's halo
+                                  shell_quoted(ply) + outs + " --memory 40M --png " + shell_quoted(dir.path("r.png")),
+                                  shell_quoted(ply) + outs + " --memory 40M --umbilic-method regions"}) {
     r = run_cli(dir, "ridges -q " + args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

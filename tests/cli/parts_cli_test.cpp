@@ -160,7 +160,7 @@ TEST(CliParts, OutOfCoreLeavesNothingWhenKilled) {
   for (const std::string& args : {"curvature -q " + shell_quoted(ply) + " -o " + shell_quoted(dir.path("q.csv")) +
                                       " --radius off --memory 4M",
                                   "ridges -q " + shell_quoted(ply) + " -o " + shell_quoted(dir.path("r.vtk")) +
-                                      " --report " + shell_quoted(dir.path("r.json")) + " --memory 16M"}) {
+                                      " --report " + shell_quoted(dir.path("r.json")) + " --memory 64M"}) {
     const std::string status = dir.path("status.txt");
     const std::string command = "TMPDIR=" + shell_quoted(tmp) + " " + shell_quoted(cli_path()) + " " + args +
                                 " >/dev/null 2>&1 & p=$!; sleep 1; kill -TERM $p; wait $p; echo $? >" +

@@ -36,150 +36,46 @@ void run_topology(const TopologyArgs& a) {
   if (a.threads < 0) throw std::invalid_argument("--threads must be 0 (all cores) or more");
   const Clock::time_point start = Clock::now();
   const std::optional<Clock::time_point> deadline = polysurf_cli::parse_time_limit(a.time_limit, start);
-  const double memory = cli_memory::parse_limit(a.memory);
+  ps::SurfaceTopologyOptions o;
+  o.threads = a.threads;
+  o.deadline = deadline;
+  o.memory_bytes = cli_memory::parse_limit(a.memory);
   polysurf_cli::StepTicker ticker;
   ticker.step("reading " + a.surface);
   const ps::Surface surface = polysurf_cli::read_surface(a.surface);
-  const ps::Domain& d = surface.domain;
-  ps::TopologyDocument doc;
-  doc.surface = a.surface;
-  std::string stage = "the ridge curve";
-  const auto progress = [&](std::string_view name) {
-    stage = name;
-    ticker.step(name);
-  };
-  // Stopped by a limit: GRAPH.json has what was certified ("complete": false, "stopped",
-  // "missing"), the command exits 1 with the reason.
-  auto stop = [&](const std::string& reason, const std::string& message, const ps::RidgeGraph* partial) {
-    doc.complete = false;
-    doc.stopped_reason = reason;
-    doc.stopped_before = stage;
-    doc.graph = partial;
-    doc.seconds.emplace_back("total", since(start));
+  o.progress = [&](std::string_view name) { ticker.step(name); };
+  // The library tries the fibres v = const, then u = const; only §7.3.1's properties of the
+  // surface are refused (the messages get the file's name).
+  ps::SurfaceTopology t;
+  try {
+    t = ps::surface_topology(surface, o);
+  } catch (const ps::SurfaceError& e) {
+    throw ps::SurfaceError(a.surface + ": " + e.what());
+  } catch (const ps::UmbilicError& e) {
+    throw ps::UmbilicError(a.surface + ": " + e.what());
+  } catch (const ps::StudyError& e) {
+    throw ps::StudyError(a.surface + ": " + e.what());
+  } catch (const ps::TopologyError& e) {
+    throw ps::TopologyError(a.surface + ": " + e.what());
+  }
+  const ps::TopologyDocument doc = ps::topology_document(t, a.surface);
+  if (!t.complete) {
+    // Stopped by a limit: GRAPH.json has what was certified ("complete": false, "stopped",
+    // "missing"), the command exits 1 with the reason.
     jetridge::write_file_atomic(a.json, ps::topology_json(surface, doc));
     ticker.step("");
+    const std::string message = t.stopped_reason == "time limit"
+                                    ? "time limit of " + a.time_limit + " s reached " + t.stopped_when
+                                : t.stopped_reason == "memory limit" ? t.stopped_message
+                                                                     : t.stopped_reason + " " + t.stopped_when;
     throw std::runtime_error(a.surface + ": " + message + "; " + a.json + " has what was certified (\"complete\": false)");
-  };
-  const auto time_text = [&] { return "time limit of " + a.time_limit + " s reached during " + stage; };
-
-  ps::RidgeCurve r;
-  ps::StudyPoints st;
-  ps::RidgeGraph g;
-  ps::RidgeGraph partial;
-  // Fibres v = const first; when the study points or the graph cannot be computed in that
-  // projection for a reason another choice of fibres removes (a pair not in generic position
-  // in u, several study points on one fibre that do not separate, a branch along the fibre at
-  // a study point), the fibres u = const: the surface with its parameters exchanged, its
-  // graph transposed back into (u, v). Only §7.3.1's properties of the surface are refused.
-  std::string first_failure;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    const bool exchanged = attempt == 1;
-    const ps::Surface s_k = exchanged ? ps::with_parameters_exchanged(surface) : surface;
-    const auto back = [&] {  // the study points in the surface's own (u, v)
-      if (exchanged) ps::exchange_parameters(st);
-    };
-    const auto removable = [&](const std::string& what) {
-      if (what.find("§7.3.1") != std::string::npos) {  // a property of the surface: no fibres help
-        if (exchanged) {
-          back();  // the same check on the points in (u, v), for the message's coordinates
-          try {
-            ps::ridge_study_boxes(st, surface.domain);
-          } catch (const ps::TopologyError& e) {
-            throw ps::TopologyError(a.surface + ": topology: " + e.what());
-          }
-          throw ps::TopologyError(a.surface + ": " + what);
-        }
-        return false;
-      }
-      if (exchanged)
-        throw std::runtime_error(a.surface + ": with the fibres v = const: " + first_failure +
-                                 "; with the fibres u = const: " + what);
-      first_failure = what;
-      doc.seconds.clear();
-      return true;
-    };
-    try {
-      try {
-        ps::ComputeOptions co;
-        co.progress = progress;
-        Clock::time_point t = Clock::now();
-        r = ps::ridge_curve(s_k, co);
-        doc.seconds.emplace_back("ridge_curve", since(t));
-        if (deadline && Clock::now() > *deadline) {
-          stage = "the study points";
-          stop("time limit", "time limit of " + a.time_limit + " s reached before the study points", nullptr);
-        }
-        ps::StudyOptions so;
-        so.threads = a.threads;
-        so.progress = progress;
-        so.memory_bytes = memory;
-        if (deadline) so.deadline = *deadline;  // checked inside every stage
-        st = ps::study_points(s_k, so);
-      } catch (const ps::SurfaceError& e) {
-        throw ps::SurfaceError(a.surface + ": " + e.what());
-      } catch (const ps::UmbilicError& e) {
-        if (removable(std::string("study points: ") + e.what())) continue;
-        throw ps::UmbilicError(a.surface + ": " + e.what());
-      } catch (const ps::StudyError& e) {
-        if (removable(std::string("study points: ") + e.what())) continue;
-        throw ps::StudyError(a.surface + ": study points: " + e.what());
-      }
-      doc.study = &st;
-      for (const auto& [name, sys] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
-        doc.seconds.emplace_back(name, sys->seconds);
-      // Stopped inside the study points: the systems done so far are in GRAPH.json ("computed").
-      if (!st.stopped.empty()) {
-        back();
-        stage = st.stopped_stage;
-        if (st.stopped_by_memory) stop("memory limit", st.stopped, nullptr);
-        stop("time limit", time_text(), nullptr);
-      }
-      if (deadline && Clock::now() > *deadline) {
-        back();
-        stage = "the topology";
-        stop("time limit", "time limit of " + a.time_limit + " s reached before the topology", nullptr);
-      }
-    } catch (const std::bad_alloc&) {
-      doc.study = st.S_u.computed ? &st : nullptr;
-      back();
-      stop("out of memory", "out of memory during " + stage, nullptr);
-    }
-
-    ps::TopologyOptions to;
-    to.progress = progress;
-    to.deadline = deadline;
-    to.memory_bytes = memory;
-    try {
-      g = ps::ridge_topology(r, s_k.domain, st, to);
-    } catch (const ps::TopologyTimeout& e) {
-      stage = e.stage;
-      partial = e.partial;
-      if (exchanged) ps::exchange_parameters(partial);
-      back();
-      stop(e.memory ? "memory limit" : "time limit", e.memory ? std::string(e.what()) : time_text(), &partial);
-    } catch (const ps::TopologyError& e) {
-      if (removable(std::string("topology: ") + e.what())) continue;
-      throw ps::TopologyError(a.surface + ": topology: " + e.what());
-    } catch (const std::bad_alloc&) {
-      back();
-      stop("out of memory", "out of memory during " + stage, nullptr);
-    }
-    back();
-    if (exchanged) ps::exchange_parameters(g);
-    doc.fibres_note = exchanged ? "u = const (with the fibres v = const: " + first_failure + ")" : "";
-    break;
   }
-  doc.seconds.insert(doc.seconds.end(), {{"regularize", g.seconds.regularize},
-                                         {"study_fibres", g.seconds.study_fibres},
-                                         {"intermediate_fibres", g.seconds.intermediate_fibres},
-                                         {"connect", g.seconds.connect},
-                                         {"total", since(start)}});
-  doc.complete = true;
-  doc.graph = &g;
+  const ps::RidgeGraph& g = t.graph;
   ticker.step("writing the outputs");
   // Every output is built before any is written; each is written atomically.
   const std::string json = ps::topology_json(surface, doc);
-  const std::string svg = a.svg.empty() ? "" : ps::graph_svg(g, d), obj = a.obj.empty() ? "" : ps::graph_obj(g, surface);
+  const std::string svg = a.svg.empty() ? "" : ps::graph_svg(g, surface.domain),
+                    obj = a.obj.empty() ? "" : ps::graph_obj(g, surface);
   jetridge::write_file_atomic(a.json, json);
   if (!a.svg.empty()) jetridge::write_file_atomic(a.svg, svg);
   if (!a.obj.empty()) jetridge::write_file_atomic(a.obj, obj);

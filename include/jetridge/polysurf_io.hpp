@@ -35,6 +35,9 @@ struct TopologyDocument {
   std::vector<std::pair<std::string, double>> seconds;  // wall time by stage, "total" included
 };
 
+// The document of a surface_topology run (complete or stopped), pointing into `t`.
+TopologyDocument topology_document(const SurfaceTopology& t, const std::string& surface);
+
 // JSON (keys sorted, indented by 2, a final newline): surface, kind, domain (exact), systems
 // {S_u, S_p, S_c, S_b: computed, complex, real, in_domain, on_sides, complex_before_localization},
 // complete, stopped_before, stopped {reason, stage} and missing (the systems not computed, "graph" or

@@ -40,6 +40,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace jetridge::polysurf {
@@ -150,6 +151,37 @@ Surface with_parameters_exchanged(const Surface& s);
 // u = const (RidgeGraph::fibres_along_u).
 void exchange_parameters(RidgeGraph& g);
 void exchange_parameters(StudyPoints& st);
+
+// The whole certified topology of a surface, as `jetridge polysurf topology` and Python's
+// jetridge.polysurf.topology compute it: P, the study points, then G. Fibres v = const first;
+// when the study points or the graph cannot be computed in them for a reason another
+// projection removes (a pair not in generic position in u, a curve component along a fibre,
+// a branch along a study point's fibre, study points that neither separate nor share a strip),
+// the fibres u = const (with_parameters_exchanged), the result transposed back into the
+// surface's own (u, v). Only §7.3.1's properties of the surface are refused: SurfaceError,
+// UmbilicError, StudyError, TopologyError (with the property, the point and what to do; when
+// both fibre choices fail, a TopologyError with both reasons). A limit (deadline, memory,
+// std::bad_alloc) does not throw: the result says where it stopped and keeps what was certified.
+struct SurfaceTopologyOptions {
+  Rational width{1, 1000000};  // study boxes at most this wide (StudyOptions::width)
+  int threads = 1;             // the study points' modular subresultants (0: all cores)
+  std::optional<std::chrono::steady_clock::time_point> deadline;  // checked inside every stage
+  double memory_bytes = 0;     // 0: none
+  std::function<void(std::string_view step)> progress;
+};
+
+struct SurfaceTopology {
+  StudyPoints study;         // in the surface's own (u, v); valid when has_study
+  RidgeGraph graph;          // complete, or the partial graph of a stop in the graph's fibres (has_graph)
+  bool complete = false, has_study = false, has_graph = false;
+  // When stopped: "time limit", "memory limit" or "out of memory"; the stage; when it stopped
+  // ("during S_p: solve on fibres 4", "before the study points"); the memory limit's message.
+  std::string stopped_reason, stopped_stage, stopped_when, stopped_message;
+  std::string fibres_choice;  // empty for v = const; else why the fibres v = const failed
+  std::vector<std::pair<std::string, double>> seconds;  // wall time by stage, "total" included
+};
+
+SurfaceTopology surface_topology(const Surface& surface, const SurfaceTopologyOptions& options = {});
 
 // The vertices whose degree is not expected_degree(kind), one line each ("" none).
 std::vector<std::string> degree_violations(const RidgeGraph& g);

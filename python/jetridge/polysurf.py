@@ -322,7 +322,10 @@ class Topology:
     (box midpoints); ``edges`` (E, 2) int32 vertex pairs; ``edge_color`` (E,) int32 into
     :data:`EDGE_COLOURS`; ``counts``: vertices by kind name; ``components``;
     ``systems``: for S_u, S_p, S_c, S_b the counts of complex, real and in-domain solutions;
-    ``degree_violations``: [] when every vertex has its expected degree.
+    ``degree_violations``: [] when every vertex has its expected degree; ``fibres``: "v = const",
+    or "u = const" when the study points or the graph could not be computed in the fibres
+    v = const (``fibres_choice`` says why; "" otherwise). Either way the graph is in the
+    surface's own (u, v).
 
     Files as ``jetridge polysurf topology`` writes them: :meth:`json` / :meth:`write_json`,
     :meth:`svg` / :meth:`write_svg` (G over the domain), :meth:`obj` / :meth:`write_obj`
@@ -339,6 +342,8 @@ class Topology:
         self.components = d["components"]
         self.systems = {k: dict(v) for k, v in d["systems"].items()}
         self.degree_violations = list(d["degree_violations"])
+        self.fibres = d["fibres"]
+        self.fibres_choice = d["fibres_choice"]
 
     def json(self):
         """The JSON document of ``--json`` as text."""

@@ -75,18 +75,8 @@ struct PyUmbilics {
 // A topology run, kept for its files.
 struct PyTopology {
   std::shared_ptr<PySurface> surface;
-  StudyPoints study;
-  RidgeGraph graph;
-  std::vector<std::pair<std::string, double>> seconds;
-  std::string json() const {
-    TopologyDocument doc;
-    doc.surface = surface->source;
-    doc.study = &study;
-    doc.graph = &graph;
-    doc.complete = true;
-    doc.seconds = seconds;
-    return topology_json(surface->s, doc);
-  }
+  SurfaceTopology result;
+  std::string json() const { return topology_json(surface->s, topology_document(result, surface->source)); }
 };
 
 struct PyCurve {
@@ -258,42 +248,29 @@ void register_polysurf(py::module_& m) {
   m.def("_topology", [](const std::shared_ptr<PySurface>& s, const std::string& width, int threads, double time_limit,
                         const py::object& progress) {
     Watch w(progress, time_limit, "topology");
-    using Clock = std::chrono::steady_clock;
-    const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-    const Clock::time_point start = Clock::now();
     auto t = std::make_shared<PyTopology>();
     t->surface = s;
-    StudyOptions so;
-    so.width = rational_of(width, "width");
-    if (so.width.sign() <= 0) throw py::value_error("width " + width + ": must be positive");
-    so.threads = threads;
-    so.deadline = deadline_after(time_limit);
-    so.progress = step_hook(w);
+    SurfaceTopologyOptions o;
+    o.width = rational_of(width, "width");
+    if (o.width.sign() <= 0) throw py::value_error("width " + width + ": must be positive");
+    o.threads = threads;
+    if (time_limit > 0) o.deadline = deadline_after(time_limit);
+    o.progress = step_hook(w);
     py::dict d;
-    RidgeGraph& g = t->graph;
-    StudyPoints& st = t->study;
     {
       py::gil_scoped_release release;
-      // As jetridge polysurf topology does: P, then the study points, then the graph.
-      ComputeOptions co;
-      co.progress = so.progress;
-      Clock::time_point t0 = Clock::now();
-      const RidgeCurve r = ridge_curve(s->s, co);
-      t->seconds.emplace_back("ridge_curve", since(t0));
-      st = study_points(s->s, so);
-      if (!st.stopped.empty()) throw TimeLimit("topology: " + st.stopped);
-      for (const auto& [name, x] : {std::pair{"S_u", &st.S_u}, {"S_p", &st.S_p}, {"S_c", &st.S_c}, {"S_b", &st.S_b}})
-        t->seconds.emplace_back(name, x->seconds);
-      TopologyOptions to;
-      to.progress = so.progress;
-      if (time_limit > 0) to.deadline = deadline_after(time_limit);
-      g = ridge_topology(r, s->s.domain, st, to);
-      t->seconds.insert(t->seconds.end(), {{"regularize", g.seconds.regularize},
-                                           {"study_fibres", g.seconds.study_fibres},
-                                           {"intermediate_fibres", g.seconds.intermediate_fibres},
-                                           {"connect", g.seconds.connect},
-                                           {"total", since(start)}});
+      // As jetridge polysurf topology does: the fibres v = const, else u = const.
+      t->result = surface_topology(s->s, o);
     }
+    const SurfaceTopology& res = t->result;
+    if (!res.complete)
+      throw TimeLimit("topology: " + (res.stopped_reason == "time limit" ? "time limit reached " + res.stopped_when
+                                      : res.stopped_reason == "memory limit" ? res.stopped_message
+                                                                              : res.stopped_reason + " " + res.stopped_when));
+    const RidgeGraph& g = res.graph;
+    const StudyPoints& st = res.study;
+    d["fibres"] = g.fibres_along_u ? "u = const" : "v = const";
+    d["fibres_choice"] = res.fibres_choice;
     const auto system = [](const StudySystem& x) {
       py::dict e;
       e["complex_solutions"] = x.complex_solutions;
@@ -337,8 +314,8 @@ void register_polysurf(py::module_& m) {
 
   py::class_<PyTopology, std::shared_ptr<PyTopology>>(m, "_Topology")
       .def("json", &PyTopology::json)
-      .def("svg", [](const PyTopology& t) { return graph_svg(t.graph, t.surface->s.domain); })
-      .def("obj", [](const PyTopology& t) { return graph_obj(t.graph, t.surface->s); });
+      .def("svg", [](const PyTopology& t) { return graph_svg(t.result.graph, t.surface->s.domain); })
+      .def("obj", [](const PyTopology& t) { return graph_obj(t.result.graph, t.surface->s); });
   // The viewer of a parametric surface (jetridge view SURFACE.surf [--topology G.json]): Phi on a
   // grid of the domain, then the page with the quantities given and the graph's JSON lifted.
   m.def("_surface_grid", [](const std::shared_ptr<PySurface>& s, int n) {

@@ -222,3 +222,22 @@ def test_polysurf_topology_counts_and_graph(cli, tmp_path):
         assert (system["complex_solutions"], system["real_solutions"], system["in_domain"]) == (
             e["complex"], e["real"], e["in_domain"])
     assert t.degree_violations == g["degree_violations"] == []
+
+
+def test_polysurf_topology_other_fibres(cli, tmp_path):
+    # No pair of A - D, B, C is generic in u and the purple point at the origin has a branch
+    # along its fibre v = 0: the library itself retries in the fibres u = const (a graph, not
+    # a refusal), the same graph as the command line's, in the surface's own (u, v).
+    surf = tmp_path / "second.surf"
+    surf.write_text("domain -1 1 -1 1\nx u\ny v + 0.1*u^2\nz 0.5*u^2 + 0.3*v^2 + 0.2*u*v^2\n")
+    cli("polysurf", "topology", surf, "--json", tmp_path / "G.json")
+    g = json.loads((tmp_path / "G.json").read_text())
+    t = polysurf.topology(surf)
+    assert t.fibres == g["fibres"] == "u = const"
+    assert "did not regularize" in t.fibres_choice and t.fibres_choice in g["fibres_choice"]
+    assert (t.counts["umbilic-1"], t.counts["purple"], t.counts["critical"], t.counts["border"]) == (1, 1, 2, 6)
+    assert len(t.edges) == 34 and t.components == 2 and t.degree_violations == []
+    purple = [b for b, k in zip(t.boxes, t.kind) if polysurf.VERTEX_KINDS[k] == "purple"]
+    assert len(purple) == 1 and purple[0][0] <= 0 <= purple[0][1] and purple[0][2] <= 0 <= purple[0][3]
+    mine = json.loads(t.json())
+    assert mine.pop("seconds").keys() == g.pop("seconds").keys() and mine == g

@@ -76,6 +76,19 @@ void add_graph(json& out, const RidgeGraph& g) {
 
 }  // namespace
 
+TopologyDocument topology_document(const SurfaceTopology& t, const std::string& surface) {
+  TopologyDocument doc;
+  doc.surface = surface;
+  doc.study = t.has_study ? &t.study : nullptr;
+  doc.graph = t.has_graph ? &t.graph : nullptr;
+  doc.complete = t.complete;
+  doc.stopped_before = t.stopped_stage;
+  doc.stopped_reason = t.stopped_reason;
+  doc.fibres_note = t.fibres_choice.empty() ? "" : "u = const (with the fibres v = const: " + t.fibres_choice + ")";
+  doc.seconds = t.seconds;
+  return doc;
+}
+
 std::string topology_json(const Surface& surface, const TopologyDocument& doc) {
   const Domain& d = surface.domain;
   json out = {{"surface", doc.surface},

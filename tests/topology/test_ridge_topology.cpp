@@ -1,6 +1,7 @@
 // ridge_topology (polysurf_topology.hpp): the graph of the ridge curve from the study points, on
 // the thesis's (4,4) patch (Fig. 7.4: 8 umbilics, 3 of them 3-ridge, 17 purple points, 19
 // critical points, the bottom left 3-ridge umbilic unsymmetric). About a minute (S_c).
+#include <jetridge/polysurf_parse.hpp>
 #include <jetridge/polysurf_study.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 #include <jetridge/polysurf_topology.hpp>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -170,3 +172,56 @@ TEST(RidgeTopology, NonGenericStudyPointsAreRefused) {
     }
   }
 }
+
+namespace {
+
+// The fibres v = const, then u = const, chosen by the library (what the command line and
+// Python's polysurf.topology call): the surface whose natural projection is not
+// generic (no pair of A - D, B, C generic in u, a branch along the purple point's fibre v = 0).
+TEST(SurfaceTopology, OtherFibresChosenByTheLibrary) {
+  const ps::Surface s = ps::parse_surface("domain -1 1 -1 1\nx u\ny v + 0.1*u^2\nz 0.5*u^2 + 0.3*v^2 + 0.2*u*v^2\n");
+  std::vector<std::string> steps;
+  ps::SurfaceTopologyOptions o;
+  o.progress = [&](std::string_view step) { steps.emplace_back(step); };
+  const ps::SurfaceTopology t = ps::surface_topology(s, o);
+  ASSERT_TRUE(t.complete);
+  EXPECT_TRUE(t.has_study && t.has_graph);
+  EXPECT_TRUE(t.graph.fibres_along_u);
+  EXPECT_NE(t.fibres_choice.find("did not regularize"), std::string::npos) << t.fibres_choice;
+  const ps::RidgeGraph& g = t.graph;
+  EXPECT_EQ(count(g, VertexKind::umbilic1), 1);
+  EXPECT_EQ(count(g, VertexKind::purple), 1);
+  EXPECT_EQ(count(g, VertexKind::critical), 2);
+  EXPECT_EQ(count(g, VertexKind::border), 6);
+  EXPECT_EQ(g.edges.size(), 34u);
+  EXPECT_EQ(ps::connected_components(g), 2);
+  EXPECT_TRUE(ps::degree_violations(g).empty());
+  // In the surface's own (u, v): the purple point at the origin, the study points transposed back.
+  for (const ps::GraphVertex& x : g.vertices)
+    if (x.kind == VertexKind::purple)
+      EXPECT_TRUE(x.box.u0.sign() <= 0 && x.box.u1.sign() >= 0 && x.box.v0.sign() <= 0 && x.box.v1.sign() >= 0);
+  ASSERT_EQ(t.study.S_p.points.size(), 1u);
+  const ps::Box& b = t.study.S_p.points[0].box;
+  EXPECT_TRUE(b.u0.sign() <= 0 && b.u1.sign() >= 0 && b.v0.sign() <= 0 && b.v1.sign() >= 0);
+  // Both attempts were made, and the seconds are those of the second.
+  EXPECT_EQ(std::count(steps.begin(), steps.end(), "S_u: umbilics"), 2);
+  EXPECT_EQ(t.seconds.back().first, "total");
+}
+
+// A limit stops the run without throwing, with what was certified: the surface whose
+// S_p takes minutes, stopped inside the study points.
+TEST(SurfaceTopology, StoppedRunKeepsWhatWasCertified) {
+  const ps::Surface s = ps::parse_surface("domain -1 1 -1 1\nx u + 0.1*v^2\ny v + u^2/4\nz u*v + 0.2*u^3 + 0.1*v^3\n");
+  ps::SurfaceTopologyOptions o;
+  o.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  const ps::SurfaceTopology t = ps::surface_topology(s, o);
+  EXPECT_FALSE(t.complete);
+  EXPECT_EQ(t.stopped_reason, "time limit");
+  EXPECT_EQ(t.stopped_when.rfind("during ", 0), 0u) << t.stopped_when;
+  EXPECT_TRUE(t.has_study);
+  EXPECT_FALSE(t.has_graph);
+  EXPECT_FALSE(t.study.S_c.computed);
+  EXPECT_TRUE(t.fibres_choice.empty());  // a limit is not a reason to change the fibres
+}
+
+}  // namespace

@@ -456,8 +456,18 @@ ParamPiece impose(const ParamPiece& x, const PairFibres& Y, const std::vector<co
   return {E, x.n, x.d};
 }
 
-std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const ZPoly*>& polys, long max_degree) {
+std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const ZPoly*>& polys, long max_degree,
+                                        const std::pair<Rational, Rational>* v_range, XPoly* outside_fibres) {
   std::vector<FieldPiece> out;
+  // Every polynomial vanishes on the fibres of f: allowed only outside the domain's v-range.
+  const auto whole_fibre = [&](const XPoly& f) {
+    if (!v_range || !real_roots(f.get(), v_range->first, v_range->second).empty())
+      throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
+    if (outside_fibres) {
+      if (outside_fibres->is_zero()) fmpz_poly_one(outside_fibres->get());
+      fmpz_poly_mul(outside_fibres->get(), outside_fibres->get(), f.get());
+    }
+  };
   if (B.degree() <= 0) return out;
   if (B.degree() > max_degree)
     throw StudyError(std::to_string(B.degree()) + " special fibres (several points, or both leading coefficients zero): "
@@ -490,7 +500,8 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
         any = true;
       }
       if (!any) {
-        throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
+        whole_fibre(fp.f);
+        continue;
       }
       if (G.degree() < 1) continue;
       XPoly sq;
@@ -512,7 +523,8 @@ std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const 
       if (!h.empty()) hs.push_back(std::move(h));  // zero: vanishes on the whole fibre, the others decide
     }
     if (hs.empty()) {
-      throw StudyError("the system vanishes on a whole fibre (not zero-dimensional)");
+      whole_fibre(fp.f);
+      continue;
     }
     std::sort(hs.begin(), hs.end(), [](const KPoly& a, const KPoly& b) { return a.size() < b.size(); });
     g = hs[0];

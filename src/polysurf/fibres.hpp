@@ -21,6 +21,7 @@
 #include <flint/fmpq_poly.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace jetridge::polysurf::detail {
@@ -88,8 +89,14 @@ ParamPiece impose(const ParamPiece& x, const PairFibres& Y, const std::vector<co
 
 // The solutions of `polys` (all of the system) on the fibres of the square-free B (small):
 // B factored, gcd of the polynomials in K[u] for each irreducible factor. Throws StudyError when
-// B has degree > max_degree.
-std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const ZPoly*>& polys, long max_degree = 400);
+// B has degree > max_degree, or when every polynomial vanishes on a whole fibre (the system is
+// not zero-dimensional there) — except, when `v_range` is given, on fibres with no real root in
+// [v_range.first, v_range.second]: such a curve component along a fibre outside the domain
+// holds no point the topology in D needs, so its factor is left out and multiplied into
+// `outside_fibres` (when given).
+std::vector<FieldPiece> solve_on_fibres(const XPoly& B, const std::vector<const ZPoly*>& polys, long max_degree = 400,
+                                        const std::pair<Rational, Rational>* v_range = nullptr,
+                                        XPoly* outside_fibres = nullptr);
 
 // Localization: the solutions minus the points of an earlier system T (its pieces and its
 // polynomials; T's points are exactly the common zeros of t_polys on T's fibres).

@@ -282,6 +282,16 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
   const auto step = [&](std::string_view name) { budget.step(name); };
   const auto check_deadline = [&](const char*) { budget.poll(); };
   const Domain& dom = surface.domain;
+  // A system that vanishes on a whole fibre outside [v0, v1] (a line of P along a fibre beyond
+  // D, e.g. where the parameterization folds) is solved on the other fibres only.
+  const std::pair<Rational, Rational> v_range{dom.v0, dom.v1};
+  const auto outside_note = [](const XPoly& f) -> std::string {
+    if (f.is_zero()) return "";
+    char* text = fmpz_poly_get_str_pretty(f.get(), "v");
+    const std::string t(text);
+    flint_free(text);
+    return "; the system vanishes on the whole fibres " + t + " = 0 (none in D; not counted)";
+  };
   auto t = Clock::now();
   step("ridge curve: P, a, b, a', b'");
   ComputeOptions co;
@@ -378,7 +388,8 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     }
     const XPoly B = gcd3(X->special, Y->Rs, Z->Rs);
     step("S_p: solve on fibres " + std::to_string(B.degree()));
-    sp.fields = solve_on_fibres(B, purple_polys);
+    XPoly sp_outside;  // curve components of the system along fibres outside D (left out)
+    sp.fields = solve_on_fibres(B, purple_polys, 400, &v_range, &sp_outside);
     step("S_p: remove umbilics");
     out.S_p.complex_before_localization = sp.count();
     remove_points(sp, su, umb_polys);
@@ -386,7 +397,8 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     for (const FieldPiece& f : sp.fields) field_fibres += f.f.degree();
     out.S_p.method = "u eliminated from " + pair_names + " by modular subresultants; common points by gcds in v; " +
                      std::to_string(B.degree()) + " special fibres of " + X->name + " solved in number fields (" +
-                     std::to_string(field_fibres) + " hold solutions); umbilics removed by gcds";
+                     std::to_string(field_fibres) + " hold solutions); umbilics removed by gcds" +
+                     outside_note(sp_outside);
     step("S_p: real roots and boxes");
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
     const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
@@ -408,13 +420,15 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     step("S_c: gcds and special fibres");
     Pieces sc;
     sc.params = C.singles;
-    sc.fields = solve_on_fibres(C.special, {&r.P, &Pu});
+    XPoly sc_outside;
+    sc.fields = solve_on_fibres(C.special, {&r.P, &Pu}, 400, &v_range, &sc_outside);
     out.S_c.complex_before_localization = sc.count();
     remove_points(sc, su, umb_polys);
     remove_points(sc, sp, purple_polys);
     out.S_c.method = "u eliminated from (P, P_u) by modular subresultants (fibres R_1, R_2), " +
                      std::to_string(C.special.degree()) +
-                     " special fibres solved in number fields; umbilics and V(a, b, a', b') removed by gcds";
+                     " special fibres solved in number fields; umbilics and V(a, b, a', b') removed by gcds" +
+                     outside_note(sc_outside);
     step("S_c: real roots and boxes");
     // §7.3.1: the real singular points of P are the umbilics and purple points only, so P_v != 0
     // at every other solution of (P, P_u): its sign is each critical point's kind (0: not generic).

@@ -33,6 +33,7 @@
 
 #include "polysurf/centred_form.hpp"
 
+#include <cstdio>
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
@@ -157,6 +158,12 @@ RegularBox regularize_border(const ZPoly& f, const Box& d, const StudyBox& sb, i
   throw TopologyError(where(sb) + ": the box did not regularize in " + std::to_string(max_rounds) + " rounds");
 }
 
+std::string shortest(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
 bool meet(const Box& a, const Box& b) { return !(a.u1 < b.u0 || b.u1 < a.u0 || a.v1 < b.v0 || b.v1 < a.v0); }
 
 // One end of a candidate's interval, a short dyadic in [near - 2r, near - r] (r > 0, towards
@@ -180,13 +187,22 @@ RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb
   if (W.sign() <= 0) W = (d.u1 - d.u0) / Rational(1 << 20);
   if (h.sign() <= 0) h = W;
   bool grow = !force_v;  // until an extra arc or another point's box is met
+  std::string side_hit;  // the side of D the last refined box crossed
   for (int round = 0; round <= max_rounds; ++round) {
     detail::poll();
     const Rational w = std::min(W, h) / four;
     const Box p = sb.refine(w);
     if (p.u1 - p.u0 > w || p.v1 - p.v0 > w)
       throw TopologyError(where(sb) + ": its box cannot be refined to width " + std::to_string(w.to_double()));
-    if (p.u0 < d.u0 || d.u1 < p.u1) {  // near a side of D: a narrower box of the point
+    // Near a side of D: a narrower box of the point. A point on a side (to within the
+    // narrowest box) is on D's boundary, where the thesis's method (D open, the curve meeting
+    // its sides transversally at border points) does not apply.
+    side_hit.clear();
+    if (p.u0 < d.u0) side_hit = "u = " + d.u0.str();
+    if (d.u1 < p.u1) side_hit = "u = " + d.u1.str();
+    if (p.v0 < d.v0) side_hit = "v = " + d.v0.str();
+    if (d.v1 < p.v1) side_hit = "v = " + d.v1.str();
+    if (!side_hit.empty()) {
       W = W / two;
       h = h / two;
       continue;
@@ -222,6 +238,12 @@ RegularBox regularize_refinable(const ZPoly& f, const Box& d, const StudyBox& sb
       if (grow) W = W * two;
     }
   }
+  if (!side_hit.empty())
+    throw TopologyError(where(sb) + " is on the side " + side_hit + " of the domain (its box of width " +
+                        shortest((std::min(W, h) / four).to_double()) +
+                        " still crosses it): a study point on the domain's boundary, which the method of chapter 7 "
+                        "(an open domain whose sides the curve crosses transversally) does not handle; choose a domain "
+                        "whose sides do not pass through it");
   throw TopologyError(where(sb) + ": the box did not regularize in " + std::to_string(max_rounds) + " rounds");
 }
 

@@ -3,6 +3,11 @@
 #include <jetridge/polysurf_topology.hpp>
 #include <jetridge/polysurf_umbilics.hpp>
 
+#include <jetridge/polysurf_roots.hpp>
+
+#include <flint/fmpz_mpoly_factor.h>
+#include <flint/fmpz_poly.h>
+
 #include <chrono>
 #include <new>
 #include <stdexcept>
@@ -21,6 +26,41 @@ struct OtherFibres {
   std::string why;
 };
 
+// §7.3.1 asks for a reduced ridge curve (its real singular points isolated): a repeated factor
+// of P with real points in D is a whole curve of singular points (e.g. a doubled line of a
+// ruled Bézier patch). A repeated line outside D does no harm; a repeated factor in both
+// variables is refused, as its real points cannot be excluded cheaply.
+void check_reduced(const ZPoly& P, const Domain& d) {
+  struct Factors {
+    fmpz_mpoly_factor_t f;
+    Factors() { fmpz_mpoly_factor_init(f, zctx()); }
+    ~Factors() { fmpz_mpoly_factor_clear(f, zctx()); }
+  } fac;
+  if (!fmpz_mpoly_factor_squarefree(fac.f, P.get(), zctx())) return;
+  for (slong i = 0; i < fac.f->num; ++i) {
+    if (fmpz_cmp_ui(fac.f->exp + i, 1) <= 0) continue;
+    ZPoly g;
+    fmpz_mpoly_set(g.get(), fac.f->poly + i, zctx());
+    const slong du = fmpz_mpoly_degree_si(g.get(), var_u, zctx()), dv = fmpz_mpoly_degree_si(g.get(), var_v, zctx());
+    std::string where = " in D";
+    if (du == 0 || dv == 0) {  // lines u = const or v = const: their real roots in D decide
+      fmpz_poly_t h;
+      fmpz_poly_init(h);
+      g.restrict_to(h, du == 0 ? var_u : var_v, Rational(0));
+      const bool in_d = !(du == 0 ? real_roots(h, d.v0, d.v1) : real_roots(h, d.u0, d.u1)).empty();
+      fmpz_poly_clear(h);
+      if (!in_d) continue;
+      where = du == 0 ? " (lines v = const through D)" : " (lines u = const through D)";
+    }
+    std::string name = g.str();
+    if (name.size() > 80) name = name.substr(0, 77) + "...";
+    throw TopologyError("the ridge curve is not reduced: P has the factor (" + name + ")^" +
+                        std::to_string(fmpz_get_si(fac.f->exp + i)) + where +
+                        ", a curve of singular points of P (not generic, §7.3.1): the method of chapter 7 cannot "
+                        "follow the ridges along it; perturb the surface's coefficients or control points slightly");
+  }
+}
+
 // One attempt in the fibres v = const of `s` (the surface, or its parameters exchanged).
 // Returns normally when complete or stopped by a limit (out.complete says which); throws
 // OtherFibres when the reason is removable, else the refusal itself.
@@ -30,8 +70,11 @@ void attempt(const Surface& s, const SurfaceTopologyOptions& o, std::string& sta
     stage = name;
     if (o.progress) o.progress(name);
   };
-  // §7.3.1: a property of the surface, which no choice of fibres removes.
-  const auto surface_property = [](const std::string& what) { return what.find("§7.3.1") != std::string::npos; };
+  // §7.3.1: a property of the surface, which no choice of fibres removes; so is a study point
+  // on the domain's boundary (a property of the domain chosen).
+  const auto surface_property = [](const std::string& what) {
+    return what.find("§7.3.1") != std::string::npos || what.find("the domain's boundary") != std::string::npos;
+  };
   const auto stop = [&](const std::string& reason, const std::string& when) {
     out.complete = false;
     out.stopped_reason = reason;
@@ -46,6 +89,11 @@ void attempt(const Surface& s, const SurfaceTopologyOptions& o, std::string& sta
       const Clock::time_point t = Clock::now();
       r = ridge_curve(s, co);
       out.seconds.emplace_back("ridge_curve", since(t));
+      try {
+        check_reduced(r.P, s.domain);
+      } catch (const TopologyError& e) {
+        throw TopologyError(std::string("topology: ") + e.what());
+      }
       if (o.deadline && Clock::now() > *o.deadline) {
         stage = "the study points";
         return stop("time limit", "before the study points");

@@ -68,7 +68,7 @@ TEST(cli_polysurf_corpus, EverySurfaceGetsAGraphOrASurfaceProperty) {
   for (const auto& e : std::filesystem::directory_iterator(corpus)) files.push_back(e.path());
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 30u);
-  int graphs = 0, refused = 0, limited = 0, known_open = 0;
+  int graphs = 0, refused = 0, limited = 0, on_boundary = 0;
   for (const auto& f : files) {
     const std::string name = f.stem().string(), json = dir.path(name + ".json");
     const CliRun r = run_cli(dir, "polysurf topology " + shell_quoted(f.string()) + " --json " + shell_quoted(json) +
@@ -97,11 +97,11 @@ TEST(cli_polysurf_corpus, EverySurfaceGetsAGraphOrASurfaceProperty) {
       EXPECT_EQ(g.at("stopped").at("reason"), "time limit") << name;
       continue;
     }
-    // Known open: on this surface both fibre directions meet a fibre where the system vanishes; a
-    // rational shear of the parameters would remove it and is not written yet (docs/topology.md).
-    // Within the time limit only on a fast run; any other removable refusal fails.
-    if (name == "parametric-3" && r.err.find("vanishes on a whole fibre") != std::string::npos) {
-      ++known_open;
+    // A study point exactly on a side of the domain (parametric-3: its umbilic is on v = 0, where
+    // B vanishes): a property of the surface with its domain, named with the side and what to do.
+    if (r.err.find("the domain's boundary") != std::string::npos) {
+      ++on_boundary;
+      EXPECT_NE(r.err.find("choose a domain"), std::string::npos) << name << ": " << r.err;
       EXPECT_FALSE(std::filesystem::exists(json)) << name;
       continue;
     }
@@ -110,8 +110,9 @@ TEST(cli_polysurf_corpus, EverySurfaceGetsAGraphOrASurfaceProperty) {
                                                       << r.err;
     EXPECT_FALSE(std::filesystem::exists(json)) << name;
   }
-  std::printf("corpus: %zu surfaces, %d graphs, %d refused (§7.3.1), %d at the time limit, %d known open (no shear yet)\n",
-              files.size(), graphs, refused, limited, known_open);
+  std::printf("corpus: %zu surfaces, %d graphs, %d refused (§7.3.1), %d with a study point on the domain's side, %d at "
+              "the time limit\n",
+              files.size(), graphs, refused, on_boundary, limited);
   EXPECT_GE(graphs, 10);  // the cubic height functions take about a second each
 }
 

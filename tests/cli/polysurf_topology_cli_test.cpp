@@ -253,6 +253,54 @@ TEST(cli_polysurf_topology, OtherFibresWhenTheNaturalProjectionIsNotGeneric) {
   }
 }
 
+TEST(cli_polysurf_topology, CurveAlongFibresOutsideTheDomain) {
+  // P contains the lines 2u + 5 = 0 and 7v - 50 = 0 (where x_u = 0 and y_v = 0), a fibre in each
+  // direction, outside D: there the study systems vanish on the whole fibre (refused in both
+  // directions before). They hold no point of D, so the systems are solved on the other fibres.
+  TempDir dir;
+  CliRun r;
+  const nlohmann::json j =
+      run_topology_json(dir, "domain 0.05 1 0.05 1\nx u + 0.2*u^2\ny v - 0.07*v^2\nz u^2 + 0.7*v^2 + 0.3*u^3\n", &r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(j.at("complete"), true);
+  EXPECT_EQ(j.at("fibres"), "v = const");
+  const auto& c = j.at("counts");
+  EXPECT_EQ(c.at("umbilic-1").get<int>() + c.at("umbilic-3").get<int>(), 0);
+  EXPECT_EQ(c.at("purple"), 0);
+  EXPECT_EQ(c.at("critical"), 1);
+  EXPECT_EQ(c.at("border"), 4);
+  EXPECT_EQ(c.at("edges"), 6);
+  EXPECT_EQ(c.at("components"), 2);
+  EXPECT_TRUE(j.at("degree_violations").empty());
+}
+
+TEST(cli_polysurf_topology, StudyPointOnTheDomainsSideIsNamed) {
+  // The umbilic of this surface is exactly on the side v = 0 of [0, 1]^2 (B vanishes on v = 0):
+  // a point of the domain's boundary, named with its side and what to do, not a logic error.
+  TempDir dir;
+  CliRun r;
+  run_topology_json(dir, "domain 0 1 0 1\nx u\ny v - 0.07*v^2\nz u^2 + 0.7*v^2 + 0.3*u^3\n", &r);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  for (const char* word : {"umbilic-1 point near (0.413", "on the side v = 0 of the domain", "choose a domain"})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << ": " << r.err;
+  EXPECT_EQ(r.err.find("with the fibres u = const"), std::string::npos) << r.err;  // no other fibres tried
+}
+
+TEST(cli_polysurf_topology, NonReducedRidgeCurveIsRefused) {
+  // A (2,1) Bezier patch (a ruled surface): P = (17u - 9)^2 (a quartic in u) Q, the line
+  // u = 9/17 doubled: a curve of singular points of P (§7.3.1), named with the factor. It was
+  // refused as "(P, P_u): a common factor", then "vanishes on a whole fibre" in the fibres u = const.
+  TempDir dir;
+  CliRun r;
+  run_topology_json(dir, "bezier 2 1\n0 0 0\n0.5 0 0.3\n1 0 0\n0 1 0.2\n0.5 1 -0.4\n1 1 0.1\n", &r);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  for (const char* word : {"not reduced", "(17*u - 9)^2", "lines u = const through D", "§7.3.1", "perturb"})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << ": " << r.err;
+  EXPECT_EQ(r.err.find("common factor"), std::string::npos) << r.err;
+}
+
 TEST(cli_polysurf_topology, OnlyPropertiesOfTheSurfaceAreRefused) {
   // Each refusal names the property of §7.3.1, the place (in the surface's (u, v)) and what to do.
   TempDir dir;

@@ -89,11 +89,7 @@ void attempt(const Surface& s, const SurfaceTopologyOptions& o, std::string& sta
       const Clock::time_point t = Clock::now();
       r = ridge_curve(s, co);
       out.seconds.emplace_back("ridge_curve", since(t));
-      try {
-        check_reduced(r.P, s.domain);
-      } catch (const TopologyError& e) {
-        throw TopologyError(std::string("topology: ") + e.what());
-      }
+
       if (o.deadline && Clock::now() > *o.deadline) {
         stage = "the study points";
         return stop("time limit", "before the study points");
@@ -188,6 +184,16 @@ SurfaceTopology surface_topology(const Surface& surface, const SurfaceTopologyOp
         out.fibres_choice = first_failure;
       }
     } catch (const OtherFibres& f) {
+      // A non-reduced ridge curve fails in every projection (a common factor of P and P_u, a
+      // fibre where the system vanishes): checked here, off the path of surfaces that succeed
+      // (the square-free factorization of a large P takes seconds).
+      if (!exchanged) {
+        try {
+          check_reduced(ridge_curve(surface).P, surface.domain);
+        } catch (const TopologyError& e) {
+          throw TopologyError(std::string("topology: ") + e.what());
+        }
+      }
       if (exchanged)
         throw TopologyError("with the fibres v = const: " + first_failure + "; with the fibres u = const: " + f.why);
       first_failure = f.why;

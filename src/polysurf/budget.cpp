@@ -1,14 +1,21 @@
 // The resources of one exact computation (budget.hpp).
 #include "polysurf/budget.hpp"
 
+#include <jetridge/polysurf_poly.hpp>
+
 #include <flint/flint.h>
 #include <gmp.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <mutex>
 #include <new>
+#include <thread>
+#include <vector>
 
 namespace jetridge::polysurf::detail {
 
@@ -92,6 +99,42 @@ Budget* current_budget() { return tls_budget; }
 
 BudgetScope::BudgetScope(Budget* b) : previous_(tls_budget) { tls_budget = b; }
 BudgetScope::~BudgetScope() { tls_budget = previous_; }
+
+void run_tasks(int threads, std::size_t n, const std::function<void(std::size_t)>& task) {
+  if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(threads), n);
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < n; ++i) task(i);
+    return;
+  }
+  Budget* const budget = current_budget();
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  const auto work = [&] {
+    try {
+      for (std::size_t i; !failed && (i = next++) < n;) task(i);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  try {
+    for (std::size_t t = 1; t < workers; ++t)
+      pool.emplace_back([&] {
+        const ThreadCacheRelease release;
+        const BudgetScope scope(budget);
+        work();
+      });
+  } catch (...) {  // no thread to be had: the ones started finish the tasks
+  }
+  work();
+  for (std::thread& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
 
 double resident_bytes() {
   std::FILE* f = std::fopen("/proc/self/statm", "r");

@@ -71,6 +71,12 @@ class BudgetScope {
   Budget* previous_;
 };
 
+// task(0) .. task(n - 1) on up to `threads` threads (0: all cores), the calling thread one of
+// them, tasks taken in order as threads get free; each worker has the caller's budget installed
+// and FLINT's caches released at its end (the rule of modular_subresultants). The first exception
+// (a limit, out of memory, an error) stops the other tasks from starting and is rethrown here.
+void run_tasks(int threads, std::size_t n, const std::function<void(std::size_t)>& task);
+
 // The inner loops' check: nothing without a budget.
 inline void poll() {
   if (Budget* b = current_budget()) b->poll();

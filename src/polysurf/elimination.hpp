@@ -440,10 +440,9 @@ inline std::function<Box(const Rational&)> box_refiner(std::shared_ptr<const Eli
   };
 }
 
-// All real roots of E: those in [-1, 1], and the inverses of the roots of x^n E(1/x) in (-1, 1)
-// (Descartes on [-1, 1] twice is much faster than on a Cauchy-bound interval).
-inline std::vector<RealRoot> all_real_roots(const XPoly& E) {
-  std::vector<RealRoot> roots = real_roots(E.get(), Rational(-1), Rational(1));
+// The real roots of E outside [-1, 1]: the inverses of the roots of x^n E(1/x) in (-1, 1).
+inline std::vector<RealRoot> real_roots_outside_unit(const XPoly& E) {
+  std::vector<RealRoot> roots;
   XPoly rev;
   fmpz_poly_reverse(rev.get(), E.get(), E.degree() + 1);
   const Rational zero(0), two(2);
@@ -477,6 +476,14 @@ inline std::vector<RealRoot> all_real_roots(const XPoly& E) {
     x.sign_right_of_lo = r.exact() ? 0 : sign_at(E.get(), x.lo);
     roots.push_back(std::move(x));
   }
+  return roots;
+}
+
+// All real roots of E, sorted: those in [-1, 1], and real_roots_outside_unit (Descartes on
+// [-1, 1] twice is much faster than on a Cauchy-bound interval; the two are independent).
+inline std::vector<RealRoot> all_real_roots(const XPoly& E) {
+  std::vector<RealRoot> roots = real_roots(E.get(), Rational(-1), Rational(1));
+  for (RealRoot& r : real_roots_outside_unit(E)) roots.push_back(std::move(r));
   std::sort(roots.begin(), roots.end(), [](const RealRoot& a, const RealRoot& b) { return a.lo < b.lo; });
   return roots;
 }

@@ -128,9 +128,12 @@ bool no_common_zero_in_strip(const ZPoly& F, const ZPoly& G, const Domain& dom, 
 // Counts and certified boxes of a system's solutions (its pieces): every real root of every
 // piece's polynomial in v isolated, the intervals made pairwise disjoint (the pieces are coprime
 // factors of one square-free resultant), then each point boxed: u from the parameterization
-// (RootBox) or from the fibre's roots over the number field (field pieces).
+// (RootBox) or from the fibre's roots over the number field (field pieces). The isolations (two
+// per polynomial: [-1, 1] and outside), the gcds of the parameterizations and the points' boxes
+// are independent: `threads` share them, and the result does not depend on their number.
 void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Rational& width, const ZPoly& F,
-          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind) {
+          const ZPoly& G, const std::function<int(RootBox&, Box&)>& kind, const std::function<int(Box&)>& field_kind,
+          int threads) {
   out.complex_solutions = pieces.count();
   struct VRoot {
     const XPoly* poly;
@@ -138,11 +141,38 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
     bool field;
     RealRoot r;
   };
+  const std::size_t np = pieces.params.size(), nf = pieces.fields.size();
+  // Tasks: 2 isolations per polynomial (params, then fields), then one gcd per param piece.
+  std::vector<std::vector<RealRoot>> parts(2 * (np + nf));
+  std::vector<std::shared_ptr<const Elimination>> elims(np);  // kept alive by StudyPoint::refine
+  run_tasks(threads, parts.size() + np, [&](std::size_t t) {
+    if (t < parts.size()) {
+      const std::size_t i = t / 2;
+      const XPoly& E = i < np ? pieces.params[i].E : pieces.fields[i - np].f;
+      parts[t] = t % 2 == 0 ? real_roots(E.get(), Rational(-1), Rational(1)) : real_roots_outside_unit(E);
+      return;
+    }
+    const ParamPiece& p = pieces.params[t - parts.size()];
+    Elimination e;
+    e.x_var = var_v;
+    e.y_var = var_u;
+    e.E = p.E;
+    // s10 and s11 share a factor (of degree 385 for (P, P_u) on the (4,4) surface) whose roots
+    // sit next to some roots of E (fibres near the points at infinity): u = -s10 / s11 there is
+    // a 0/0 that takes hundreds of bisections to enclose. Dividing it out (it does not vanish on
+    // E's roots, as s11 does not) leaves the same u.
+    const XPoly g = gcd(p.n, p.d);
+    e.s10 = g.degree() > 0 ? exact_quotient(p.n, g) : p.n;
+    e.s11 = g.degree() > 0 ? exact_quotient(p.d, g) : p.d;
+    elims[t - parts.size()] = std::make_shared<const Elimination>(std::move(e));
+  });
   std::vector<VRoot> roots;
-  for (std::size_t i = 0; i < pieces.params.size(); ++i)
-    for (RealRoot& r : all_real_roots(pieces.params[i].E)) roots.push_back({&pieces.params[i].E, i, false, r});
-  for (std::size_t i = 0; i < pieces.fields.size(); ++i)
-    for (RealRoot& r : all_real_roots(pieces.fields[i].f)) roots.push_back({&pieces.fields[i].f, i, true, r});
+  for (std::size_t t = 0; t < parts.size(); ++t) {
+    const std::size_t i = t / 2;
+    const bool field = i >= np;
+    const XPoly* poly = field ? &pieces.fields[i - np].f : &pieces.params[i].E;
+    for (RealRoot& r : parts[t]) roots.push_back({poly, field ? i - np : i, field, std::move(r)});
+  }
   const Rational two(2);
   const auto bisect = [&](VRoot& x) {
     if (!x.r.exact()) halve_root(*x.poly, std::labs(fmpz_poly_max_bits(x.poly->get())), x.r);
@@ -158,41 +188,34 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
       }
   }
   const Rational half = width / two;  // then rounded outward to the grid of `width`
-  std::vector<std::shared_ptr<const Elimination>> elims;  // kept alive by StudyPoint::refine
-  for (const ParamPiece& p : pieces.params) {
-    Elimination e;
-    e.x_var = var_v;
-    e.y_var = var_u;
-    e.E = p.E;
-    // s10 and s11 share a factor (of degree 385 for (P, P_u) on the (4,4) surface) whose roots
-    // sit next to some roots of E (fibres near the points at infinity): u = -s10 / s11 there is
-    // a 0/0 that takes hundreds of bisections to enclose. Dividing it out (it does not vanish on
-    // E's roots, as s11 does not) leaves the same u.
-    const XPoly g = gcd(p.n, p.d);
-    e.s10 = g.degree() > 0 ? exact_quotient(p.n, g) : p.n;
-    e.s11 = g.degree() > 0 ? exact_quotient(p.d, g) : p.d;
-    elims.push_back(std::make_shared<const Elimination>(std::move(e)));
-  }
-  for (const VRoot& vr : roots) {
+  // What each root gives, merged in the roots' order below.
+  struct Found {
+    long real = 0, in_domain = 0, on_sides = 0;
+    std::vector<StudyPoint> points;
+  };
+  std::vector<Found> found(roots.size());
+  run_tasks(threads, roots.size(), [&](std::size_t ri) {
+    const VRoot& vr = roots[ri];
+    Found& res = found[ri];
     poll();
     if (vr.field) {
       const FieldPiece& fp = pieces.fields[vr.piece];
       const std::vector<FieldPoint> pts = field_points_on_fibre(fp, vr.r, width, dom);
-      out.real_solutions += static_cast<long>(pts.size());
+      res.real += static_cast<long>(pts.size());
       for (const FieldPoint& q : pts) {
         if (place(q.box.u0, q.box.u1, dom.u0, dom.u1) != Place::inside ||
             place(q.box.v0, q.box.v1, dom.v0, dom.v1) != Place::inside)
           continue;
-        ++out.in_domain;
+        ++res.in_domain;
         StudyPoint sp;
         sp.box = q.box;
         sp.kind = field_kind ? field_kind(sp.box) : 0;
-        out.points.push_back(std::move(sp));
+        res.points.push_back(std::move(sp));
       }
-      continue;
+      return;
     }
-    ++out.real_solutions;  // u = -n(v) / d(v) is real with v
-    if (place(vr.r.lo, vr.r.hi, dom.v0, dom.v1) == Place::outside) continue;
+    ++res.real;  // u = -n(v) / d(v) is real with v
+    if (place(vr.r.lo, vr.r.hi, dom.v0, dom.v1) == Place::outside) return;
     const Elimination& e = *elims[vr.piece];
     // u = -s10 / s11 == c on the root: gcd(E, s10 + c s11) has a root in the v-interval. The gcd
     // (degree-1000 polynomials) is computed once per side; the interval test is cheap.
@@ -245,13 +268,13 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
       }
       x.tighten();
     }
-    if (pu != Place::inside || pv != Place::inside) continue;
+    if (pu != Place::inside || pv != Place::inside) return;
     if (u_exact_side || (box.u0 == box.u1 && (box.u0 == dom.u0 || box.u0 == dom.u1))) {
       // On a side u = u0, u1 of D: a border point of S_b (the thesis's D is open).
-      ++out.on_sides;
-      continue;
+      ++res.on_sides;
+      return;
     }
-    ++out.in_domain;
+    ++res.in_domain;
     StudyPoint sp;
     sp.box = box;
     sp.kind = kind ? kind(x, sp.box) : 0;
@@ -259,7 +282,13 @@ void fill(StudySystem& out, const Pieces& pieces, const Domain& dom, const Ratio
         place(r.u0, r.u1, dom.u0, dom.u1) == Place::inside && place(r.v0, r.v1, dom.v0, dom.v1) == Place::inside)
       sp.box = r;  // short ends; the unrounded box only for a point within 2^-k of a side
     sp.refine = box_refiner(elims[vr.piece], xp, [](const RootBox& r) { return Box{r.y_lo(), r.y_hi(), r.x_lo(), r.x_hi()}; });
-    out.points.push_back(std::move(sp));
+    res.points.push_back(std::move(sp));
+  });
+  for (Found& f : found) {
+    out.real_solutions += f.real;
+    out.in_domain += f.in_domain;
+    out.on_sides += f.on_sides;
+    for (StudyPoint& p : f.points) out.points.push_back(std::move(p));
   }
   std::sort(out.points.begin(), out.points.end(),
             [](const StudyPoint& a, const StudyPoint& b) { return a.box.v0 < b.box.v0; });
@@ -391,7 +420,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     const ZPoly Puu = r.P.du().du(), Puv = r.P.du().dv(), Pvv = r.P.dv().dv();
     const ZPoly deltaP2 = Puv * Puv - Puu * Pvv;
     fill(out.S_p, sp, dom, options.width, r.a, r.ap, [&](RootBox& x, Box& b) { return refine_sign(deltaP2, x, b); },
-         [&](Box& b) { return box_sign(deltaP2, b); });
+         [&](Box& b) { return box_sign(deltaP2, b); }, options.threads);
     out.S_p.seconds = since(t);
     out.S_p.computed = true;
   }
@@ -420,7 +449,7 @@ void study_points_into(const Surface& surface, const StudyOptions& options, Stud
     // at every other solution of (P, P_u): its sign is each critical point's kind (0: not generic).
     const ZPoly Pv = r.P.dv();
     fill(out.S_c, sc, dom, options.width, r.P, Pu, [&](RootBox& x, Box& b) { return refine_sign(Pv, x, b); },
-         [&](Box& b) { return box_sign(Pv, b); });
+         [&](Box& b) { return box_sign(Pv, b); }, options.threads);
     out.S_c.seconds = since(t);
     out.S_c.computed = true;
   }

@@ -123,6 +123,33 @@ TEST(StudyPoints, SmallSurfacesAgreeWithSingular) {
   }
 }
 
+// The real roots, the parameterizations' gcds and the points' boxes are shared among threads:
+// the same counts and the same boxes, in the same order, with one thread or two.
+TEST(StudyPoints, SameBoxesWithOneOrTwoThreads) {
+  const ps::Surface s = height("u^3 - u*v^2 + 2*v^3 + 3*u^2*v - u*v + v^2");
+  ps::StudyOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const ps::StudyPoints a = ps::study_points(s, one), b = ps::study_points(s, two);
+  ASSERT_TRUE(a.S_c.computed && b.S_c.computed);
+  const auto same = [](const ps::StudySystem& x, const ps::StudySystem& y, const char* name) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(x.complex_solutions, y.complex_solutions);
+    EXPECT_EQ(x.real_solutions, y.real_solutions);
+    EXPECT_EQ(x.in_domain, y.in_domain);
+    EXPECT_EQ(x.on_sides, y.on_sides);
+    ASSERT_EQ(x.points.size(), y.points.size());
+    for (std::size_t i = 0; i < x.points.size(); ++i) {
+      const ps::Box &p = x.points[i].box, &q = y.points[i].box;
+      EXPECT_TRUE(p.u0 == q.u0 && p.u1 == q.u1 && p.v0 == q.v0 && p.v1 == q.v1) << i;
+      EXPECT_EQ(x.points[i].kind, y.points[i].kind) << i;
+    }
+  };
+  EXPECT_GT(a.S_p.real_solutions + a.S_c.real_solutions, 0);
+  same(a.S_p, b.S_p, "S_p");
+  same(a.S_c, b.S_c, "S_c");
+}
+
 // Table 7.1 (the (4,4) Bezier surface of §7.9.1), S_u and S_p; S_c (minutes) is checked with the
 // graph in RidgeTopology.ThesisBezierPatchFigure74, which needs it anyway. Complex counts are
 // distinct solutions after localization (notes/study-point-counts.md). S_p has 31 real points

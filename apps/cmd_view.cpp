@@ -20,21 +20,20 @@ namespace {
 struct ViewArgs {
   std::string input, output, ridges, curvature, up, topology;
   int grid = 200;
+  long long coarse_above = 500000;
   FitCliOptions fit;
   bool no_jets = false, no_deflate = false, lenient = false, quiet = false;
 };
 
 void run_view(const ViewArgs& a) {
   using namespace jetridge;
-  std::string ext = std::filesystem::path(a.output).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".html" && ext != ".htm") throw std::invalid_argument("-o " + a.output + ": must end in .html");
   if (!viewer_available())
     throw std::invalid_argument("this jetridge was built without the viewer's script: run npm ci in viewer/ and rebuild");
   ViewOptions vo;
   vo.title = std::filesystem::path(a.input).filename().string();
   if (!a.up.empty()) vo.up = parse_up_axis(a.up);
   vo.deflate = !a.no_deflate;
+  vo.coarse_above = static_cast<std::size_t>(a.coarse_above);
   const EstimateOptions fit = a.fit.resolve();
   ReadOptions ro;
   ro.lenient = a.lenient;
@@ -106,6 +105,11 @@ void register_view_command(CLI::App& app) {
   cmd->add_option("--up", args->up, "World axis up at first: x, y, z, -x, -y, -z (default z)")
       ->check(cli_checks::choice({"x", "y", "z", "-x", "-y", "-z"}));
   cmd->add_flag("--no-jets", args->no_jets, "No quantities (shading and ridges only)")->excludes(curv);
+  cmd->add_option("--coarse-above", args->coarse_above,
+                  "Meshes with more faces get a coarse copy (about 120 000 triangles, meshoptimizer's clustering) "
+                  "drawn first and while the view moves, as software WebGL draws a million triangles in seconds; "
+                  "0: never (default 500000)")
+      ->check(cli_checks::integer(0, 4000000000LL, "faces"));
   cmd->add_flag("--no-deflate", args->no_deflate, "Arrays not deflated: a larger file (about 1.6 times) that opens faster");
   args->fit.add_to(*cmd);
   cmd->add_flag("--lenient", args->lenient, "Accept isolated vertices and non-manifold edges");

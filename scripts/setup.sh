@@ -8,6 +8,7 @@ PKGS=(
   nlohmann-json3-dev libfmt-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgmp-dev libmpfr-dev libmpfi-dev libflint-dev libflint-arb-dev  # MPFI: CGAL's algebraic kernel (topology cross-check)
   libcgal-dev libcgal-demo
+  libmeshoptimizer-dev  # the viewer's coarse copy of a large mesh (src/view/lod.cpp)
   singular  # benchmarks only (polysurf_bench, study_singular.sh): Singular, for comparison
   chromium chromium-driver python3-selenium python3-pil  # the viewer's browser test (tests/viewer/)
   python3-dev python3-pybind11 python3-numpy python3-setuptools python3-wheel python3-pip python3-venv  # Python package

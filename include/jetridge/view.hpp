@@ -61,6 +61,11 @@ struct ViewOptions {
   std::string title = "jetridge";  // the page's title (e.g. the input's name)
   UpAxis up;                       // drawn upward at first
   bool deflate = true;             // deflate the arrays (about a third of the size); false: raw base64
+  // Meshes with more faces get a coarse copy of about `coarse_faces` triangles, drawn first and
+  // while the view moves (0: never); the full mesh is drawn as soon as it is read and once the
+  // view stops.
+  std::size_t coarse_above = 500000;
+  std::size_t coarse_faces = 120000;
   // A parametric surface's graph (or nullptr), with `mesh_uv` the mesh's (u, v) per vertex (as
   // parametric_grid gives them) for the domain view.
   const ViewGraph* graph = nullptr;

@@ -6,9 +6,12 @@ target_sources(jetridge PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/viewer_html.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/read_inputs.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/graph.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/lod.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/viewer_bundle.cpp)
 find_package(ZLIB REQUIRED)
-target_link_libraries(jetridge PRIVATE ZLIB::ZLIB)
+# meshoptimizer: the coarse copy of a large mesh (lod.cpp).
+find_package(meshoptimizer REQUIRED)
+target_link_libraries(jetridge PRIVATE ZLIB::ZLIB meshoptimizer::meshoptimizer)
 find_program(NODE_EXECUTABLE node)
 set(viewer_dir ${CMAKE_SOURCE_DIR}/viewer)
 if(NODE_EXECUTABLE AND EXISTS ${viewer_dir}/node_modules/three/package.json AND EXISTS ${viewer_dir}/node_modules/esbuild/package.json)

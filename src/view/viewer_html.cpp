@@ -5,6 +5,8 @@
 #include <jetridge/ridge_io.hpp>
 #include <jetridge/view.hpp>
 
+#include "lod.hpp"
+
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
@@ -190,6 +192,14 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
     page.add("positions", "f32", p, 3);
     std::vector<std::uint32_t> t(mesh.triangles.begin(), mesh.triangles.end());
     page.add("indices", "u32", t, 1);
+    if (options.coarse_above > 0 && nf > options.coarse_above && options.coarse_faces > 0) {
+      const view_detail::CoarseMesh c = view_detail::coarse_mesh(p, t, options.coarse_faces);
+      if (!c.triangles.empty()) {
+        page.add("coarse_vertices", "u32", c.vertices, 1);
+        page.add("coarse_indices", "u32", c.triangles, 1);
+        meta["coarse"] = {{"vertices", c.vertices.size()}, {"faces", c.triangles.size() / 3}};
+      }
+    }
   }
 
   // The palette (palette.hpp), so that the page draws the same colours as the other outputs.

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -151,6 +152,73 @@ TEST(ViewerHtml, ArraysDecodeToTheMeshQuantitiesAndRidges) {
   // Refusals.
   EXPECT_THROW(viewer_html(view(f.mesh), std::span(f.forms).first(3), nullptr), std::invalid_argument);
   EXPECT_THROW(viewer_html(MeshView{f.mesh.positions, {}}, {}, nullptr), std::invalid_argument);
+}
+
+// A mesh above `coarse_above` faces gets a coarse copy on its own vertices: about the asked
+// number of triangles, spread over the whole model, facing the same way as the mesh there.
+TEST(ViewerHtml, LargeMeshGetsACoarseCopyOnItsOwnVertices) {
+  if (!viewer_available()) GTEST_SKIP() << "built without the viewer's script";
+  const TriMesh mesh = height_field_grid(HeightField::from_name("bezier"), 0, 1, 0, 1, 120, 120);  // 28 800 faces
+  const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
+  ViewOptions o;
+  o.coarse_above = 10000;
+  o.coarse_faces = 2000;
+  const std::string html = viewer_html(view(mesh), {}, nullptr, o);
+  const nlohmann::json meta = nlohmann::json::parse(between(html, "<script type=\"application/json\" id=\"jr-meta\">", "</script>"));
+  ASSERT_TRUE(meta.contains("coarse"));
+  const std::size_t cv = meta["coarse"]["vertices"], cf = meta["coarse"]["faces"];
+  EXPECT_LE(cf, 2000u);
+  EXPECT_GE(cf, 1000u);  // the simplifier gets near the target, not far below it
+  const auto vs = as<std::uint32_t>(page_array(html, meta, "coarse_vertices", 4 * cv));
+  const auto ts = as<std::uint32_t>(page_array(html, meta, "coarse_indices", 12 * cf));
+  ASSERT_EQ(vs.size(), cv);
+  for (std::size_t i = 0; i < cv; ++i) {
+    ASSERT_LT(vs[i], nv);
+    if (i > 0) EXPECT_LT(vs[i - 1], vs[i]);  // increasing: each mesh vertex once
+  }
+  std::vector<char> used(cv, 0);
+  const auto& P = mesh.positions;
+  auto corner = [&](std::uint32_t c, int k) { return P[3 * vs[c] + k]; };
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9}, area = 0, flipped = 0;
+  for (std::size_t t = 0; t < cf; ++t) {
+    const std::uint32_t a = ts[3 * t], b = ts[3 * t + 1], c = ts[3 * t + 2];
+    ASSERT_LT(std::max({a, b, c}), cv);
+    EXPECT_TRUE(a != b && b != c && a != c);
+    used[a] = used[b] = used[c] = 1;
+    // The grid is a height field over (x, y) with its triangles counter-clockwise seen from +z:
+    // the coarse triangles keep that orientation, but for a few slivers where clustering folds
+    // the surface (drawn from both sides, they do not show).
+    const double ux = corner(b, 0) - corner(a, 0), uy = corner(b, 1) - corner(a, 1);
+    const double wx = corner(c, 0) - corner(a, 0), wy = corner(c, 1) - corner(a, 1);
+    const double cross = ux * wy - uy * wx;
+    area += 0.5 * cross;
+    if (cross <= 0) flipped -= 0.5 * cross;
+    for (std::uint32_t v : {a, b, c})
+      for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], corner(v, k)), hi[k] = std::max(hi[k], corner(v, k));
+  }
+  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);  // no vertex the triangles do not use
+  // It covers the unit square the mesh covers.
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LT(lo[k], 0.05);
+    EXPECT_GT(hi[k], 0.95);
+  }
+  EXPECT_NEAR(area, 1.0, 0.05);
+  EXPECT_LT(flipped, 0.002);
+  // Orientation check is real: the mesh's own triangles are counter-clockwise too.
+  {
+    const auto& T = mesh.triangles;
+    const double ux = P[3 * T[1]] - P[3 * T[0]], uy = P[3 * T[1] + 1] - P[3 * T[0] + 1];
+    const double wx = P[3 * T[2]] - P[3 * T[0]], wy = P[3 * T[2] + 1] - P[3 * T[0] + 1];
+    EXPECT_GT(ux * wy - uy * wx, 0);
+  }
+  // At or below the threshold, or with 0, no coarse copy.
+  for (std::size_t above : {nf, std::size_t(0)}) {
+    o.coarse_above = above;
+    const std::string h = viewer_html(view(mesh), {}, nullptr, o);
+    const nlohmann::json m = nlohmann::json::parse(between(h, "<script type=\"application/json\" id=\"jr-meta\">", "</script>"));
+    EXPECT_FALSE(m.contains("coarse"));
+    EXPECT_FALSE(m["arrays"].contains("coarse_indices"));
+  }
 }
 
 TEST(ViewerHtml, ReadsBackTheReportAndTheQuantities) {

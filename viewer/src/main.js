@@ -24,8 +24,12 @@ async function main() {
   // Milliseconds since navigation start at each stage (for the benchmark).
   const timings = (api.timings = { start: performance.now() });
   const meta = JSON.parse(document.getElementById('jr-meta').textContent);
+  // A large mesh comes with a coarse copy (src/view/lod.cpp): drawn first, while its full
+  // triangles are read after the first frame, and while the view moves.
+  const coarse = meta.coarse && meta.arrays.coarse_indices && meta.arrays.normal ? meta.coarse : null;
+  const deferred = coarse ? [...DEFERRED, 'indices'] : DEFERRED;
   const arrays = {};
-  for (const n of Object.keys(meta.arrays)) if (!DEFERRED.includes(n)) arrays[n] = await readArray(meta, n);
+  for (const n of Object.keys(meta.arrays)) if (!deferred.includes(n)) arrays[n] = await readArray(meta, n);
   timings.decoded = performance.now();
   Object.assign(timings, arrayTimings);
   timings.fromBase64 = typeof Uint8Array.fromBase64 === 'function';
@@ -62,7 +66,7 @@ async function main() {
   // ---------------------------------------------------------------- mesh
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(arrays.positions, 3));
-  geometry.setIndex(new THREE.BufferAttribute(arrays.indices, 1));
+  if (!coarse) geometry.setIndex(new THREE.BufferAttribute(arrays.indices, 1));
   // Shading normals: the fitted ones (unit int16) when the page has them, else from the triangles.
   if (arrays.normal) geometry.setAttribute('normal', new THREE.BufferAttribute(arrays.normal, 3, true));
   else geometry.computeVertexNormals();
@@ -79,6 +83,38 @@ async function main() {
   });
   const mesh = new THREE.Mesh(geometry, material);
   scene.add(mesh);
+  // The coarse copy: its own (small) arrays, gathered from the mesh's at its vertices.
+  let coarseMesh = null, coarseColors = null;
+  const gatherCoarse = (src, w) => {
+    const cv = arrays.coarse_vertices, out = new src.constructor(w * cv.length);
+    for (let i = 0; i < cv.length; ++i) for (let k = 0; k < w; ++k) out[w * i + k] = src[w * cv[i] + k];
+    return out;
+  };
+  function setCoarseShape(positions, normals, normalized) {
+    if (!coarseMesh) return;
+    coarseMesh.geometry.setAttribute('position', new THREE.BufferAttribute(gatherCoarse(positions, 3), 3));
+    coarseMesh.geometry.setAttribute('normal', new THREE.BufferAttribute(gatherCoarse(normals, 3), 3, normalized));
+    coarseMesh.geometry.computeBoundingSphere();
+  }
+  if (coarse) {
+    const g = new THREE.BufferGeometry();
+    coarseColors = new Uint8Array(3 * arrays.coarse_vertices.length);
+    g.setAttribute('color', new THREE.BufferAttribute(coarseColors, 3, true));
+    g.setIndex(new THREE.BufferAttribute(arrays.coarse_indices, 1));
+    coarseMesh = new THREE.Mesh(g, material);
+    setCoarseShape(arrays.positions, arrays.normal, true);
+    scene.add(coarseMesh);
+  }
+  // Which copy is drawn: the full mesh once its triangles are read, except while the view moves
+  // when drawing it is slow (software WebGL).
+  const draw = { fullRead: !coarse, moving: false, coarseWhileMoving: !!coarse };
+  function showMesh() {
+    const full = draw.fullRead && !(draw.moving && draw.coarseWhileMoving);
+    mesh.visible = full;
+    if (coarseMesh) coarseMesh.visible = !full;
+    api.drawn = full ? 'full' : 'coarse';
+  }
+  showMesh();
 
   // Scalars by name, from k1, k2, the condition number and the flags.
   const quantities = meta.quantities || [];
@@ -112,6 +148,10 @@ async function main() {
       colorInto(colors, meta.palette, q.map, scalarOf(q.name), view.range);
     }
     colorAttr.needsUpdate = true;
+    if (coarseMesh) {
+      coarseColors.set(gatherCoarse(colors, 3));
+      coarseMesh.geometry.getAttribute('color').needsUpdate = true;
+    }
     requestRender();
   }
 
@@ -265,6 +305,8 @@ async function main() {
     controls.saveState();
   }
   controls.addEventListener('change', requestRender);
+  controls.addEventListener('start', () => { draw.moving = true; showMesh(); });
+  controls.addEventListener('end', () => { draw.moving = false; showMesh(); requestRender(); });
 
   // ---------------------------------------------------------------- certified graph (parametric surfaces)
   let graph = null;
@@ -283,6 +325,8 @@ async function main() {
     geometry.setAttribute('position', new THREE.BufferAttribute(on ? graph.flatMesh : arrays.positions, 3));
     geometry.setAttribute('normal', on ? new THREE.BufferAttribute(graph.flatNormals, 3) : surfaceNormals);
     geometry.computeBoundingSphere();
+    if (on) setCoarseShape(graph.flatMesh, graph.flatNormals, false);
+    else setCoarseShape(arrays.positions, arrays.normal, true);
     graph.place(on);
     updateRidges();
     updateMarkers();
@@ -339,8 +383,8 @@ async function main() {
   renderer.domElement.addEventListener('pointerdown', (e) => (down = [e.clientX, e.clientY]));
   renderer.domElement.addEventListener('pointerup', async (e) => {
     if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+    await rest;  // the full mesh's triangles
     const v = pick(e.clientX, e.clientY);
-    await rest;
     panel.showInfo(v >= 0 ? vertexInfo(v) : 'no vertex here');
     api.picked = v;
   });
@@ -354,7 +398,8 @@ async function main() {
     requestAnimationFrame(() => {
       pending = false;
       renderer.render(scene, camera);
-      if (++frames === 1) firstFrameDrawn();
+      api.frames = ++frames;
+      if (frames === 1) firstFrameDrawn();
     });
   }
   // The model is centred in the part of the window right of the panel.
@@ -429,6 +474,22 @@ async function main() {
     timings.rendered = performance.now();
     requestAnimationFrame(async () => {
       api.firstFrameMs = performance.now();
+      if (coarse) {
+        arrays.indices = await readArray(meta, 'indices');
+        // The full mesh, timed like the first frame; when it draws fast (a GPU), it is drawn
+        // while the view moves too.
+        geometry.setIndex(new THREE.BufferAttribute(arrays.indices, 1));
+        draw.fullRead = true;
+        showMesh();
+        const t = performance.now();
+        await new Promise((r) => requestAnimationFrame(() => { renderer.render(scene, camera); r(); }));
+        await new Promise((r) => requestAnimationFrame(r));
+        api.fullFrameMs = performance.now();
+        draw.coarseWhileMoving = api.fullFrameMs - t > 100;
+        showMesh();
+      } else {
+        api.fullFrameMs = api.firstFrameMs;
+      }
       for (const n of DEFERRED) arrays[n] = await readArray(meta, n);
       timings.deferred = performance.now();
       restLoaded();

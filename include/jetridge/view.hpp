@@ -61,7 +61,8 @@ struct ViewOptions {
   std::string title = "jetridge";  // the page's title (e.g. the input's name)
   UpAxis up;                       // drawn upward at first
   bool deflate = true;             // deflate the arrays (about a third of the size); false: raw base64
-  // Meshes with more faces get a coarse copy of about `coarse_faces` triangles, drawn first and
+  // Meshes with more faces get a coarse copy of about `coarse_faces` triangles (at most a quarter
+  // of the faces), drawn first and
   // while the view moves (0: never); the full mesh is drawn as soon as it is read and once the
   // view stops.
   std::size_t coarse_above = 500000;

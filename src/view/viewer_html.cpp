@@ -193,7 +193,8 @@ std::string viewer_html(const MeshView& mesh, std::span<const MongeForm> forms, 
     std::vector<std::uint32_t> t(mesh.triangles.begin(), mesh.triangles.end());
     page.add("indices", "u32", t, 1);
     if (options.coarse_above > 0 && nf > options.coarse_above && options.coarse_faces > 0) {
-      const view_detail::CoarseMesh c = view_detail::coarse_mesh(p, t, options.coarse_faces);
+      // At most a quarter of the faces: a copy that is much cheaper to draw, or none.
+      const view_detail::CoarseMesh c = view_detail::coarse_mesh(p, t, std::min(options.coarse_faces, nf / 4));
       if (!c.triangles.empty()) {
         page.add("coarse_vertices", "u32", c.vertices, 1);
         page.add("coarse_indices", "u32", c.triangles, 1);

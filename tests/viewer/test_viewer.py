@@ -233,6 +233,51 @@ def exercise(driver, page, rows, name):
 GRAPH_SURFACE = "domain -1 1 -1 1\nheight u^3 + 2*u*v^2 - v^3 + u^2*v + u*v\n"
 
 
+def exercise_coarse(driver, cli, work):
+    """A mesh above --coarse-above: the coarse copy drawn first and while the view is dragged, the
+    full mesh once read and once the drag ends, both the same model on the screen."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    print("large mesh with its coarse copy")
+    mesh, quantities, page = (os.path.join(work, f) for f in ("grid.off", "grid.csv", "grid.html"))
+    run([cli, "generate", "bezier", "-n", "150", "-o", mesh])
+    run([cli, "curvature", mesh, "-o", quantities, "-q"])
+    run([cli, "view", mesh, "--curvature", quantities, "--coarse-above", "10000", "-o", page, "-q"])
+    driver.get("file://" + os.path.abspath(page))
+    wait_ready(driver)
+    settle(driver)
+    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    check(not errors, "no console errors (%s)" % "; ".join(e["message"] for e in errors))
+    api = driver.execute_script("return {first: window.jetridge.firstDrawn, now: window.jetridge.drawn, "
+                                "full: window.jetridge.fullFrameMs, firstMs: window.jetridge.firstFrameMs}")
+    check(api["first"] == "coarse" and api["now"] == "full", "first frame coarse, then the full mesh (%s, %s)" % (api["first"], api["now"]))
+    check(api["full"] >= api["firstMs"], "the full mesh comes after the first frame (%.0f ms, %.0f ms)" % (api["firstMs"], api["full"]))
+    driver.execute_script("window.jetridge.draw.coarseWhileMoving = true")
+    canvas = driver.find_element("id", "jr-canvas")
+    ActionChains(driver, duration=0).move_to_element(canvas).click_and_hold().move_by_offset(12, 4).perform()
+    settle(driver)
+    moving = driver.execute_script("return window.jetridge.drawn")
+    _, coarse = pixels(driver)
+    ActionChains(driver, duration=0).release().perform()
+    settle(driver)
+    after = driver.execute_script("return window.jetridge.drawn")
+    _, full = pixels(driver)
+    check(moving == "coarse" and after == "full", "the coarse copy while dragging, the full mesh after (%s, %s)" % (moving, after))
+    background = (27, 29, 34)
+    on = lambda p: abs(p[0] - background[0]) + abs(p[1] - background[1]) + abs(p[2] - background[2]) > 30
+    a = [on(p) for p in coarse]
+    b = [on(p) for p in full]
+    both = sum(1 for x, y in zip(a, b) if x and y)
+    either = sum(1 for x, y in zip(a, b) if x or y)
+    changed = sum(1 for p, q in zip(coarse, full) if p != q)
+    check(either > 20000 and both / either > 0.97, "the same model on the screen: silhouettes overlap %.3f of %d pixels" % (both / either, either))
+    check(changed > 100, "a different mesh drawn: %d pixels differ" % changed)
+    check(saturated(coarse) > 0.5 * saturated(full), "the coarse copy has the colour map (%d, %d pixels)" % (saturated(coarse), saturated(full)))
+    v = driver.execute_script("const r = document.getElementById('jr-canvas').getBoundingClientRect();"
+                              "return window.jetridge.pick(r.left + 0.6 * r.width, r.top + 0.5 * r.height)")
+    check(v >= 0 and "k1" in driver.execute_script("return window.jetridge.vertexInfo(arguments[0])", v),
+          "picking on the full mesh (vertex %d)" % v)
+
+
 def exercise_graph(driver, cli, work):
     print("parametric surface with its certified graph")
     surf, graph, page = (os.path.join(work, f) for f in ("cubic.surf", "cubic-graph.json", "cubic.html"))
@@ -325,6 +370,7 @@ def main():
         else:
             print("fandisk: skipped (no %s)" % tarball)
         exercise_graph(driver, args.cli, work)
+        exercise_coarse(driver, args.cli, work)
     finally:
         if args.keep:
             for i, img in enumerate(SHOTS):

@@ -115,6 +115,7 @@ async function main() {
     api.drawn = full ? 'full' : 'coarse';
   }
   showMesh();
+  api.draw = draw;  // for tests: which copy is drawn while the view moves
 
   // Scalars by name, from k1, k2, the condition number and the flags.
   const quantities = meta.quantities || [];
@@ -474,6 +475,7 @@ async function main() {
     timings.rendered = performance.now();
     requestAnimationFrame(async () => {
       api.firstFrameMs = performance.now();
+      api.firstDrawn = api.drawn;
       if (coarse) {
         arrays.indices = await readArray(meta, 'indices');
         // The full mesh, timed like the first frame; when it draws fast (a GPU), it is drawn

@@ -531,7 +531,7 @@ def ridges(V, F, *, degree=4, monge_degree=None, fit="approx", frame="pca", ring
 from . import polysurf  # noqa: E402  (after the mesh side: it uses _path and _callable)
 
 
-def view(path, V, F, *, curvature=None, ridges=None, up="z", title="jetridge", deflate=True):
+def view(path, V, F, *, curvature=None, ridges=None, up="z", title="jetridge", deflate=True, coarse_above=500000):
     """Write the interactive viewer of ``jetridge view``: one self-contained HTML file (WebGL,
     no network, no server) with the mesh coloured by any curvature quantity, the ridges by class
     with strength and sharpness filters, umbilics, turning and purple points, principal
@@ -554,6 +554,9 @@ def view(path, V, F, *, curvature=None, ridges=None, up="z", title="jetridge", d
         The page's title.
     deflate : bool, default True
         False: plain base64 arrays (a larger file).
+    coarse_above : int, default 500000
+        Meshes with more faces get a coarse copy (about 120 000 triangles) drawn first and while
+        the view moves, as software WebGL draws a million triangles in seconds; 0: never.
     """
     path = _path(path)
     if not path.lower().endswith((".html", ".htm")):
@@ -566,4 +569,5 @@ def view(path, V, F, *, curvature=None, ridges=None, up="z", title="jetridge", d
     if ridges is not None and not isinstance(ridges, Ridges):
         raise TypeError(f"ridges must be a jetridge.Ridges (from jetridge.ridges), not {type(ridges).__name__}")
     _jetridge._view(path, V, F, None if curvature is False else curvature.data,
-                    None if ridges is None else ridges._result, str(title), up, bool(deflate))
+                    None if ridges is None else ridges._result, str(title), up, bool(deflate),
+                    _integer(coarse_above, "coarse_above", 0, 4000000000, " faces (0: never)"))

@@ -459,7 +459,8 @@ void register_mesh(py::module_& m) {
       });
   // The page of `jetridge view` (view.hpp); the mesh's quantities and ridges as given.
   m.def("_view", [](const std::string& path, const py::object& V, const py::object& F, const py::object& curvature,
-                    const py::object& ridges, const std::string& title, const std::string& up, bool deflate) {
+                    const py::object& ridges, const std::string& title, const std::string& up, bool deflate,
+                    long long coarse_above) {
     if (!viewer_available()) throw std::runtime_error("this jetridge was built without the viewer's script (npm ci in viewer/, then rebuild)");
     const Coordinates v = coordinates(V, "V");
     const Triangles f = triangles(F, "F", v.rows());
@@ -481,10 +482,12 @@ void register_mesh(py::module_& m) {
     o.title = title;
     o.up = parse_up_axis(up);
     o.deflate = deflate;
+    if (coarse_above < 0) throw py::value_error("coarse_above must be >= 0, not " + std::to_string(coarse_above));
+    o.coarse_above = static_cast<std::size_t>(coarse_above);
     py::gil_scoped_release release;
     write_viewer_html(path, MeshView{v.values, f.values}, q, report, o);
   }, py::arg("path"), py::arg("V"), py::arg("F"), py::arg("curvature"), py::arg("ridges"), py::arg("title"),
-     py::arg("up"), py::arg("deflate"));
+     py::arg("up"), py::arg("deflate"), py::arg("coarse_above"));
   m.def("_ridges", &ridges_arrays, py::arg("V"), py::arg("F"), py::arg("curvature"), py::arg("degree"),
         py::arg("monge_degree"), py::arg("interpolate"), py::arg("axis_frame"), py::arg("rings"), py::arg("neighbors"),
         py::arg("radius"), py::arg("threads"), py::arg("max_condition"), py::arg("tag"), py::arg("umbilic_patch"),

@@ -28,6 +28,17 @@ def test_mesh_page_is_the_clis(cli, bezier_off, tmp_path):
     assert b'"quantities"' not in bare.read_bytes() and bare.stat().st_size < page.stat().st_size
 
 
+def test_coarse_copy_is_the_clis(cli, bezier_off, tmp_path):
+    page, mine = tmp_path / "cli.html", tmp_path / "py.html"
+    cli("view", bezier_off, "--no-jets", "--coarse-above", "100", "-o", page, "-q")
+    V, F = jetridge.read_mesh(bezier_off)
+    jetridge.view(mine, V, F, curvature=False, title=bezier_off.name, coarse_above=100)
+    assert mine.read_bytes() == page.read_bytes()
+    assert b'"coarse_indices"' in page.read_bytes()
+    with pytest.raises(ValueError, match="coarse_above"):
+        jetridge.view(mine, V, F, curvature=False, coarse_above=-1)
+
+
 def test_surface_page_with_its_graph_is_the_clis(cli, tmp_path):
     surf, graph, page = tmp_path / "cubic.surf", tmp_path / "g.json", tmp_path / "cli.html"
     surf.write_text(CUBIC)

@@ -1,12 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian dependencies (once) and builds jetridge in build/ (Release).
+# Installs the dependencies (once: scripts/setup.sh) and builds jetridge in build/ (Release).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-# The viewer's npm packages (three.js, esbuild), exactly as locked; offline once installed.
-if [ ! -d viewer/node_modules ] || [ viewer/package-lock.json -nt viewer/node_modules ]; then
-  (cd viewer && npm ci --no-audit --no-fund --loglevel=error) && touch viewer/node_modules
-fi
 # ccache (when installed) lets work trees of one repository share compiled objects.
 LAUNCHER=()
 if command -v ccache >/dev/null; then

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs every Debian package jetridge needs to build, test and benchmark.
+# Installs every Debian package jetridge needs to build, test and benchmark, and the viewer's npm packages.
 # Idempotent: only what is missing is installed.
 set -euo pipefail
 PKGS=(
@@ -26,4 +26,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}" >&2
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+# The viewer's npm packages (three.js, esbuild, fflate), exactly as locked, for every build of it
+# (build/, build-asan/); offline once installed.
+cd "$(dirname "$0")/.."
+if [ ! -d viewer/node_modules ] || [ viewer/package-lock.json -nt viewer/node_modules ]; then
+  (cd viewer && npm ci --no-audit --no-fund --loglevel=error) && touch viewer/node_modules
 fi

@@ -104,18 +104,10 @@ void run_curvature(const CurvatureArgs& a) {
   s.fit_s = std::chrono::duration<double>(t2 - t1).count();
   s.options = options;
   // Nothing at all could be fitted: say so, write nothing, fail.
-  const std::size_t fitted = fitted_vertices(q);
-  if (fitted == 0) {
+  if (fitted_vertices(q) == 0) {
     s.output = "none written";
     if (!a.quiet) print_summary(stdout, s, q);
-    std::size_t failed = 0;
-    for (const jetridge::MongeForm& m : q) failed += (m.flags & jetridge::monge_flag::failed) != 0;
-    if (failed == q.size())
-      throw std::runtime_error(a.input + ": none of the " + std::to_string(q.size()) +
-                               " vertices could be fitted (each needs at least 3 usable points around it, not all on "
-                               "a line); nothing written");
-    throw std::runtime_error(a.input + ": no curvature at any of the " + std::to_string(q.size()) +
-                             " vertices: too few points around each for a degree-2 jet (at least 6); nothing written");
+    jetridge::require_curvatures(q, a.input);
   }
 
   static const std::vector<jetridge::index_t> no_faces;

@@ -222,6 +222,8 @@ void run_ridges(const RidgesArgs& a) {
     }
   }
   fit.progress = nullptr;
+  // No curvature anywhere (every fit failed, or none reached degree 2): no ridges to trace.
+  require_curvatures(monge, a.input);
   before.emplace_back("jets", seconds_since(t));
   Reconstruction cloud;
   if (!sample.is_mesh) {

@@ -72,6 +72,11 @@ EstimateOptions estimate_mesh_at_scale(const MeshView& mesh, const Csr& adjacenc
 // neighbourhood `used` is too small for.
 std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const EstimateOptions& used,
                                       const ScaleChoice& scale);
+// Refuses a fit in which not one vertex has curvatures (std::runtime_error, one line naming
+// `input`): every fit failed ("none of the N vertices could be fitted"), or none reached
+// degree 2 ("no curvature at any of the N vertices"). curvature and ridges of the CLI
+// share it: with no curvature anywhere there is nothing to write, nor ridges to trace.
+void require_curvatures(std::span<const MongeForm> monge, const std::string& input);
 // Default K for point clouds: approximation 2 N_n, interpolation N_n.
 int default_point_cloud_k(const JetOptions& jet);
 

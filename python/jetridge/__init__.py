@@ -121,6 +121,15 @@ def _fit_args(degree, monge_degree, fit, frame, rings, neighbors, threads, max_c
         raise ValueError("rings and neighbors exclude each other")
     rings = 0 if rings is None else _integer(rings, "rings", 1, 64)
     neighbors = 0 if neighbors is None else _integer(neighbors, "neighbors", 3, 100000)
+    if fit == "interp":
+        # Interpolation fits exactly N_n points: another rule would be cut to its first N_n points in
+        # ring order, neither the rule asked for nor the nearest points (the CLI's --fit interp).
+        n_n = (degree + 1) * (degree + 2) // 2
+        for name, value in (("rings", rings), ("neighbors", neighbors if neighbors != n_n else 0)):
+            if value:
+                raise ValueError(
+                    f"fit='interp' uses exactly N_n = {n_n} points (degree {degree}), not {name}={value}: "
+                    f"use fit='approx', {name}={value}, or fit='interp' alone")
     threads = _integer(threads, "threads", 0, 1024, " (0: all cores)")
     max_condition = _number(max_condition, "max_condition", lo=1)
     # radius: None is "auto" unless rings, neighbors or interpolation ask for a rule of their own.
@@ -305,10 +314,11 @@ def curvature(V, F=None, *, degree=4, monge_degree=None, fit="approx", frame="pc
         Fitting frame: z = PCA normal of the neighbourhood, or the world axis nearest to it.
     rings : int, optional
         Mesh only: exactly this many whole rings of neighbours (1..64). Default: whole rings
-        until more than N_n points (approx) or exactly N_n points (interp).
+        until more than N_n points (approx) or exactly N_n points (interp); fit="approx" only.
     neighbors : int, optional
         Exactly K points (3..100000): whole rings then the nearest of the next ring (mesh),
-        the K nearest neighbours (cloud; default 2 N_n approx, N_n interp).
+        the K nearest neighbours (cloud; default 2 N_n approx, N_n interp); with fit="interp",
+        N_n only.
     radius : float, str or None, default None
         Mesh only: a metric neighbourhood, the points within this distance (model units), or
         "Rx" (R mean edge lengths), "auto" (the noise is measured and, when there is any, the

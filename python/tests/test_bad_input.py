@@ -92,6 +92,14 @@ BAD_OPTIONS = [
     (dict(rings=0), ValueError, "rings 0"),
     (dict(rings=2, neighbors=20), ValueError, "exclude each other"),
     (dict(neighbors=2), ValueError, "neighbors 2"),
+    # as the CLI: interpolation fits exactly N_n points, which another rule would cut in ring order
+    (dict(fit="interp", rings=2), ValueError,
+     r"^fit='interp' uses exactly N_n = 15 points \(degree 4\), not rings=2: use fit='approx', rings=2, "
+     r"or fit='interp' alone$"),
+    (dict(fit="interp", degree=3, rings=1), ValueError, r"exactly N_n = 10 points \(degree 3\), not rings=1"),
+    (dict(fit="interp", neighbors=20), ValueError,
+     r"^fit='interp' uses exactly N_n = 15 points \(degree 4\), not neighbors=20: use fit='approx', neighbors=20, "
+     r"or fit='interp' alone$"),
     (dict(threads=-1), ValueError, "threads -1"),
     (dict(max_condition=float("nan")), ValueError, "max_condition"),
     (dict(progress=3), TypeError, "progress must be"),
@@ -127,6 +135,14 @@ def test_bad_ridge_options(mesh, options, error, message):
     V, F = mesh
     with pytest.raises(error, match=message):
         jetridge.ridges(V, F, **options)
+
+
+def test_interpolation_with_its_own_number_of_points(mesh):
+    V, F = mesh
+    alone = jetridge.curvature(V, F, fit="interp", threads=1)
+    given = jetridge.curvature(V, F, fit="interp", neighbors=15, threads=1)  # N_n itself: the same fit
+    assert np.isfinite(alone.k1).sum() == 36
+    np.testing.assert_array_equal(alone.k1, given.k1)
 
 
 def test_curvature_of_another_mesh(mesh):

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace jetridge {
 
@@ -61,6 +62,22 @@ std::vector<std::string> fit_warnings(std::span<const MongeForm> monge, const Es
                            100 * noise_per_edge, scale.radius / scale.mean_edge)));
   }
   return out;
+}
+
+void require_curvatures(std::span<const MongeForm> monge, const std::string& input) {
+  std::size_t with_curvatures = 0, failed = 0;
+  for (const MongeForm& m : monge) {
+    with_curvatures += std::isfinite(m.k1) && std::isfinite(m.k2);
+    failed += (m.flags & monge_flag::failed) != 0;
+  }
+  if (with_curvatures > 0) return;
+  const std::string n = std::to_string(monge.size());
+  if (failed == monge.size())
+    throw std::runtime_error(input + ": none of the " + n +
+                             " vertices could be fitted (each needs at least 3 usable points around it, not all on "
+                             "a line); nothing written");
+  throw std::runtime_error(input + ": no curvature at any of the " + n +
+                           " vertices: too few points around each for a degree-2 jet (at least 6); nothing written");
 }
 
 }  // namespace jetridge

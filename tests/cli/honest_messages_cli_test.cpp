@@ -67,6 +67,44 @@ TEST(cli_honest, CurvatureOfUnfittableInputFailsAndSaysSo) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// ridges refuses what curvature refuses: no vertex with curvatures, no ridges to trace (it used to
+// write an empty ridge set and a report, exit 0). One check in the library for both.
+TEST(cli_honest, RidgesOfUnfittableInputFailsAsCurvatureDoes) {
+  TempDir dir;
+  // A 5 x 5 grid with every third vertex moved by 1e308: centred, the neighbourhoods overflow.
+  std::string off = "OFF\n25 32 0\n";
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) {
+      const double x = -1 + 0.5 * i, y = -1 + 0.5 * j;
+      off += ((j * 5 + i) % 3 == 0 ? "1e308 " : std::to_string(x) + " ") + std::to_string(y) + " " +
+             std::to_string(0.3 * x * x - 0.2 * y * y) + "\n";
+    }
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int a = j * 5 + i;
+      off += "3 " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 6) + "\n";
+      off += "3 " + std::to_string(a) + " " + std::to_string(a + 6) + " " + std::to_string(a + 5) + "\n";
+    }
+  const std::string huge = dir.write("huge.off", off);
+  const std::string lines_out = dir.path("lines.vtk"), report = dir.path("report.json");
+  const CliRun c = run_cli(dir, "curvature " + shell_quoted(huge) + " -o " + shell_quoted(dir.path("q.csv")) + " -q");
+  EXPECT_NE(c.status, 0) << c.out << c.err;
+  const CliRun r = run_cli(dir, "ridges " + shell_quoted(huge) + " -o " + shell_quoted(lines_out) + " --report " +
+                                    shell_quoted(report) + " -q");
+  EXPECT_NE(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("none of the 25 vertices could be fitted"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, c.err);  // word for word
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(lines_out));
+  EXPECT_FALSE(std::filesystem::exists(report));
+  // A tetrahedron: a plane at every vertex, no curvature.
+  const std::string tetra = dir.write("t.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  const CliRun t = run_cli(dir, "ridges " + shell_quoted(tetra) + " --report " + shell_quoted(report) + " -q");
+  EXPECT_NE(t.status, 0) << t.out << t.err;
+  EXPECT_NE(t.err.find("no curvature at any of the 4 vertices"), std::string::npos) << t.err;
+  EXPECT_FALSE(std::filesystem::exists(report));
+}
+
 TEST(cli_honest, CurvatureSummaryCountsTheFittedVertices) {
   TempDir dir;
   const std::string mesh = grid_mesh(dir);

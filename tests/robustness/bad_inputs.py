@@ -236,8 +236,8 @@ def cloud_variants():
 
 
 # Inputs read whole where no vertex can get curvatures (too few points around each, all on a line or
-# at one point, or beyond double range once centred): curvature refuses them, saying so (ridges and
-# view still draw what there is: nothing, or the shading).
+# at one point, or beyond double range once centred): curvature and ridges refuse them, saying so
+# (view still draws what there is: the shading).
 UNFITTABLE = ("a closed octahedron", "a degenerate triangle (3 collinear corners)", "a single triangle",
               "all vertices at one point", "a coordinate 1e308 (finite, huge)", "valid header, then random bytes",
               "1 point", "2 points", "3 collinear points", "all points at one position")
@@ -252,8 +252,8 @@ def mesh_cases():
             # a one-point "mesh" has no surface for ridges, and view needs faces
             one_point = (ext == "stl" and what == "all vertices at one point") or (ext == "obj" and "random bytes" in what)
             rverdict = "refused" if one_point else verdict
-            yield Case(fmt, what, {name: data}, ["ridges", name, "-o", "lines.vtk", "--report", "report.json", "-q"], rverdict,
-                       ["lines.vtk", "report.json"], vertices, word)
+            yield Case(fmt, what, {name: data}, ["ridges", name, "-o", "lines.vtk", "--report", "report.json", "-q"],
+                       "refused" if what in UNFITTABLE else rverdict, ["lines.vtk", "report.json"], vertices, word)
             if fmt in ("OFF", "OBJ"):  # view reads with the same reader as the others: two formats are enough
                 yield Case(fmt, what, {name: data}, ["view", name, "-o", "view.html", "-q"], rverdict, ["view.html"], vertices, word)
     for what, data, verdict, vertices, word in cloud_variants():

@@ -163,6 +163,12 @@ void check_semantics(const Header& h) {
     for (const auto& p : face->properties)
       indices |= p.is_list && !p.is_float && (p.name == "vertex_indices" || p.name == "vertex_index");
     if (!indices) throw Problem("PLY 'face' element lacks an integer 'vertex_indices' list");
+    // OpenMesh misreads every other face property: a scalar before the list is taken for its
+    // length, and a float one after it (in binary, any one) makes it loop, growing, until killed.
+    for (const auto& p : face->properties)
+      if (!p.is_list || p.is_float || (p.name != "vertex_indices" && p.name != "vertex_index"))
+        throw Problem("PLY 'face' property '" + excerpt(p.name) + "' is not supported (only the 'vertex_indices' list)");
+    if (face->properties.size() > 1) throw Problem("PLY 'face' element has two vertex index lists");
   }
 }
 

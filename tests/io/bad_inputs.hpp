@@ -124,6 +124,20 @@ inline std::vector<BadInput> bad_inputs() {
        ply_version("one", "binary_little_endian") + std::string(36, '\0'), "version"},
       {"PlyUnknownType", "type.ply", BadInput::file,
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n" + tri, "header"},
+      // Face properties besides the index list: OpenMesh's reader takes a scalar before it for the
+      // list's length, and loops without end, growing, on a float after it (in binary, on any).
+      {"PlyFaceFloatAfterIndices", "ffloat.ply", BadInput::file,
+       ply_ascii_header(3, 1).insert(ply_ascii_header(3, 1).size() - 11, "property float quality\n") + tri + "3 0 1 2 0.5\n",
+       "'quality' is not supported"},
+      {"PlyFaceScalarBeforeIndices", "fred.ply", BadInput::file,
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+       "property uchar red\nproperty list uchar int vertex_indices\nend_header\n" + tri + "7 3 0 1 2\n",
+       "'red' is not supported"},
+      {"PlyBinaryFaceByteAfterIndices", "fbyte.ply", BadInput::file,
+       ply_binary_header(3, 1).insert(ply_binary_header(3, 1).size() - 11, "property uchar red\n") +
+           ply_binary_vertex(0, 0, 0) + ply_binary_vertex(1, 0, 0) + ply_binary_vertex(0, 1, 0) +
+           ply_binary_triangle(0, 1, 2) + std::string(1, '\7'),
+       "'red' is not supported"},
       {"PlyNoXyz", "noxyz.ply", BadInput::file,
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nend_header\n0 0\n1 0\n0 1\n", "x, y or z"},
       // Fewer elements than the header promises.

@@ -8,8 +8,8 @@ ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 bash scripts/fuzz.sh 20
 # The Python package's tests (python/tests), on the build tree's package, with Debian's Python.
 /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
-# The whole suite again under ASan + UBSan + LeakSanitizer, in build-asan (docs/robustness.md), when
-# asked: JETRIDGE_SANITIZE=1 bash scripts/test.sh (or bash scripts/sanitize.sh alone).
-if [ "${JETRIDGE_SANITIZE:-0}" = 1 ]; then
+# The whole suite again under ASan + UBSan + LeakSanitizer, in build-asan (docs/robustness.md): part
+# of CI. JETRIDGE_SANITIZE=0 bash scripts/test.sh skips it (bash scripts/sanitize.sh runs it alone).
+if [ "${JETRIDGE_SANITIZE:-1}" != 0 ]; then
   bash scripts/sanitize.sh
 fi

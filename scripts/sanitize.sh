@@ -32,5 +32,8 @@ export JETRIDGE_SANITIZED=1
 # - PointCloudRidges.BlendSampleSixLemonsOrMonstarsAndTwoStars: its blend sample depends on the
 #   floating-point code (Eigen's vector width: -O1 here, -O3 -march=native in build/), and here the
 #   reconstructed surface shows 7 of the 8 umbilics; the other PointCloudRidges tests run.
-EXCLUDE='^(cli_memory\.|viewer_browser$|RidgeTopology\.ThesisBezierPatchFigure74$|PointCloudRidges\.BlendSampleSixLemonsOrMonstarsAndTwoStars$)'
+# - OutOfCore.RidgesSameAsInMemoryOnFandiskAndArmadillo: two CGAL scans through ridges in memory and
+#   with 1, 7 and 64 parts, minutes without sanitizers; the same code runs here on the Bezier grid and
+#   an ellipsoid (OutOfCore.RidgesSameAsInMemoryOnTheBezierGridAndAnEllipsoid) and in RidgesByParts.*.
+EXCLUDE='^(cli_memory\.|viewer_browser$|RidgeTopology\.ThesisBezierPatchFigure74$|PointCloudRidges\.BlendSampleSixLemonsOrMonstarsAndTwoStars$|OutOfCore\.RidgesSameAsInMemoryOnFandiskAndArmadillo$)'
 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" -E "$EXCLUDE" "$@"

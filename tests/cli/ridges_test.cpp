@@ -209,7 +209,7 @@ TEST_F(CliRidges, BadOptionsAndInputsFailInOneLineWithoutOutput) {
       {shell_quoted(mesh_) + " --report " + shell_quoted(out.path("r.txt")), ".json"},
       {shell_quoted(mesh_) + " --png " + shell_quoted(out.path("r.jpg")), ".png"},
       {shell_quoted(out.path("missing.off")) + outputs, "missing.off"},
-      {shell_quoted(cloud) + outputs, "point cloud"},
+      {shell_quoted(cloud) + outputs, "no curvature"},  // 4 points: no jet of degree 2
       {shell_quoted(empty) + outputs, "empty.off"},
       {shell_quoted(text) + outputs, "x.txt"},
       {shell_quoted(mesh_) + outputs + " -d 2", "third-order"},
